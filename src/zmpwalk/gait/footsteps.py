@@ -1,0 +1,185 @@
+"""Footstep plan and walk timeline for straight forward walking.
+
+World frame: x forward, y to the left, z up, origin on the ground midway between the feet at the
+start. Foot positions are those of the foot-frame origin (the point on the sole below the ankle).
+
+Timeline of a walk (``d`` = double_support_ratio, ``T_i`` = period of step ``i``):
+
+====================  ==========================================================  ==============
+interval              what happens                                                support code
+====================  ==========================================================  ==============
+start                 stand ``start_hold_duration``, then shift the ZMP from      DOUBLE
+                      between the feet to the first support foot
+step i (i = 1..N)     single support ``(1 - d) T_i`` (the other foot swings to    LEFT / RIGHT,
+                      ``x_prev + step_length_i``), then double support ``d T_i``  then DOUBLE
+                      (ZMP moves to the foot just landed)
+closing step          single support ``(1 - d) T_N``: the rear foot swings to     LEFT / RIGHT
+                      beside the front one (feet together)
+stop                  shift the ZMP back between the feet, then stand             DOUBLE
+                      until the end of the walk
+====================  ==========================================================  ==============
+
+Footholds: the two standing ones at x = 0, then ``x_i = x_{i-1} + step_length_i`` for the walking
+steps, then the closing foothold at ``x_N`` (beside the last one).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import IntEnum
+
+import numpy as np
+
+from zmpwalk.errors import InvalidParameter
+from zmpwalk.gait.params import StepSequence
+from zmpwalk.gait.segments import Segments
+
+SIDES = ("left", "right")
+
+
+class Support(IntEnum):
+    """Support phase codes returned by ``WalkPlan.support(t)``."""
+
+    DOUBLE = 0  #: both feet on the ground (standing, ZMP shifts, double support)
+    LEFT = 1  #: single support on the left foot (the right foot swings)
+    RIGHT = 2  #: single support on the right foot (the left foot swings)
+
+
+@dataclass(frozen=True)
+class Footstep:
+    """One foothold.
+
+    Attributes:
+        side: ``"left"`` or ``"right"``.
+        x: foothold position, forward [m].
+        y: foothold position, lateral [m].
+        t_lift: when the foot leaves its previous foothold [s] (0 for the standing footholds).
+        t_land: when the foot lands here [s] (0 for the standing footholds).
+    """
+
+    side: str
+    x: float
+    y: float
+    t_lift: float
+    t_land: float
+
+
+@dataclass(frozen=True)
+class Timeline:
+    """Footholds and the piecewise-smooth reference trajectories of a walk.
+
+    Attributes:
+        footsteps: standing footholds (right, left), walking footholds, closing foothold.
+        boundaries: start times of the planning intervals [s] ``(M,)``: start, each walking step,
+            the closing step and the stop; the receding window counts these as steps.
+        duration: end of the walk [s].
+        zmp: ZMP reference segments ``(d = 2)`` [m].
+        support: support-phase segments (``code`` is a :class:`Support`).
+        feet: per side, horizontal foot segments ``(d = 2)`` [m]; ``code`` 1 marks a swing.
+        tail_period: step period used to extend the window past the end of the walk [s].
+    """
+
+    footsteps: tuple[Footstep, ...]
+    boundaries: np.ndarray
+    duration: float
+    zmp: Segments
+    support: Segments
+    feet: dict[str, Segments]
+    tail_period: float
+
+    @property
+    def n_walking_steps(self) -> int:
+        """Number of walking steps (the closing step excluded)."""
+        return len(self.footsteps) - 3
+
+
+def build_timeline(seq: StepSequence, duration: float) -> Timeline:
+    """Lay out footholds and phase times for ``seq`` within ``duration`` [s].
+
+    Raises:
+        InvalidParameter: no walking step, or the steps do not fit in ``duration``.
+    """
+    p = seq.params
+    if not seq.steps:
+        raise InvalidParameter(
+            f"duration = {duration:g} s leaves no room for a step; a walk of one "
+            f"{p.step_period:g} s step needs at least {_min_duration(seq):g} s"
+        )
+    half = 0.5 * p.foot_spacing
+    off = np.array([p.zmp_offset_x, 0.0])
+    lateral = {"left": half, "right": -half}
+    pos = {"left": np.array([0.0, half]), "right": np.array([0.0, -half])}
+    code_of = {"left": int(Support.LEFT), "right": int(Support.RIGHT)}
+    dbl = int(Support.DOUBLE)
+
+    def mid():
+        return 0.5 * (pos["left"] + pos["right"]) + off
+
+    swing = p.first_swing
+    support = "right" if swing == "left" else "left"
+    t_hold, t_first = p.start_hold_duration, p.first_step_time
+    zmp = [(0.0, t_hold, mid(), mid(), dbl), (t_hold, t_first, mid(), pos[support] + off, dbl)]
+    sup = [(0.0, t_first, 0, 0, dbl)]
+    feet: dict[str, list] = {s: [] for s in SIDES}
+    last = {s: 0.0 for s in SIDES}
+    footsteps = [Footstep("right", 0.0, -half, 0.0, 0.0), Footstep("left", 0.0, half, 0.0, 0.0)]
+    boundaries = [0.0]
+
+    def swing_to(target, t0, t1):
+        feet[swing].append((last[swing], t0, pos[swing], pos[swing], 0))
+        feet[swing].append((t0, t1, pos[swing], target, 1))
+        last[swing] = t1
+        footsteps.append(Footstep(swing, float(target[0]), float(target[1]), t0, t1))
+        pos[swing] = target
+
+    t, x_front = t_first, 0.0
+    for st in seq.steps:
+        boundaries.append(t)
+        T = st.step_period
+        t_ss = t + (1.0 - p.double_support_ratio) * T
+        x_front += st.step_length
+        target = np.array([x_front, lateral[swing]])
+        zmp.append((t, t_ss, pos[support] + off, pos[support] + off, code_of[support]))
+        zmp.append((t_ss, t + T, pos[support] + off, target + off, dbl))
+        sup += [(t, t_ss, 0, 0, code_of[support]), (t_ss, t + T, 0, 0, dbl)]
+        swing_to(target, t, t_ss)
+        swing, support = support, swing
+        t += T
+    # Closing step: the rear foot comes beside the front one.
+    boundaries.append(t)
+    T_last = seq.steps[-1].step_period
+    t_ss = t + (1.0 - p.double_support_ratio) * T_last
+    zmp.append((t, t_ss, pos[support] + off, pos[support] + off, code_of[support]))
+    sup.append((t, t_ss, 0, 0, code_of[support]))
+    swing_to(np.array([x_front, lateral[swing]]), t, t_ss)
+    # Stop: ZMP back between the feet, then stand.
+    boundaries.append(t_ss)
+    t_stop = t_ss + p.stop_shift_duration
+    zmp.append((t_ss, t_stop, pos[support] + off, mid(), dbl))
+    zmp.append((t_stop, np.inf, mid(), mid(), dbl))
+    sup.append((t_ss, np.inf, 0, 0, dbl))
+    for s in SIDES:
+        feet[s].append((last[s], np.inf, pos[s], pos[s], 0))
+    need = t_stop + p.stop_hold_duration
+    if need > duration + 1e-9:
+        raise InvalidParameter(
+            f"duration = {duration:g} s is too short for {len(seq.steps)} steps; "
+            f"expected duration >= {need:g} s"
+        )
+    zmp = [r for r in zmp if r[1] > r[0]]
+    return Timeline(
+        footsteps=tuple(footsteps),
+        boundaries=np.asarray(boundaries),
+        duration=float(duration),
+        zmp=Segments.from_rows(zmp),
+        support=Segments.from_rows([(a, b, (0.0,), (0.0,), c) for a, b, _, _, c in sup]),
+        feet={s: Segments.from_rows([r for r in feet[s] if r[1] > r[0]]) for s in SIDES},
+        tail_period=T_last,
+    )
+
+
+def _min_duration(seq: StepSequence) -> float:
+    p = seq.params
+    T = p.step_period
+    return (p.first_step_time + T + (1 - p.double_support_ratio) * T + p.stop_shift_duration
+            + p.stop_hold_duration)

@@ -1,0 +1,194 @@
+"""Walk parameters: the constant gait (:class:`GaitParams`) and per-step commands.
+
+Every field has its unit in brackets. Overrides go through :func:`dataclasses.replace`, which rejects
+unknown fields and re-runs the validation.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from zmpwalk.errors import InvalidParameter
+from zmpwalk.validate import check_choice, check_range
+
+#: Accepted step lengths [m] (forward distance between successive footholds).
+STEP_LENGTH_RANGE = (0.0, 0.30)
+#: Accepted step periods [s] (one step; a stride is two).
+STEP_PERIOD_RANGE = (0.2, 2.0)
+
+
+@dataclass(frozen=True)
+class StepCommand:
+    """One walking step.
+
+    Attributes:
+        step_length: forward advance of this step's foothold over the previous one [m].
+        step_period: duration of this step, single plus double support [s].
+    """
+
+    step_length: float
+    step_period: float
+
+    def __post_init__(self) -> None:
+        object.__setattr__(
+            self, "step_length", check_range("step_length", self.step_length, *STEP_LENGTH_RANGE, "m")
+        )
+        object.__setattr__(
+            self, "step_period", check_range("step_period", self.step_period, *STEP_PERIOD_RANGE, "s")
+        )
+
+
+@dataclass(frozen=True)
+class GaitParams:
+    """Constant-speed gait, and the settings every walk shares.
+
+    The walk (see :func:`zmpwalk.gait.plan_walk`) stands for ``start_hold_duration``, shifts the ZMP
+    from between the feet to the first support foot in ``start_shift_duration``, walks, brings the
+    feet together with a closing step, shifts the ZMP back between the feet in
+    ``stop_shift_duration`` and stands until the end.
+
+    Attributes:
+        step_length: forward distance between successive footholds [m], 0 <= . <= 0.30.
+        step_period: duration of one step [s], 0.2 <= . <= 2.0 (a stride is two steps).
+        double_support_ratio: fraction of each step spent in double support [-], 0.05 <= . <= 0.5.
+        foot_spacing: lateral distance between the foot-frame origins [m] (NAO V5 hip width,
+            2 x 50 mm).
+        swing_height: apex height of the swing foot's sole above the ground [m].
+        dt: control sample period [s] (the paper's 5 ms).
+        window_back_steps: the receding window starts this many steps before the current one [-].
+        window_ahead_steps: the window ends this many steps after the current one [-].
+        zmp_offset_x: where the ZMP reference sits ahead of the foot-frame origin (the point on
+            the sole below the ankle) in single support [m].
+        sole_length: sole length, for the support polygon [m] (NAO: 0.16).
+        sole_width: sole width, for the support polygon [m] (NAO: about 0.09).
+        sole_center_x: sole centre ahead of the foot-frame origin [m] (NAO: +0.03; 0 keeps the
+            sole centred on the ankle, the conservative choice for the default ZMP at the origin).
+        start_hold_duration: standing still before the ZMP starts moving [s]; lets the CoM start
+            from rest (the pendulum's preview needs about 5 time constants sqrt(z/g)).
+        start_shift_duration: ZMP shift from between the feet to the first support foot [s].
+        stop_shift_duration: ZMP shift from the last support foot back between the feet [s].
+        stop_hold_duration: minimum standing time at the end of the walk [s].
+        first_swing: which foot swings first, ``"left"`` or ``"right"``.
+        g: gravity [m/s^2].
+    """
+
+    step_length: float = 0.10
+    step_period: float = 0.4
+    double_support_ratio: float = 0.2
+    foot_spacing: float = 0.10
+    swing_height: float = 0.02
+    dt: float = 0.005
+    window_back_steps: int = 2
+    window_ahead_steps: int = 5
+    zmp_offset_x: float = 0.0
+    sole_length: float = 0.16
+    sole_width: float = 0.09
+    sole_center_x: float = 0.0
+    start_hold_duration: float = 0.8
+    start_shift_duration: float = 0.5
+    stop_shift_duration: float = 0.5
+    stop_hold_duration: float = 0.3
+    first_swing: str = "left"
+    g: float = 9.81
+
+    def __post_init__(self) -> None:
+        s = object.__setattr__
+        s(self, "step_length", check_range("step_length", self.step_length, *STEP_LENGTH_RANGE, "m"))
+        s(self, "step_period", check_range("step_period", self.step_period, *STEP_PERIOD_RANGE, "s"))
+        s(self, "double_support_ratio",
+          check_range("double_support_ratio", self.double_support_ratio, 0.05, 0.5))
+        s(self, "foot_spacing", check_range("foot_spacing", self.foot_spacing, 0.0, 0.5, "m",
+                                             lo_open=True))
+        s(self, "swing_height", check_range("swing_height", self.swing_height, 0.0, 0.2, "m"))
+        s(self, "dt", check_range("dt", self.dt, 1e-4, 0.05, "s"))
+        for name in ("window_back_steps", "window_ahead_steps"):
+            v = check_range(name, getattr(self, name), 1, 50)
+            if v != int(v):
+                raise InvalidParameter(f"{name} = {v:g} is not an integer")
+            s(self, name, int(v))
+        s(self, "sole_length", check_range("sole_length", self.sole_length, 0.0, 0.5, "m",
+                                            lo_open=True))
+        s(self, "sole_width", check_range("sole_width", self.sole_width, 0.0, 0.3, "m",
+                                           lo_open=True))
+        s(self, "sole_center_x", check_range("sole_center_x", self.sole_center_x, -0.2, 0.2, "m"))
+        half = 0.5 * self.sole_length
+        s(self, "zmp_offset_x", check_range(
+            "zmp_offset_x", self.zmp_offset_x, self.sole_center_x - half, self.sole_center_x + half,
+            "m", lo_open=True, hi_open=True))
+        for name in ("start_hold_duration", "start_shift_duration", "stop_shift_duration",
+                     "stop_hold_duration"):
+            s(self, name, check_range(name, getattr(self, name), 0.0, 10.0, "s"))
+        for name in ("start_shift_duration", "stop_shift_duration"):
+            check_range(name, getattr(self, name), 2 * self.dt, None, "s")
+        check_choice("first_swing", self.first_swing, ("left", "right"))
+        s(self, "g", check_range("g", self.g, 0.0, 100.0, "m/s^2", lo_open=True))
+
+    @property
+    def command(self) -> StepCommand:
+        """This gait's step as a :class:`StepCommand`."""
+        return StepCommand(self.step_length, self.step_period)
+
+    @property
+    def first_step_time(self) -> float:
+        """Time at which the first swing starts [s] (end of the start hold and shift)."""
+        return self.start_hold_duration + self.start_shift_duration
+
+    def steps_for(self, duration: float) -> StepSequence:
+        """As many steps of this gait as fit in ``duration`` [s] with the start and the stop."""
+        T = self.step_period
+        ss = (1.0 - self.double_support_ratio) * T
+        overhead = self.first_step_time + ss + self.stop_shift_duration + self.stop_hold_duration
+        n = int((duration - overhead) / T + 1e-9)
+        return StepSequence(self, (self.command,) * max(n, 0))
+
+
+@dataclass(frozen=True)
+class StepSequence:
+    """A walk given step by step: each step may have its own length and period.
+
+    Attributes:
+        params: the shared settings (its own ``step_length``/``step_period`` are not used).
+        steps: the walking steps in order; the closing step that brings the feet together is added
+            by the planner and takes the last step's period.
+    """
+
+    params: GaitParams
+    steps: tuple[StepCommand, ...] = field(default_factory=tuple)
+
+    def __post_init__(self) -> None:
+        steps = tuple(self.steps)
+        for i, st in enumerate(steps):
+            if not isinstance(st, StepCommand):
+                raise InvalidParameter(f"steps[{i}] = {st!r} is not a StepCommand")
+        object.__setattr__(self, "steps", steps)
+
+    @classmethod
+    def from_schedule(
+        cls,
+        params: GaitParams,
+        schedule: Sequence[tuple[float, float, float]],
+        duration: float,
+    ) -> StepSequence:
+        """Steps following a speed schedule, filling ``duration`` [s] like :meth:`GaitParams.steps_for`.
+
+        Args:
+            schedule: ``(t_from [s], step_length [m], step_period [s])`` rows in increasing
+                ``t_from``; a step uses the row in force at the time it starts.
+        """
+        rows = sorted((float(a), float(b), float(c)) for a, b, c in schedule)
+        if not rows:
+            return cls(params, ())
+        cmds = [StepCommand(b, c) for _, b, c in rows]
+        t = params.first_step_time
+        steps: list[StepCommand] = []
+        tail = params.stop_shift_duration + params.stop_hold_duration
+        while True:
+            i = max(j for j, r in enumerate(rows) if r[0] <= t) if t >= rows[0][0] else 0
+            st = cmds[i]
+            ss = (1.0 - params.double_support_ratio) * st.step_period
+            if t + st.step_period + ss + tail > duration + 1e-9:
+                break
+            steps.append(st)
+            t += st.step_period
+        return cls(params, tuple(steps))
