@@ -70,6 +70,8 @@ def solve_com(
             which the planner rejects beforehand).
     """
     p = np.asarray(p, float)
+    x_first = np.asarray(x_first, float)
+    x_last = np.asarray(x_last, float)
     n = p.shape[0]
     k = pendulum_gain(z, zdd, dt, g)
     b = np.array(p[1:-1], order="F", dtype=float, copy=True)
