@@ -3,7 +3,14 @@
 import numpy as np
 import pytest
 
-from zmpwalk.gait import FourierHeight, GaitParams, Support, plan_walk, polygon_margin, support_polygon
+from zmpwalk.gait import (
+    FourierHeight,
+    GaitParams,
+    Support,
+    plan_walk,
+    polygon_margin,
+    support_polygon,
+)
 
 
 @pytest.mark.parametrize("L,T", [(0.06, 0.4), (0.18, 0.4), (0.18, 0.8), (0.0, 0.6)])
