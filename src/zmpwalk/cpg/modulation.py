@@ -1,0 +1,159 @@
+"""Online modulation: a stateful CPG stepped with the current teaching signal, and the
+planner's height source.
+
+When the speed command changes, only the teaching signal changes; the output ``z = Q`` follows
+through the network's dynamics, so it stays continuous (no jump of z; its derivatives stay
+bounded, see ``tests/cpg/test_modulation.py``). The planner re-solves at each step start and asks
+``predict(t_now, t) -> (z, zdd)``: times up to the current state time come from the recorded
+executed output, later ones from integrating a *copy* of the network with the teaching schedule
+known at ``t_now``. The real state moves only through :meth:`CpgModulator.advance_to`.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Protocol
+
+import numpy as np
+
+from zmpwalk.cpg.network import CpgState, integrate
+from zmpwalk.cpg.params import HopfParams
+from zmpwalk.cpg.teaching import TeachingSchedule
+from zmpwalk.errors import InvalidParameter
+from zmpwalk.validate import check_finite, check_range
+
+_T_TOL = 1e-9
+
+
+class HeightSource(Protocol):
+    """What the planner needs: heights [m] and vertical accelerations [m/s^2] at times ``t``
+    [s] (any shape), as known at ``t_now`` [s]."""
+
+    def predict(self, t_now: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...
+
+
+class CpgModulator:
+    """The programmed CPG running online.
+
+    Args:
+        state: learned network state (its ``t`` is the start time) [s].
+        signal: teaching signal in force from the start.
+        params: network constants (use the ones it learned with).
+        history_duration: how long executed output is kept for ``predict`` [s].
+    """
+
+    def __init__(self, state: CpgState, signal: Any, params: HopfParams | None = None,
+                 *, history_duration: float = 10.0) -> None:
+        self.params = params or HopfParams()
+        self._keep = check_range("history_duration", history_duration, 0.0, None, "s", lo_open=True)
+        self._state = state
+        self._t_start = state.t
+        self.schedule = TeachingSchedule((state.t,), (signal,))
+        traj = integrate(state, signal, 0.0, self.params)
+        self._hist = [np.array([[state.t, traj.z[0], traj.zd[0], traj.zdd[0]]])]
+
+    @property
+    def state(self) -> CpgState:
+        """Current real state."""
+        return self._state
+
+    @property
+    def t(self) -> float:
+        """Time of the real state [s]."""
+        return self._state.t
+
+    def output(self) -> tuple[float, float, float]:
+        """``(z, zd, zdd)`` now [u, u/s, u/s^2]."""
+        last = self._hist[-1][-1]
+        return float(last[1]), float(last[2]), float(last[3])
+
+    def command(self, signal: Any, t_switch: float | None = None) -> None:
+        """Teach ``signal`` from ``t_switch`` [s] on (default: now); replaces later commands.
+
+        Raises:
+            InvalidParameter: ``t_switch`` is before the current state time.
+        """
+        t_switch = self.t if t_switch is None else check_finite("t_switch", t_switch, "s")
+        if t_switch < self.t - _T_TOL:
+            raise InvalidParameter(
+                f"t_switch = {t_switch:g} s is in the past; expected >= {self.t:g} s")
+        self.schedule = self.schedule.then(max(t_switch, self.t), signal)
+
+    def advance_to(self, t_target: float) -> None:
+        """Integrate the real state to ``t_target`` [s] and record the executed output."""
+        t_target = check_finite("t_target", t_target, "s")
+        if t_target < self.t - _T_TOL:
+            raise InvalidParameter(
+                f"t_target = {t_target:g} s is in the past; expected >= {self.t:g} s")
+        self._state, rows = self._run(self._state, t_target)
+        if rows is not None:
+            self._hist.append(rows[1:])
+            self._prune()
+
+    def predict(self, t_now: float, t: Any) -> tuple[np.ndarray, np.ndarray]:
+        """Heights and vertical accelerations at ``t`` [s] as known at ``t_now`` [s].
+
+        Times ``<=`` the real state's time come from the executed record (cubic Hermite in z,
+        linear in zdd between 1 ms samples); times before the CPG started hold its first
+        output with ``zdd = 0``; later times come from a copy integrated with the current
+        schedule. The real state is not changed.
+
+        Raises:
+            InvalidParameter: ``t_now`` is before the real state's time, or ``t`` asks for
+                executed output older than ``history_duration``.
+        """
+        t_now = check_finite("t_now", t_now, "s")
+        if t_now < self.t - _T_TOL:
+            raise InvalidParameter(
+                f"t_now = {t_now:g} s is before the CPG state time {self.t:g} s; "
+                "expected predict before advance_to")
+        tq = np.asarray(t, dtype=float)
+        hist = np.concatenate(self._hist)
+        t_end = float(np.max(tq)) if tq.size else self.t
+        if t_end > self.t + _T_TOL:
+            _, rows = self._run(self._state, t_end)
+            hist = np.concatenate([hist, rows[1:]])
+        early = tq < self._t_start - _T_TOL
+        oldest = self._t_start if hist[0, 0] <= self._t_start + _T_TOL else hist[0, 0]
+        if np.any(tq[~early] < hist[0, 0] - _T_TOL) or (np.any(early) and oldest > self._t_start):
+            raise InvalidParameter(
+                f"t = {float(np.min(tq)):g} s is older than the kept history; "
+                f"expected >= {hist[0, 0]:g} s (raise history_duration)")
+        z, zdd = _interp(tq, hist)
+        zdd = np.where(early, 0.0, zdd)
+        return z, zdd
+
+    def _run(self, state: CpgState, t_target: float) -> tuple[CpgState, np.ndarray | None]:
+        """Integrate ``state`` to ``t_target`` segment by segment of the schedule (so every
+        switch falls on a step boundary). Returns the state and rows (t, z, zd, zdd)."""
+        cuts = [tk for tk in self.schedule.times[1:] if state.t + _T_TOL < tk < t_target - _T_TOL]
+        rows = []
+        for t_b in [*cuts, t_target]:
+            if t_b - state.t <= _T_TOL:
+                continue
+            traj = integrate(state, self.schedule.signal_at(state.t + _T_TOL),
+                             t_b - state.t, self.params)
+            rows.append(np.column_stack([traj.t, traj.z, traj.zd, traj.zdd])[(1 if rows else 0):])
+            state = traj.state
+        return state, (np.concatenate(rows) if rows else None)
+
+    def _prune(self) -> None:
+        hist = np.concatenate(self._hist)
+        keep = hist[:, 0] >= self.t - self._keep
+        keep[-1] = True
+        self._hist = [hist[keep]]
+
+
+def _interp(tq: np.ndarray, hist: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Cubic Hermite of z (with zd) and linear zdd on the non-uniform grid ``hist[:, 0]``."""
+    tg, z, zd, zdd = hist[:, 0], hist[:, 1], hist[:, 2], hist[:, 3]
+    flat = np.clip(tq.ravel(), tg[0], tg[-1])
+    k = np.clip(np.searchsorted(tg, flat, side="right") - 1, 0, max(len(tg) - 2, 0))
+    if len(tg) == 1:
+        return np.full(tq.shape, z[0]), np.full(tq.shape, zdd[0])
+    h = tg[k + 1] - tg[k]
+    s = (flat - tg[k]) / h
+    h00, h10 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s
+    h01, h11 = -2 * s**3 + 3 * s**2, s**3 - s**2
+    zq = h00 * z[k] + h10 * h * zd[k] + h01 * z[k + 1] + h11 * h * zd[k + 1]
+    zddq = (1 - s) * zdd[k] + s * zdd[k + 1]
+    return zq.reshape(tq.shape), zddq.reshape(tq.shape)

@@ -1,0 +1,209 @@
+"""State of the adaptive Hopf network and its fixed-step RK4 integration (DESIGN 3.4).
+
+The equations are in :mod:`zmpwalk.cpg._kernels` (numba). This module holds the state record,
+initial states, and :func:`integrate`, which samples the teaching signal, runs the kernel and
+turns a non-finite or exploding state into :class:`CpgDiverged` instead of returning NaN.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any
+
+import numpy as np
+
+from zmpwalk.cpg import _kernels
+from zmpwalk.cpg.params import HopfParams
+from zmpwalk.cpg.teaching import sample
+from zmpwalk.errors import InvalidParameter, SimulationError
+from zmpwalk.validate import check_array_finite, check_finite, check_range
+
+
+class CpgDiverged(SimulationError):
+    """The CPG state became non-finite or left the guard limits of :class:`HopfParams`."""
+
+
+def phase(x: Any, y: Any) -> np.ndarray:
+    """Oscillator phase ``R = sgn(x) arccos(-y / r)`` [rad] in (-pi, pi], computed as
+    ``atan2(x, -y)`` (the same for x != 0, and defined, 0, at r = 0). It equals the polar
+    angle of (x, y) plus pi/2, so it advances at ``omega`` on the limit cycle."""
+    return np.arctan2(np.asarray(x, dtype=float), -np.asarray(y, dtype=float))
+
+
+@dataclasses.dataclass(frozen=True)
+class CpgState:
+    """One state of the network at time ``t``.
+
+    Attributes:
+        vector: ``(5 N + 1,)`` ``[x (N), y (N), omega (N) [rad/s], alpha (N) [u], phi (N) [rad],
+            alpha_bias [u]]``; stored read-only.
+        t: time [s].
+    """
+
+    vector: np.ndarray
+    t: float = 0.0
+
+    def __post_init__(self) -> None:
+        v = check_array_finite("state", np.array(self.vector, dtype=np.float64).ravel())
+        if v.size < 6 or (v.size - 1) % 5:
+            raise InvalidParameter(f"state has {v.size} entries; expected 5 N + 1 with N >= 1")
+        v.flags.writeable = False
+        object.__setattr__(self, "vector", v)
+        object.__setattr__(self, "t", check_finite("t", self.t, "s"))
+
+    @property
+    def n(self) -> int:
+        """Number of oscillators N."""
+        return (self.vector.size - 1) // 5
+
+    def _part(self, k: int) -> np.ndarray:
+        return self.vector[k * self.n:(k + 1) * self.n]
+
+    x = property(lambda self: self._part(0), doc="(N,) oscillator x [-].")
+    y = property(lambda self: self._part(1), doc="(N,) oscillator y [-].")
+    omega = property(lambda self: self._part(2), doc="(N,) intrinsic frequencies [rad/s].")
+    alpha = property(lambda self: self._part(3), doc="(N,) output weights [u].")
+    phi = property(lambda self: self._part(4), doc="(N,) learned phase differences to 0 [rad].")
+
+    @property
+    def alpha_bias(self) -> float:
+        """Learned constant offset [u]."""
+        return float(self.vector[-1])
+
+    @property
+    def radius(self) -> np.ndarray:
+        """(N,) ``r_i`` [-]."""
+        return np.hypot(self.x, self.y)
+
+    @property
+    def phase(self) -> np.ndarray:
+        """(N,) ``R_i`` [rad]."""
+        return phase(self.x, self.y)
+
+    @property
+    def output(self) -> float:
+        """``Q = alpha_bias + sum alpha_i x_i`` [u]."""
+        return float(self.alpha_bias + self.alpha @ self.x)
+
+
+def initial_state(
+    omega: Any, params: HopfParams | None = None, *, alpha_bias: float = 0.0, t: float = 0.0
+) -> CpgState:
+    """Oscillators on their limit cycle (``x = sqrt(mu), y = 0``), ``alpha = 0``, and each
+    ``phi_i`` equal to the current scaled phase difference, so the coupling starts at rest.
+
+    Args:
+        omega: (N,) initial frequencies [rad/s], all > 0.
+        params: network constants (only ``mu`` is used).
+        alpha_bias: initial offset [u].
+        t: initial time [s].
+    """
+    params = params or HopfParams()
+    w = check_array_finite("omega", np.atleast_1d(np.asarray(omega, dtype=float)))
+    for i, wi in enumerate(w):
+        check_range(f"omega[{i}]", wi, 0.0, params.max_omega, "rad/s", lo_open=True)
+    n = w.size
+    r_phase = phase(math.sqrt(params.mu), 0.0)  # pi / 2 for every oscillator
+    phi = np.angle(np.exp(1j * ((w / w[0]) * r_phase - r_phase)))
+    phi[0] = 0.0
+    v = np.concatenate([np.full(n, math.sqrt(params.mu)), np.zeros(n), w, np.zeros(n), phi,
+                        [check_finite("alpha_bias", alpha_bias, "u")]])
+    return CpgState(v, t)
+
+
+def initial_state_for(
+    signal: Any, n_oscillators: int = 4, params: HopfParams | None = None, *, t: float = 0.0
+) -> CpgState:
+    """Initial state for teaching ``signal`` (an object with ``period`` = step period L [s]).
+
+    Oscillator i starts at the (i+1)-th harmonic ``(i+1) pi / L`` [rad/s], so with the default
+    N = 4 and a 5-term Fourier height oscillators 0 and 1 sit on its two terms, and 2, 3 on
+    ``3 pi/L, 4 pi/L``: after a switch to half the step period the new terms ``2 pi/L, 4 pi/L``
+    already have an oscillator each. ``alpha_bias`` starts at the signal's mean over one stride
+    (its C): starting at 0 would present a ~0.25 m error, ``eps F`` of tens of 1/s, which stalls
+    the oscillators and drives their frequencies away before the offset is learned.
+    """
+    if n_oscillators < 1:
+        raise InvalidParameter(f"n_oscillators = {n_oscillators} is out of range; expected >= 1")
+    period = check_range("signal.period", getattr(signal, "period", math.nan), 0.0, None, "s",
+                         lo_open=True)
+    omega = math.pi / period * np.arange(1, n_oscillators + 1)
+    ts = t + np.linspace(0.0, 2.0 * period, 400, endpoint=False)
+    return initial_state(omega, params, alpha_bias=float(np.mean(sample(signal, ts)[0])), t=t)
+
+
+@dataclasses.dataclass(frozen=True)
+class Trajectory:
+    """Output of :func:`integrate` on the grid ``t``.
+
+    Attributes:
+        state: final state.
+        t: (n + 1,) times [s]. p: (n + 1,) teaching signal [u].
+        z, zd, zdd: (n + 1,) output Q and its analytic first and second time derivatives
+            [u, u/s, u/s^2].
+    """
+
+    state: CpgState
+    t: np.ndarray
+    p: np.ndarray
+    z: np.ndarray
+    zd: np.ndarray
+    zdd: np.ndarray
+
+    @property
+    def error(self) -> np.ndarray:
+        """(n + 1,) teaching error ``F = P - Q`` [u]."""
+        return self.p - self.z
+
+
+def integrate(
+    state: CpgState, signal: Any, duration: float, params: HopfParams | None = None
+) -> Trajectory:
+    """Integrate the network for ``duration`` [s] while teaching ``signal``.
+
+    Fixed RK4 steps of ``params.step``; a last shorter step lands exactly on
+    ``state.t + duration``. The teaching signal is sampled at every half step.
+
+    Raises:
+        CpgDiverged: the state became non-finite or exceeded the guards; names time and state.
+    """
+    params = params or HopfParams()
+    duration = check_range("duration", duration, 0.0, None, "s")
+    h = params.step
+    n = int(math.floor(duration / h + 1e-9))
+    rest = duration - n * h
+    prm = params.as_array()
+    s = np.array(state.vector)
+    t_full = state.t + h * np.arange(n + 1)
+    p_half, _ = sample(signal, state.t + 0.5 * h * np.arange(2 * n + 1))
+    _, pd = sample(signal, t_full)
+    z, zd, zdd = np.empty(n + 1), np.empty(n + 1), np.empty(n + 1)
+    status, k = _kernels.integrate(s, h, p_half, pd, prm, z, zd, zdd)
+    _raise_if_bad(status, state.t + k * h, s)
+    p_full = p_half[::2]
+    if rest > 1e-12:
+        t_end = state.t + duration
+        ph, _ = sample(signal, np.array([t_full[-1], t_full[-1] + 0.5 * rest, t_end]))
+        _, pde = sample(signal, np.array([t_full[-1], t_end]))
+        z2, zd2, zdd2 = np.empty(2), np.empty(2), np.empty(2)
+        status, _ = _kernels.integrate(s, rest, ph, pde, prm, z2, zd2, zdd2)
+        _raise_if_bad(status, t_end, s)
+        t_full = np.append(t_full, t_end)
+        p_full = np.append(p_full, ph[-1])
+        z, zd, zdd = np.append(z, z2[1]), np.append(zd, zd2[1]), np.append(zdd, zdd2[1])
+    final = CpgState(s, float(t_full[-1]))
+    return Trajectory(final, t_full, p_full, z, zd, zdd)
+
+
+def _raise_if_bad(status: int, t: float, s: np.ndarray) -> None:
+    if status == _kernels.OK:
+        return
+    what = "became non-finite" if status == _kernels.NON_FINITE else "exceeded the divergence guards"
+    n = (s.size - 1) // 5
+    raise CpgDiverged(
+        f"CPG state {what} at t = {t:g} s (max r = {np.nanmax(np.hypot(s[:n], s[n:2 * n])):g}, "
+        f"omega = {np.array2string(s[2 * n:3 * n], precision=3)} rad/s, "
+        f"alpha = {np.array2string(s[3 * n:4 * n], precision=4)}); "
+        "expected a bounded state: lower eps or step, or check the teaching signal"
+    )

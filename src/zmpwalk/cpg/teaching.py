@@ -1,0 +1,175 @@
+"""Teaching signals for the CPG: the 5-term Fourier height, schedules of them, and sampling.
+
+A teaching signal is anything answering ``pos(t)`` (and ideally ``vel(t)``) for arrays of times,
+like ``zmpwalk.gait.FourierHeight``, or a plain callable ``f(t)``. This module does not import
+``zmpwalk.gait``: it duck-types, so the planner's height objects can be taught directly.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+
+from zmpwalk.errors import InvalidParameter
+from zmpwalk.validate import check_array_finite, check_finite, check_range
+
+FD_STEP = 1e-5
+"""Central-difference step [s] for ``dP/dt`` of a teaching signal that has no ``vel``."""
+
+
+@dataclasses.dataclass(frozen=True)
+class FourierSignal:
+    """``z(t) = C + b1 cos(pi t/L) + a1 sin(pi t/L) + b2 cos(2 pi t/L) + a2 sin(2 pi t/L)``.
+
+    DESIGN 3.3, parameter order ``(C, b1, b2, a1, a2)``; ``L`` is the step period, so the
+    fundamental ``pi / L`` [rad/s] has the period of a stride (two steps).
+
+    Attributes:
+        C: offset [m]. b1, b2: cosine terms [m]. a1, a2: sine terms [m].
+        period: step period L [s].
+    """
+
+    C: float
+    b1: float
+    b2: float
+    a1: float
+    a2: float
+    period: float
+
+    def __post_init__(self) -> None:
+        for name in ("C", "b1", "b2", "a1", "a2"):
+            check_finite(name, getattr(self, name), "m")
+        check_range("period", self.period, 0.0, None, "s", lo_open=True)
+
+    @classmethod
+    def from_vector(cls, params: Sequence[float], period: float) -> FourierSignal:
+        """Build from ``(C, b1, b2, a1, a2)`` [m] and the step period [s]."""
+        v = [float(p) for p in params]
+        if len(v) != 5:
+            raise InvalidParameter(f"params has {len(v)} values; expected 5 (C, b1, b2, a1, a2)")
+        return cls(*v, period=period)
+
+    @property
+    def harmonics(self) -> np.ndarray:
+        """Angular frequencies of the two terms, ``(pi/L, 2 pi/L)`` [rad/s]."""
+        w = math.pi / self.period
+        return np.array([w, 2.0 * w])
+
+    @property
+    def amplitude(self) -> float:
+        """Half the peak-to-peak excursion about C [m] (from 2001 samples of one stride)."""
+        t = np.linspace(0.0, 2.0 * self.period, 2001)
+        z = self.pos(t)
+        return 0.5 * float(z.max() - z.min())
+
+    def pos(self, t: Any) -> np.ndarray:
+        """Height [m] at times ``t`` [s]."""
+        w = math.pi / self.period
+        t = np.asarray(t, dtype=float)
+        return (self.C + self.b1 * np.cos(w * t) + self.a1 * np.sin(w * t)
+                + self.b2 * np.cos(2 * w * t) + self.a2 * np.sin(2 * w * t))
+
+    def vel(self, t: Any) -> np.ndarray:
+        """Analytic first derivative [m/s]."""
+        w = math.pi / self.period
+        t = np.asarray(t, dtype=float)
+        return w * (-self.b1 * np.sin(w * t) + self.a1 * np.cos(w * t)
+                    + 2 * (-self.b2 * np.sin(2 * w * t) + self.a2 * np.cos(2 * w * t)))
+
+    def acc(self, t: Any) -> np.ndarray:
+        """Analytic second derivative [m/s^2]."""
+        w = math.pi / self.period
+        t = np.asarray(t, dtype=float)
+        return -w * w * (self.b1 * np.cos(w * t) + self.a1 * np.sin(w * t)
+                         + 4 * (self.b2 * np.cos(2 * w * t) + self.a2 * np.sin(2 * w * t)))
+
+
+@dataclasses.dataclass(frozen=True)
+class TeachingSchedule:
+    """Piecewise teaching signal: ``signals[k]`` applies from ``times[k]`` on (``times[0]`` is
+    ignored: the first signal also covers all earlier times). Switching is abrupt, so
+    ``pos`` of a schedule is itself the "abrupt" height of the speed-change experiment.
+
+    Attributes:
+        times: switch times [s], strictly increasing, same length as ``signals``.
+        signals: teaching signals (objects with ``pos``/``vel`` or callables).
+    """
+
+    times: tuple[float, ...]
+    signals: tuple[Any, ...]
+
+    def __post_init__(self) -> None:
+        if len(self.times) != len(self.signals) or not self.signals:
+            raise InvalidParameter(
+                f"times has {len(self.times)} entries and signals {len(self.signals)}; "
+                "expected the same number, at least 1")
+        t = check_array_finite("times", np.asarray(self.times, dtype=float))
+        if np.any(np.diff(t) <= 0):
+            raise InvalidParameter(f"times = {list(self.times)} s is not strictly increasing")
+
+    def then(self, t_switch: float, signal: Any) -> TeachingSchedule:
+        """A new schedule that switches to ``signal`` at ``t_switch`` [s], dropping later ones."""
+        t_switch = check_finite("t_switch", t_switch, "s")
+        keep = [k for k, tk in enumerate(self.times) if tk < t_switch]
+        times = tuple(self.times[k] for k in keep) + (t_switch,)
+        signals = tuple(self.signals[k] for k in keep) + (signal,)
+        return TeachingSchedule(times, signals)
+
+    def signal_at(self, t: float) -> Any:
+        """The signal in force at time ``t`` [s]."""
+        k = int(np.searchsorted(np.asarray(self.times[1:]), t, side="right"))
+        return self.signals[k]
+
+    def _piecewise(self, t: Any, which: Callable[[Any, np.ndarray], np.ndarray]) -> np.ndarray:
+        t = np.asarray(t, dtype=float)
+        idx = np.searchsorted(np.asarray(self.times[1:]), t, side="right")
+        out = np.empty(t.shape)
+        for k, sig in enumerate(self.signals):
+            m = idx == k
+            if np.any(m):
+                out[m] = which(sig, t[m])
+        return out
+
+    def pos(self, t: Any) -> np.ndarray:
+        """Teaching value at ``t`` [u]."""
+        return self._piecewise(t, lambda s, tt: sample(s, tt)[0])
+
+    def vel(self, t: Any) -> np.ndarray:
+        """Teaching rate at ``t`` [u/s] (the jumps at switch times are not included)."""
+        return self._piecewise(t, lambda s, tt: sample(s, tt)[1])
+
+
+def sample(signal: Any, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Return ``(P(t), dP/dt(t))`` for a teaching signal at an array of times [s].
+
+    Uses ``signal.pos``/``signal.vel`` when present; a plain callable gets its derivative by a
+    central difference of step :data:`FD_STEP`. Callables that only take scalars are vectorised.
+    Raises :class:`InvalidParameter` if the signal returns a non-finite value.
+    """
+    t = np.asarray(t, dtype=float)
+    pos = getattr(signal, "pos", None)
+    if pos is None:
+        if not callable(signal):
+            raise InvalidParameter(
+                f"teaching signal {signal!r} is neither callable nor has pos(t); expected one")
+        pos = signal
+    p = _call(pos, t)
+    vel = getattr(signal, "vel", None)
+    pd = _call(vel, t) if vel is not None else (_call(pos, t + FD_STEP) - _call(pos, t - FD_STEP)) / (2 * FD_STEP)
+    check_array_finite("teaching signal P(t)", p)
+    check_array_finite("teaching signal dP/dt(t)", pd)
+    return p, pd
+
+
+def _call(f: Callable[[Any], Any], t: np.ndarray) -> np.ndarray:
+    try:
+        out = np.asarray(f(t), dtype=float)
+        if out.shape == t.shape:
+            return out
+    except (TypeError, ValueError):
+        pass
+    return np.array([float(f(float(tk))) for tk in t.ravel()]).reshape(t.shape)
