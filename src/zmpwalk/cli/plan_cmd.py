@@ -30,7 +30,8 @@ def register(subparsers) -> None:
     p.add_argument("--duration", type=finite_float, default=10.0, metavar="S",
                    help="length of the walk [s] (default 10)")
     p.add_argument("--height", type=float_list(5), default=None, metavar="C,b1,b2,a1,a2",
-                   help="Fourier CoM height coefficients [m] (default: fixed 0.26 m)")
+                   help="Fourier CoM height coefficients [m], t counted from the first step; write "
+                   "--height=... when C is negative (default: fixed 0.26 m)")
     p.add_argument("--out", required=True, metavar="PATH", help="CSV file to write")
     p.add_argument("--plot", default=None, metavar="PATH", help="PNG plot to write")
     p.set_defaults(func=run)

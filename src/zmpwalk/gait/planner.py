@@ -47,7 +47,7 @@ def plan_walk(
     A :class:`GaitParams` walks as many steps of its command as fit (see
     :meth:`GaitParams.steps_for`); a :class:`StepSequence` walks exactly its steps and must fit.
     The walk always ends with a clean stop (feet together, ZMP between them), then stands until
-    ``duration``. With the defaults a 10 s walk at 0.4 s per step walks 8.6 s of it.
+    ``duration``. With the defaults a 10 s walk at 0.4 s per step walks 18 steps, from 1.3 s to 8.8 s.
 
     Args:
         gait: constant gait or per-step commands.
