@@ -186,3 +186,23 @@ def test_plan_walk_is_fast():
 def test_replace_keeps_validation():
     with pytest.raises(InvalidParameter):
         dataclasses.replace(GaitParams(), dt=0.0)
+
+
+class TwoArraySource:
+    """A source answering only (z, zdd), as the CPG modulator does."""
+
+    def __init__(self, h):
+        self.h = h
+
+    def predict(self, t_now, t):
+        return self.h.pos(t), self.h.acc(t)
+
+
+def test_two_array_height_source_is_accepted():
+    gp = GaitParams(step_length=0.1, step_period=0.4)
+    h = FourierHeight(0.26, 0, 0.005, 0, 0, 0.4)
+    a = plan_walk(gp, h, 10.0).samples()
+    b = plan_walk(gp, TwoArraySource(h), 10.0).samples()
+    np.testing.assert_array_equal(a.com_pos, b.com_pos)
+    # zd by central differences of z: error ~ dt^2 / 6 * z''' = 4e-6 * 0.005 * (2 w)^3 ~ 1e-4 m/s
+    np.testing.assert_allclose(b.com_vel[:, 2], a.com_vel[:, 2], atol=5e-4)

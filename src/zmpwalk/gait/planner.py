@@ -94,7 +94,7 @@ def plan_walk(
         e = min(sample(ends[min(k + p.window_ahead_steps, len(ends) - 1)]), n_tot - 1)
         s0 = starts[k]
         s1 = starts[k + 1] if k + 1 < M else e + 1
-        zf, zdf, zddf = (np.asarray(v, float) for v in height.predict(t_all[s0], t_all[s0:e + 1]))
+        zf, zdf, zddf = _predict(height, t_all[s0], t_all[s0:e + 1])
         check_height(zf, zddf, t_all[s0:e + 1], g)
         z = np.concatenate([H[a:s0, 0], zf])
         zdd = np.concatenate([H[a:s0, 2], zddf])
@@ -129,3 +129,20 @@ def plan_walk(
     )
     log = ResolveLog(np.asarray(res_t), np.reshape(res_dx, (-1, 2)), np.reshape(res_dv, (-1, 2)))
     return WalkPlan(seq, tl, samples, log)
+
+
+def _predict(height: HeightSource, t_now: float, t: np.ndarray):
+    """``(z, zd, zdd)`` from a source returning either those three or just ``(z, zdd)``.
+
+    For a two-array source the rate ``zd`` (used only for the reported CoM velocity) is the
+    central difference of the predicted ``z`` (second-order one-sided at the ends).
+    """
+    out = tuple(np.asarray(v, float) for v in height.predict(t_now, t))
+    if len(out) == 3:
+        return out
+    if len(out) == 2:
+        z, zdd = out
+        return z, np.gradient(z, t, edge_order=2), zdd
+    raise InvalidParameter(
+        f"height.predict returned {len(out)} arrays; expected (z, zdd) or (z, zd, zdd)"
+    )
