@@ -1,0 +1,84 @@
+"""Headless video of recorded episodes: a camera following the robot from the side, MP4 out.
+
+MuJoCo picks its GL backend from ``MUJOCO_GL`` when it is first imported; zmpwalk sets ``egl``
+unless the user chose (``osmesa`` works with Debian's ``libosmesa6``). The video is encoded by
+imageio-ffmpeg (H.264, yuv420p so that every player opens it) and written atomically.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import mujoco  # noqa: E402
+
+from zmpwalk.errors import SimulationError  # noqa: E402
+
+
+def render_frames(
+    model: mujoco.MjModel,
+    qpos: np.ndarray,
+    *,
+    track_body: str = "torso",
+    width: int = 640,
+    height: int = 480,
+    distance: float = 1.2,
+    azimuth: float = 90.0,
+    elevation: float = -10.0,
+    labels: Sequence[str] | None = None,
+) -> np.ndarray:
+    """Render one frame per row of ``qpos`` (F, nq), the camera tracking ``track_body`` from the side.
+
+    Returns:
+        (F, height, width, 3) uint8 frames.
+    """
+    del labels  # reserved for overlays
+    data = mujoco.MjData(model)
+    try:
+        renderer = mujoco.Renderer(model, height=height, width=width)
+    except Exception as exc:  # GL context creation failed: say how to fix it
+        raise SimulationError(
+            f"cannot create a headless GL context with MUJOCO_GL={os.environ.get('MUJOCO_GL')!r} "
+            f"({exc}); install EGL (libegl1) or use MUJOCO_GL=osmesa with libosmesa6"
+        ) from None
+    cam = mujoco.MjvCamera()
+    cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
+    cam.trackbodyid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, track_body)
+    cam.distance, cam.azimuth, cam.elevation = distance, azimuth, elevation
+    frames = np.empty((len(qpos), height, width, 3), dtype=np.uint8)
+    try:
+        for i, q in enumerate(qpos):
+            data.qpos[:] = q
+            mujoco.mj_forward(model, data)
+            renderer.update_scene(data, camera=cam)
+            frames[i] = renderer.render()
+    finally:
+        renderer.close()
+    return frames
+
+
+def write_mp4(path: str | Path, frames: np.ndarray, fps: float) -> Path:
+    """Write frames (F, H, W, 3) uint8 to an H.264 MP4 atomically; returns the path."""
+    import imageio_ffmpeg
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.stem}.tmp{os.getpid()}.mp4")
+    h, w = frames.shape[1:3]
+    writer = imageio_ffmpeg.write_frames(
+        str(tmp), (w, h), fps=fps, codec="libx264", pix_fmt_out="yuv420p", macro_block_size=8,
+        ffmpeg_log_level="error",
+    )
+    writer.send(None)
+    try:
+        for f in frames:
+            writer.send(np.ascontiguousarray(f))
+    finally:
+        writer.close()
+    os.replace(tmp, path)
+    return path
