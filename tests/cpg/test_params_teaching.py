@@ -46,3 +46,16 @@ def test_schedule_switches_abruptly_and_sample_accepts_callables():
     np.testing.assert_allclose(p, [0.25, 4.0])
     with pytest.raises(InvalidParameter, match="not finite"):
         sample(lambda tt: np.full_like(tt, np.nan), np.array([0.0]))
+
+
+def test_blended_schedule_is_continuous_with_consistent_rate():
+    a = FourierSignal(0.25, 0.0, 0.0, 0.01, 0.0, 0.8)
+    b = FourierSignal(0.27, 0.0, 0.0, 0.0, 0.01, 0.4)
+    sch = TeachingSchedule((0.0, 4.0), (a, b), blend_duration=0.2)
+    t = np.linspace(3.9, 4.3, 4001)
+    # |vel| <= 1.875 * 2 cm / 0.2 s + the signals' own ~0.16 m/s: < 5e-5 m per 0.1 ms sample,
+    # where the abrupt schedule jumps by 2 cm at 4 s.
+    assert np.abs(np.diff(sch.pos(t))).max() < 5e-5
+    h = 1e-6
+    np.testing.assert_allclose(sch.vel(t), (sch.pos(t + h) - sch.pos(t - h)) / (2 * h), atol=1e-5)
+    assert sch.breakpoints == (4.0, 4.2)

@@ -39,15 +39,21 @@ class CpgModulator:
         signal: teaching signal in force from the start.
         params: network constants (use the ones it learned with).
         history_duration: how long executed output is kept for ``predict`` [s].
+        blend_duration: a new command cross-fades the teaching signal over this time [s]
+            (quintic, see :class:`TeachingSchedule`). With 0 the output stays continuous but
+            its velocity jumps at the switch by ``dF (eta_bias + eta sum x_i^2 + eps sum
+            alpha_i)`` (``dF`` the jump of the teaching signal), a 5 ms finite-difference
+            acceleration spike of about 20 m/s^2 for a 1 cm jump; 0.2 s keeps it near the new
+            gait's own acceleration. The default 0.2 s is half the shortest step of the grid.
     """
 
     def __init__(self, state: CpgState, signal: Any, params: HopfParams | None = None,
-                 *, history_duration: float = 10.0) -> None:
+                 *, history_duration: float = 10.0, blend_duration: float = 0.2) -> None:
         self.params = params or HopfParams()
         self._keep = check_range("history_duration", history_duration, 0.0, None, "s", lo_open=True)
         self._state = state
         self._t_start = state.t
-        self.schedule = TeachingSchedule((state.t,), (signal,))
+        self.schedule = TeachingSchedule((state.t,), (signal,), blend_duration)
         traj = integrate(state, signal, 0.0, self.params)
         self._hist = [np.array([[state.t, traj.z[0], traj.zd[0], traj.zdd[0]]])]
 
@@ -124,14 +130,14 @@ class CpgModulator:
 
     def _run(self, state: CpgState, t_target: float) -> tuple[CpgState, np.ndarray | None]:
         """Integrate ``state`` to ``t_target`` segment by segment of the schedule (so every
-        switch falls on a step boundary). Returns the state and rows (t, z, zd, zdd)."""
-        cuts = [tk for tk in self.schedule.times[1:] if state.t + _T_TOL < tk < t_target - _T_TOL]
+        switch and blend end falls on a step boundary). Returns the state and rows
+        (t, z, zd, zdd)."""
+        cuts = [tk for tk in self.schedule.breakpoints if state.t + _T_TOL < tk < t_target - _T_TOL]
         rows = []
         for t_b in [*cuts, t_target]:
             if t_b - state.t <= _T_TOL:
                 continue
-            traj = integrate(state, self.schedule.signal_at(state.t + _T_TOL),
-                             t_b - state.t, self.params)
+            traj = integrate(state, self.schedule, t_b - state.t, self.params)
             rows.append(np.column_stack([traj.t, traj.z, traj.zd, traj.zdd])[(1 if rows else 0):])
             state = traj.state
         return state, (np.concatenate(rows) if rows else None)

@@ -52,6 +52,12 @@ class CpgState:
         object.__setattr__(self, "vector", v)
         object.__setattr__(self, "t", check_finite("t", self.t, "s"))
 
+    def retimed(self, t: float) -> CpgState:
+        """The same state at time ``t`` [s]. Valid for a periodic teaching signal when the
+        shift is a whole number of its periods (e.g. strides 2L), so that a state learned
+        over tens of seconds can start a walk at t = 0."""
+        return CpgState(self.vector, t)
+
     @property
     def n(self) -> int:
         """Number of oscillators N."""

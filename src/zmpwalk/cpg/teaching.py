@@ -91,16 +91,22 @@ class FourierSignal:
 @dataclasses.dataclass(frozen=True)
 class TeachingSchedule:
     """Piecewise teaching signal: ``signals[k]`` applies from ``times[k]`` on (``times[0]`` is
-    ignored: the first signal also covers all earlier times). Switching is abrupt, so
-    ``pos`` of a schedule is itself the "abrupt" height of the speed-change experiment.
+    ignored: the first signal also covers all earlier times).
+
+    With ``blend_duration = 0`` switching is abrupt, so ``pos`` of such a schedule is itself the
+    "abrupt" height of the speed-change experiment. With ``blend_duration = b > 0`` the signal
+    cross-fades over ``[t_k, t_k + b]`` as ``(1 - s) P_{k-1} + s P_k`` with the quintic
+    ``s = 10 u^3 - 15 u^4 + 6 u^5``, ``u = (t - t_k) / b``: the teaching signal is then C2.
 
     Attributes:
         times: switch times [s], strictly increasing, same length as ``signals``.
         signals: teaching signals (objects with ``pos``/``vel`` or callables).
+        blend_duration: cross-fade length [s] (0: abrupt).
     """
 
     times: tuple[float, ...]
     signals: tuple[Any, ...]
+    blend_duration: float = 0.0
 
     def __post_init__(self) -> None:
         if len(self.times) != len(self.signals) or not self.signals:
@@ -110,6 +116,7 @@ class TeachingSchedule:
         t = check_array_finite("times", np.asarray(self.times, dtype=float))
         if np.any(np.diff(t) <= 0):
             raise InvalidParameter(f"times = {list(self.times)} s is not strictly increasing")
+        check_range("blend_duration", self.blend_duration, 0.0, None, "s")
 
     def then(self, t_switch: float, signal: Any) -> TeachingSchedule:
         """A new schedule that switches to ``signal`` at ``t_switch`` [s], dropping later ones."""
@@ -117,30 +124,50 @@ class TeachingSchedule:
         keep = [k for k, tk in enumerate(self.times) if tk < t_switch]
         times = tuple(self.times[k] for k in keep) + (t_switch,)
         signals = tuple(self.signals[k] for k in keep) + (signal,)
-        return TeachingSchedule(times, signals)
+        return TeachingSchedule(times, signals, self.blend_duration)
+
+    @property
+    def breakpoints(self) -> tuple[float, ...]:
+        """Times where the signal is not smooth: switches and ends of blends [s]."""
+        b = self.blend_duration
+        return tuple(sorted(set(self.times[1:]) | ({t + b for t in self.times[1:]} if b else set())))
 
     def signal_at(self, t: float) -> Any:
-        """The signal in force at time ``t`` [s]."""
+        """The signal switched to last at or before ``t`` [s]."""
         k = int(np.searchsorted(np.asarray(self.times[1:]), t, side="right"))
         return self.signals[k]
 
-    def _piecewise(self, t: Any, which: Callable[[Any, np.ndarray], np.ndarray]) -> np.ndarray:
+    def _eval(self, t: Any) -> tuple[np.ndarray, np.ndarray]:
         t = np.asarray(t, dtype=float)
         idx = np.searchsorted(np.asarray(self.times[1:]), t, side="right")
-        out = np.empty(t.shape)
+        p, pd = np.empty(t.shape), np.empty(t.shape)
         for k, sig in enumerate(self.signals):
             m = idx == k
-            if np.any(m):
-                out[m] = which(sig, t[m])
-        return out
+            if not np.any(m):
+                continue
+            p[m], pd[m] = sample(sig, t[m])
+            b = self.blend_duration
+            if k == 0 or b == 0.0:
+                continue
+            u = (t[m] - self.times[k]) / b
+            fade = u < 1.0
+            if np.any(fade):
+                uf = u[fade]
+                s, sd = uf**3 * (10 - 15 * uf + 6 * uf**2), 30 * uf**2 * (1 - uf) ** 2 / b
+                q, qd = sample(self.signals[k - 1], t[m][fade])
+                pm, pdm = p[m], pd[m]
+                pdm[fade] = (1 - s) * qd + s * pdm[fade] + sd * (pm[fade] - q)
+                pm[fade] = (1 - s) * q + s * pm[fade]
+                p[m], pd[m] = pm, pdm
+        return p, pd
 
     def pos(self, t: Any) -> np.ndarray:
         """Teaching value at ``t`` [u]."""
-        return self._piecewise(t, lambda s, tt: sample(s, tt)[0])
+        return self._eval(t)[0]
 
     def vel(self, t: Any) -> np.ndarray:
-        """Teaching rate at ``t`` [u/s] (the jumps at switch times are not included)."""
-        return self._piecewise(t, lambda s, tt: sample(s, tt)[1])
+        """Teaching rate at ``t`` [u/s] (an abrupt switch's jump is not included)."""
+        return self._eval(t)[1]
 
 
 def sample(signal: Any, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -1,0 +1,113 @@
+"""Online modulation: the speed change of the paper (Figs. 10-11) and the planner height source."""
+
+import numpy as np
+import pytest
+
+from zmpwalk.cpg import CpgModulator, FourierSignal, HopfParams, TeachingSchedule, learn
+from zmpwalk.errors import InvalidParameter
+
+P = HopfParams()
+# (0.10 m, 0.8 s)-like and (0.14 m, 0.4 s)-like heights: C about 0.25 m, terms 2-6 mm.
+SLOW = FourierSignal(0.255, 0.004, -0.003, 0.006, 0.002, 0.8)
+FAST = FourierSignal(0.262, -0.003, 0.005, 0.002, -0.006, 0.4)
+DT = 0.005  # the planner's sample time [s]
+
+
+@pytest.fixture(scope="module")
+def learned():
+    res = learn(SLOW)
+    assert res.converged
+    # The learned state is 40 strides of 0.8 s away from t = 0 only up to whole strides.
+    n_strides = round(res.state.t / (2 * SLOW.period))
+    return res.state.retimed(res.state.t - n_strides * 2 * SLOW.period)
+
+
+def _fd2(z, dt):
+    return (z[2:] - 2 * z[1:-1] + z[:-2]) / dt**2
+
+
+def _switch(learned, blend):
+    cpg = CpgModulator(learned, SLOW, blend_duration=blend)
+    t_switch = learned.t + 4.0
+    cpg.command(FAST, t_switch)
+    cpg.advance_to(t_switch + 1.0)
+    return cpg, t_switch
+
+
+def _abrupt_peak(t_switch):
+    ts = np.arange(t_switch - 0.1, t_switch + 1.0, DT)
+    return np.abs(_fd2(TeachingSchedule((0.0, t_switch), (SLOW, FAST)).pos(ts), DT)).max()
+
+
+def test_without_blend_the_output_is_continuous_but_its_velocity_kinks(learned):
+    cpg, t_switch = _switch(learned, 0.0)
+    h = np.concatenate(cpg._hist)
+    h = h[h[:, 0] >= t_switch - 0.1]
+    assert np.abs(np.diff(h[:, 1])).max() < 2e-4  # z continuous (|zd| < 0.2 m/s); abrupt: 16 mm
+    peak_fd = np.abs(_fd2(h[::5, 1], DT)).max()  # about 22 m/s^2 from the zd jump
+    assert 5.0 < peak_fd < 0.05 * _abrupt_peak(t_switch)
+
+
+def test_speed_change_is_smooth_and_reconverges(learned):
+    cpg, t_switch = _switch(learned, 0.2)
+    hist = np.concatenate(cpg._hist)
+    win = (hist[:, 0] >= t_switch - 0.1) & (hist[:, 0] <= t_switch + 1.0)
+    t, z, zdd = hist[win, 0], hist[win, 1], hist[win, 3]
+    after = t >= t_switch
+    peak_cpg = np.abs(zdd[after]).max()
+    peak_cpg_fd = np.abs(_fd2(z[::5], DT)).max()  # the same 5 ms finite difference as below
+    ts = np.arange(t_switch - 0.1, t_switch + 1.0, DT)
+    peak_abrupt = _abrupt_peak(t_switch)
+    # Abrupt: a jump of |SLOW - FAST| ~ 1 cm in one 5 ms sample, hundreds of m/s^2. The CPG
+    # stays within 1.5x the new gait's own peak |zdd| (2.2 m/s^2), far below the abrupt switch.
+    assert peak_cpg < 0.02 * peak_abrupt and peak_cpg_fd < 0.02 * peak_abrupt
+    assert peak_cpg < 1.5 * np.abs(FAST.acc(ts)).max()
+    assert np.abs(np.diff(z)).max() < 2e-4  # no jump: < 0.2 mm per 1 ms sample
+    # Re-convergence: RMS error over one 0.8 s window below 1 % of the new amplitude, twice.
+    under, t_conv = 0, None
+    while cpg.t < t_switch + 60.0:
+        t0 = cpg.t
+        cpg.advance_to(t0 + 0.8)
+        h = np.concatenate(cpg._hist)
+        h = h[h[:, 0] > t0]
+        rms = np.sqrt(np.mean((FAST.pos(h[:, 0]) - h[:, 1]) ** 2))
+        under = under + 1 if rms < 0.01 * FAST.amplitude else 0
+        if under == 2:
+            t_conv = cpg.t - t_switch
+            break
+    assert t_conv is not None and t_conv < 40.0  # measured about 24 s with the defaults
+
+
+def test_predict_matches_execution_and_leaves_the_state_alone(learned):
+    cpg = CpgModulator(learned, SLOW)
+    cpg.advance_to(learned.t + 2.0)  # so that two steps back is executed history
+    before = cpg.state
+    t_now = cpg.t
+    t = t_now + np.arange(-1.6, 3.2, DT)  # two steps back, several ahead
+    z, zdd = cpg.predict(t_now, t)
+    assert cpg.state is before
+    for k in range(8):  # execute step by step (0.4 s), as the walking loop will
+        cpg.advance_to(t_now + 0.4 * (k + 1))
+    z2, zdd2 = cpg.predict(cpg.t, t)  # everything is now executed history
+    np.testing.assert_allclose(z2, z, atol=1e-9)  # same RK4 steps, only chunked differently
+    np.testing.assert_allclose(zdd2, zdd, atol=1e-6)
+    # zdd is the analytic CPG acceleration, consistent with the z samples (5 ms FD, O(dt^2)).
+    np.testing.assert_allclose(_fd2(z, DT), zdd[1:-1], atol=0.02)
+
+
+def test_predict_uses_the_planned_command_and_validates_times(learned):
+    cpg = CpgModulator(learned, SLOW, blend_duration=0.0)
+    t_now = cpg.t
+    t = t_now + np.arange(0.0, 3.0, DT)
+    z_slow, _ = cpg.predict(t_now, t)
+    cpg.command(FAST, t_now + 1.0)
+    z_cmd, _ = cpg.predict(t_now, t)
+    np.testing.assert_array_equal(z_cmd[t < t_now + 1.0], z_slow[t < t_now + 1.0])
+    assert np.abs(z_cmd - z_slow).max() > 1e-3  # the new gait shows within the window
+    z0, zdd0 = cpg.predict(t_now, np.array([t_now - 1.0]))  # before the start: hold, zdd = 0
+    assert z0[0] == pytest.approx(cpg.output()[0]) and zdd0[0] == 0.0
+    cpg.advance_to(t_now + 0.5)
+    with pytest.raises(InvalidParameter, match=r"^t_now = .* s is before the CPG state time"):
+        cpg.predict(t_now, t)
+    with pytest.raises(InvalidParameter, match=r"^t_switch = .* s is in the past"):
+        cpg.command(SLOW, t_now)
