@@ -3,7 +3,14 @@
 import numpy as np
 import pytest
 
-from zmpwalk.cpg import CpgModulator, FourierSignal, HopfParams, TeachingSchedule, learn
+from zmpwalk.cpg import (
+    CpgHeightSource,
+    CpgModulator,
+    FourierSignal,
+    HopfParams,
+    TeachingSchedule,
+    learn,
+)
 from zmpwalk.errors import InvalidParameter
 
 P = HopfParams()
@@ -75,7 +82,7 @@ def test_speed_change_is_smooth_and_reconverges(learned):
         if under == 2:
             t_conv = cpg.t - t_switch
             break
-    assert t_conv is not None and t_conv < 40.0  # measured about 24 s with the defaults
+    assert t_conv is not None and t_conv < 40.0  # measured 17.8 s with the defaults
 
 
 def test_predict_matches_execution_and_leaves_the_state_alone(learned):
@@ -111,3 +118,20 @@ def test_predict_uses_the_planned_command_and_validates_times(learned):
         cpg.predict(t_now, t)
     with pytest.raises(InvalidParameter, match=r"^t_switch = .* s is in the past"):
         cpg.command(SLOW, t_now)
+
+
+def test_height_source_adapter_fits_the_planner_protocol(learned):
+    from zmpwalk.gait import FourierHeight, HeightSource  # tests only; cpg never imports gait
+
+    teacher = FourierHeight(*SLOW.__dict__.values())  # the planner's own height as teacher
+    src = CpgHeightSource(CpgModulator(learned, teacher))
+    assert isinstance(src, HeightSource)
+    ref = CpgModulator(learned, teacher)
+    t_now = learned.t + 0.8
+    t = t_now + np.arange(0.0, 2.0, DT)
+    z, zd, zdd = src.predict(t_now, t)
+    assert src.cpg.t == pytest.approx(t_now)  # advanced to the re-solve time
+    ref.advance_to(t_now)
+    np.testing.assert_allclose(z, ref.predict(t_now, t)[0], atol=1e-12)
+    np.testing.assert_allclose(zd, np.gradient(z, t), atol=2e-3)  # rate consistent with z
+    assert z.shape == zd.shape == zdd.shape == t.shape

@@ -13,7 +13,7 @@ Quick use::
 """
 
 from zmpwalk.cpg.learning import LearnResult, learn
-from zmpwalk.cpg.modulation import CpgModulator, HeightSource
+from zmpwalk.cpg.modulation import CpgHeightSource, CpgModulator, HeightSource
 from zmpwalk.cpg.network import (
     CpgDiverged,
     CpgState,
@@ -28,6 +28,7 @@ from zmpwalk.cpg.teaching import FourierSignal, TeachingSchedule, sample
 
 __all__ = [
     "CpgDiverged",
+    "CpgHeightSource",
     "CpgModulator",
     "CpgState",
     "FourierSignal",

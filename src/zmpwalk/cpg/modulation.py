@@ -96,7 +96,13 @@ class CpgModulator:
             self._prune()
 
     def predict(self, t_now: float, t: Any) -> tuple[np.ndarray, np.ndarray]:
-        """Heights and vertical accelerations at ``t`` [s] as known at ``t_now`` [s].
+        """Heights [u] and vertical accelerations [u/s^2] at ``t`` [s] as known at ``t_now``
+        [s]; see :meth:`predict_full`."""
+        z, _, zdd = self.predict_full(t_now, t)
+        return z, zdd
+
+    def predict_full(self, t_now: float, t: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(z, zd, zdd)`` at ``t`` [s] as known at ``t_now`` [s] (zd linear between samples).
 
         Times ``<=`` the real state's time come from the executed record (cubic Hermite in z,
         linear in zdd between 1 ms samples); times before the CPG started hold its first
@@ -124,9 +130,8 @@ class CpgModulator:
             raise InvalidParameter(
                 f"t = {float(np.min(tq)):g} s is older than the kept history; "
                 f"expected >= {hist[0, 0]:g} s (raise history_duration)")
-        z, zdd = _interp(tq, hist)
-        zdd = np.where(early, 0.0, zdd)
-        return z, zdd
+        z, zd, zdd = _interp(tq, hist)
+        return z, np.where(early, 0.0, zd), np.where(early, 0.0, zdd)
 
     def _run(self, state: CpgState, t_target: float) -> tuple[CpgState, np.ndarray | None]:
         """Integrate ``state`` to ``t_target`` segment by segment of the schedule (so every
@@ -149,17 +154,38 @@ class CpgModulator:
         self._hist = [hist[keep]]
 
 
-def _interp(tq: np.ndarray, hist: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Cubic Hermite of z (with zd) and linear zdd on the non-uniform grid ``hist[:, 0]``."""
+class CpgHeightSource:
+    """The planner's height source (``zmpwalk.gait.HeightSource``): ``predict(t_now, t) ->
+    (z, zd, zdd)`` [m, m/s, m/s^2].
+
+    The planner calls it once per re-solve with ``t_now`` increasing and never asks for
+    ``t < t_now``, so each call first advances the real CPG to ``t_now`` (the teaching schedule
+    up to ``t_now`` is what was executed) and then predicts the window with a copy. Speed
+    commands go to ``self.cpg.command``.
+    """
+
+    def __init__(self, cpg: CpgModulator) -> None:
+        self.cpg = cpg
+
+    def predict(self, t_now: float, t: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Advance to ``t_now`` [s] if it is later than the CPG time, then predict ``t`` [s]."""
+        if t_now > self.cpg.t:
+            self.cpg.advance_to(t_now)
+        return self.cpg.predict_full(t_now, t)
+
+
+def _interp(tq: np.ndarray, hist: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Cubic Hermite of z (with zd), linear zd and zdd on the non-uniform grid ``hist[:, 0]``."""
     tg, z, zd, zdd = hist[:, 0], hist[:, 1], hist[:, 2], hist[:, 3]
     flat = np.clip(tq.ravel(), tg[0], tg[-1])
     k = np.clip(np.searchsorted(tg, flat, side="right") - 1, 0, max(len(tg) - 2, 0))
     if len(tg) == 1:
-        return np.full(tq.shape, z[0]), np.full(tq.shape, zdd[0])
+        return np.full(tq.shape, z[0]), np.full(tq.shape, zd[0]), np.full(tq.shape, zdd[0])
     h = tg[k + 1] - tg[k]
     s = (flat - tg[k]) / h
     h00, h10 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s
     h01, h11 = -2 * s**3 + 3 * s**2, s**3 - s**2
     zq = h00 * z[k] + h10 * h * zd[k] + h01 * z[k + 1] + h11 * h * zd[k + 1]
+    zdq = (1 - s) * zd[k] + s * zd[k + 1]
     zddq = (1 - s) * zdd[k] + s * zdd[k + 1]
-    return zq.reshape(tq.shape), zddq.reshape(tq.shape)
+    return zq.reshape(tq.shape), zdq.reshape(tq.shape), zddq.reshape(tq.shape)
