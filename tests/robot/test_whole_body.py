@@ -1,0 +1,106 @@
+"""Both-leg IK with the shared HipYawPitch motor, and whole-body CoM placement."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+from _robot_mj import ROBOTS, model, set_pose
+
+from zmpwalk.errors import Infeasible, InvalidParameter
+from zmpwalk.robot import get_robot, place_com, rot_z, solve_legs, walking_com_height
+from zmpwalk.robot.ik import solve_leg
+from zmpwalk.robot.kinematics import forward_kinematics, rotation_angle, site_pose
+
+
+def walking_poses(robot, rng, n):
+    """Random walking poses for a 0.10 m step: feet up to 5 cm ahead of or behind the CoM, the swing
+    foot lifted up to 2 cm, feet turned outward up to 0.2 rad, CoM within +-2 cm of the feet
+    midline laterally, up to 2 cm below the rule's walking height."""
+    hy = robot.legs["left"].hip[1]
+    x = rng.uniform(-0.05, 0.05, n)
+    pl = np.c_[x + rng.uniform(-0.05, 0.05, n), hy + rng.uniform(0, 0.01, n), rng.uniform(0, 0.02, n)]
+    pr = np.c_[x + rng.uniform(-0.05, 0.05, n), -hy - rng.uniform(0, 0.01, n), np.zeros(n)]
+    z = walking_com_height(robot, 0.10)
+    com = np.c_[x, rng.uniform(-0.02, 0.02, n), z + rng.uniform(-0.02, 0.0, n)]
+    return com, pl, rot_z(rng.uniform(0, 0.2, n)), pr, rot_z(-rng.uniform(0, 0.2, n))
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_com_placed_within_1e4_m_and_mujoco_agrees(name):
+    robot, m = get_robot(name), model(name)
+    com, pl, Rl, pr, Rr = walking_poses(robot, np.random.default_rng(5), 500)
+    res = place_com(robot, com, pl, Rl, pr, Rr, tol=1e-6)
+    assert res.converged and res.residual.max() < 1e-6  # issue: 1 mm; we ask 1 um
+    assert list(res.residual_history) == sorted(res.residual_history, reverse=True)
+    assert res.iterations <= 8
+    d = mujoco.MjData(m)
+    feet = {"left": (pl, Rl), "right": (pr, Rr)}
+    poses = forward_kinematics(robot.tree, res.q, res.p_world_torso, np.eye(3))
+    for side, (p, R) in feet.items():  # the feet are where they were asked to be
+        sp, sR = site_pose(robot.tree, poses, robot.legs[side].foot_site)
+        assert np.abs(sp - p).max() < 1e-9
+        if not robot.shared_hip_yaw_pitch:
+            assert rotation_angle(R, sR).max() < 1e-9
+    for i in range(0, 500, 25):  # MuJoCo's CoM of the same pose
+        set_pose(m, d, res.p_world_torso[i], [1, 0, 0, 0], res.q[i])
+        assert np.linalg.norm(d.subtree_com[m.body("torso").id] - com[i]) < 1e-6
+        assert np.linalg.norm(d.site(robot.constants.FOOT_SITES["left"]).xpos - pl[i]) < 1e-9
+
+
+def test_v5_shared_angle_is_the_mean_and_the_residual_is_foot_yaw():
+    robot = get_robot("nao-v5")
+    hy = robot.legs["left"].hip[1]
+    p_t = np.array([[0.0, 0.0, 0.30]] * 2)
+    pl, pr = np.array([[0, hy, 0]] * 2), np.array([[0, -hy, 0]] * 2)
+    Rl, Rr = rot_z(np.array([0.2, 0.2])), rot_z(np.array([-0.2, 0.0]))  # symmetric, then asymmetric
+    sol = solve_legs(robot, p_t, np.eye(3), pl, Rl, pr, Rr)
+    qj = {j: sol.q[:, robot.tree.joint(j)] for j in ("LHipYawPitch", "RHipYawPitch")}
+    np.testing.assert_array_equal(qj["LHipYawPitch"], qj["RHipYawPitch"])
+    exact = [solve_leg(robot.legs[s], pf - p_t, Rf).q[:, 0] for s, pf, Rf in (("left", pl, Rl), ("right", pr, Rr))]
+    np.testing.assert_allclose(qj["LHipYawPitch"], 0.5 * (exact[0] + exact[1]), atol=1e-12)
+    np.testing.assert_allclose(sol.foot_yaw_error[0], 0.0, atol=1e-12)  # symmetric: exact
+    e = sol.foot_yaw_error[1]
+    assert e[0] < -0.01 and e[1] < -0.01  # the left foot turns out less, the right turns out more...
+    assert abs(e[0] - e[1]) < 0.02  # ...each about half the asymmetry
+    imposed = solve_legs(robot, p_t, np.eye(3), pl, Rl, pr, Rr, hip_yaw_pitch=0.0)
+    np.testing.assert_allclose(imposed.hip_yaw_pitch, 0.0)
+
+
+def test_rcss3d_solves_each_leg_exactly():
+    robot = get_robot("nao-rcss3d")
+    hy = robot.legs["left"].hip[1]
+    sol = solve_legs(robot, [0, 0, 0.36], np.eye(3), [0, hy, 0], rot_z(np.array([0.2])), [0, -hy, 0], np.eye(3))
+    assert sol.hip_yaw_pitch[0, 0] < -0.1 and sol.hip_yaw_pitch[0, 1] == pytest.approx(0.0, abs=1e-12)
+    np.testing.assert_array_equal(sol.foot_yaw_error, 0.0)
+    with pytest.raises(InvalidParameter) as info:
+        solve_legs(robot, [0, 0, 0.36], np.eye(3), [0, hy, 0], np.eye(3), [0, -hy, 0], np.eye(3), hip_yaw_pitch=0.0)
+    assert str(info.value) == "nao-rcss3d has independent HipYawPitch joints; hip_yaw_pitch must be None"
+
+
+def test_place_com_reports_non_convergence():
+    robot = get_robot("nao-v5")
+    hy = robot.legs["left"].hip[1]
+    with pytest.raises(Infeasible, match=r"^CoM placement did not converge: residual .* m at sample 0 after 0 "
+                       r"iterations \(tol 1e-06 m\)$"):  # fmt: skip
+        place_com(robot, [0.02, 0.01, 0.25], [0.05, hy, 0], np.eye(3), [-0.05, -hy, 0], np.eye(3), max_iter=0)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"p_world_com": [[0, 0, 0.25], [0, 0, 0.25]]}, "p_world_com has 2 samples; expected 1"),
+        ({"p_world_com": [0, 0, np.nan]}, "p_world_com[0, 2] = nan is not finite"),
+        ({"tol": 0.0}, "tol = 0 m is out of range; expected 0 < tol"),
+        ({"q_upper": np.zeros(3)}, "q_upper has shape (3,); expected (24,) or (1, 24)"),
+        ({"p_world_rfoot": [[0, 0]]}, "p_world_rfoot has shape (1, 2); expected (N, 3)"),
+    ],
+)
+def test_place_com_malformed_input_messages(kwargs, message):
+    robot = get_robot("nao-v5")
+    hy = robot.legs["left"].hip[1]
+    args = {"p_world_com": [0, 0, 0.25], "p_world_lfoot": [0, hy, 0], "R_world_lfoot": np.eye(3),
+            "p_world_rfoot": [0, -hy, 0], "R_world_rfoot": np.eye(3)} | kwargs  # fmt: skip
+    with pytest.raises(InvalidParameter) as info:
+        place_com(robot, **args)
+    assert str(info.value) == message
