@@ -135,7 +135,7 @@ def test_random_targets_never_give_nan():
         ([0.0, 0.0, -0.3], np.zeros((3, 3)), "R_torso_foot[0] is not a rotation matrix (max |R^T R - I| = 1, det = 0)"),
         ([0.0, 0.0, -0.3], np.diag([1.0, 1.0, -1.0]),
          "R_torso_foot[0] is not a rotation matrix (max |R^T R - I| = 0, det = -1)"),
-        ([0.0, 0.0, -0.3], np.full((3, 3), np.inf), "R_torso_foot[0, 0, 0] = inf is not finite"),
+        ([0.0, 0.0, -0.3], np.full((3, 3), np.inf), "R_torso_foot[0, 0] = inf is not finite"),
     ],
 )  # fmt: skip
 def test_malformed_input_messages(p, R, message):

@@ -82,7 +82,7 @@ def test_place_com_reports_non_convergence():
     robot = get_robot("nao-v5")
     hy = robot.legs["left"].hip[1]
     with pytest.raises(Infeasible, match=r"^CoM placement did not converge: residual .* m at sample 0 after 0 "
-                       r"iterations \(tol 1e-06 m\)$"):  # fmt: skip
+                       r"iterations \(tol 1e-05 m\)$"):  # fmt: skip
         place_com(robot, [0.02, 0.01, 0.25], [0.05, hy, 0], np.eye(3), [-0.05, -hy, 0], np.eye(3), max_iter=0)
 
 
@@ -104,3 +104,31 @@ def test_place_com_malformed_input_messages(kwargs, message):
     with pytest.raises(InvalidParameter) as info:
         place_com(robot, **args)
     assert str(info.value) == message
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_fast_leg_com_equals_the_tree_walk(name):
+    from zmpwalk.robot.kinematics import com_sum
+    from zmpwalk.robot.leg_com import leg_com_sum
+
+    robot = get_robot(name)
+    lo, hi = robot.tree.joint_range.T
+    q = np.random.default_rng(2).uniform(lo, hi, (300, len(lo)))
+    for leg in robot.legs.values():
+        fast = leg_com_sum(robot.tree, leg, q[:, leg.joint_index])
+        np.testing.assert_allclose(fast, com_sum(robot.tree, q, leg.bodies), atol=1e-15)
+
+
+def test_per_sample_arm_poses_are_honoured():
+    robot, m = get_robot("nao-rcss3d"), model("nao-rcss3d")
+    com, pl, Rl, pr, Rr = walking_poses(robot, np.random.default_rng(9), 20)
+    q_upper = robot.upper_body_q(20)
+    q_upper[:, robot.tree.joint("LShoulderPitch")] = np.linspace(-1.0, 1.5, 20)
+    res = place_com(robot, com, pl, Rl, pr, Rr, q_upper=q_upper, tol=1e-7)
+    d = mujoco.MjData(m)
+    for i in range(20):
+        set_pose(m, d, res.p_world_torso[i], [1, 0, 0, 0], res.q[i])
+        assert np.linalg.norm(d.subtree_com[m.body("torso").id] - com[i]) < 1e-7
+    default = place_com(robot, com, pl, Rl, pr, Rr, tol=1e-7)
+    shift = res.p_world_torso[:, 2] - default.p_world_torso[:, 2]
+    assert shift[0] < -0.01 and abs(shift[-1]) < 0.001  # left arm raised: the torso goes down

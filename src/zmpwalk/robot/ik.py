@@ -34,7 +34,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from zmpwalk.errors import InvalidParameter, Unreachable
-from zmpwalk.robot.kinematics import axis_rotation, post_rotate
 from zmpwalk.robot.leg_model import LegGeometry
 from zmpwalk.validate import check_array_finite
 
@@ -42,7 +41,6 @@ from zmpwalk.validate import check_array_finite
 LIMIT_TOLERANCE = 1e-9
 #: Reach excess this small [m] counts as round-off at full stretch.
 REACH_TOLERANCE = 1e-12
-_EX, _EY = np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])
 
 
 class JointLimitError(Unreachable):
@@ -88,22 +86,24 @@ def as_points(name: str, a, n: int | None = None) -> np.ndarray:
 
 
 def as_rotations(name: str, a, n: int) -> np.ndarray:
-    """``a`` as (N, 3, 3) rotation matrices (a (3, 3) matrix is broadcast); checks orthonormality."""
+    """``a`` as (N, 3, 3) rotation matrices (a (3, 3) matrix is checked once and broadcast)."""
     arr = np.asarray(a, dtype=float)
-    if arr.shape == (3, 3):
-        arr = np.broadcast_to(arr, (n, 3, 3))
-    if arr.shape != (n, 3, 3):
+    single = arr.shape == (3, 3)
+    if not single and arr.shape != (n, 3, 3):
         raise InvalidParameter(f"{name} has shape {np.shape(a)}; expected (3, 3) or ({n}, 3, 3)")
     check_array_finite(name, arr)
-    err = np.abs(np.swapaxes(arr, 1, 2) @ arr - np.eye(3)).max(axis=(1, 2))
-    det = np.linalg.det(arr)
+    R = arr[None] if single else arr
+    c0, c1, c2 = R[:, :, 0], R[:, :, 1], R[:, :, 2]
+    dots = [np.einsum("ni,ni->n", x, y) for x, y in ((c0, c0), (c1, c1), (c2, c2), (c0, c1), (c0, c2), (c1, c2))]
+    err = np.max(np.abs(np.stack(dots) - np.array([1, 1, 1, 0, 0, 0])[:, None]), axis=0)
+    det = np.einsum("ni,ni->n", c0, np.cross(c1, c2))
     bad = (err > 1e-6) | (det < 0)
     if bad.any():
         i = int(np.flatnonzero(bad)[0])
         raise InvalidParameter(
             f"{name}[{i}] is not a rotation matrix (max |R^T R - I| = {err[i]:.3g}, det = {det[i]:.3g})"
         )
-    return arr
+    return np.broadcast_to(arr, (n, 3, 3)) if single else arr
 
 
 def _wrap(a: np.ndarray) -> np.ndarray:
@@ -211,6 +211,13 @@ def solve_leg_unchecked(
     return LegSolution(q, yaw_err)
 
 
+def _rotate(a: np.ndarray, c: np.ndarray, s: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Rodrigues: ``x (N, 3)`` rotated about the unit axis ``a (3,)`` by the angle of ``(c, s) (N,)``."""
+    cross = np.stack([a[1] * x[:, 2] - a[2] * x[:, 1], a[2] * x[:, 0] - a[0] * x[:, 2],
+                      a[0] * x[:, 1] - a[1] * x[:, 0]], axis=1)  # fmt: skip
+    return x * c[:, None] + cross * s[:, None] + ((x @ a) * (1.0 - c))[:, None] * a
+
+
 def _solve_exact(leg: LegGeometry, A: np.ndarray, R: np.ndarray) -> np.ndarray:
     v = np.einsum("nji,nj->ni", R, leg.hip - A)  # hip relative to the ankle-roll point, foot frame
     ar, rho = _roll_branch(v[:, 1], v[:, 2])
@@ -219,34 +226,44 @@ def _solve_exact(leg: LegGeometry, A: np.ndarray, R: np.ndarray) -> np.ndarray:
     t = leg.thigh[2] + 1j * leg.thigh[0]
     s = leg.shank[2] + 1j * leg.shank[0]
     ap = _wrap(np.angle(t + np.exp(1j * k) * s) - np.angle(-u) - k)
-    R_thigh = post_rotate(post_rotate(R, _EX, -ar), _EY, -(k + ap))
+    # thigh axes R_thigh = R Rx(-ar) Ry(-(k + ap)), column by column
+    c1, s1 = np.cos(ar)[:, None], -np.sin(ar)[:, None]
+    c2, s2 = np.cos(k + ap)[:, None], -np.sin(k + ap)[:, None]
+    R0, R1, R2 = R[:, :, 0], R[:, :, 1], R[:, :, 2]
+    m1 = R1 * c1 + R2 * s1  # column y after Rx
+    m2 = R2 * c1 - R1 * s1  # column z after Rx
+    t0 = R0 * c2 - m2 * s2  # thigh x axis
+    t2 = R0 * s2 + m2 * c2  # thigh z axis
     a = leg.yaw_axis
     sigma = np.sign(a[2])
     alpha = np.arctan2(-sigma * a[1], sigma * a[2])
-    Q = axis_rotation(_EX, np.array(-alpha))  # M = Q R_thigh = Rz(sigma q0) Rx(hr - alpha) Ry(hp)
-    m_y = R_thigh[:, :, 1] @ Q.T  # column y of M
-    m_20 = R_thigh[:, :, 0] @ Q[2]
-    m_22 = R_thigh[:, :, 2] @ Q[2]
+    Q = np.array([[1.0, 0.0, 0.0], [0.0, np.cos(alpha), np.sin(alpha)], [0.0, -np.sin(alpha), np.cos(alpha)]])
+    m_y = m1 @ Q.T  # column y of M = Rx(-alpha) R_thigh = Rz(sigma q0) Rx(hr - alpha) Ry(hp)
     b = np.arctan2(m_y[:, 2], np.hypot(m_y[:, 0], m_y[:, 1]))
     q0 = sigma * np.arctan2(-m_y[:, 0], m_y[:, 1])
-    hp = np.arctan2(-m_20, m_22)
+    hp = np.arctan2(-(t0 @ Q[2]), t2 @ Q[2])
     return np.stack([q0, _wrap(b + alpha), hp, k, ap, ar], axis=1)
 
 
 def _solve_fixed_yaw_pitch(leg: LegGeometry, A: np.ndarray, R: np.ndarray, q0: np.ndarray):
-    R_pel = axis_rotation(leg.yaw_axis, q0)
-    v = np.einsum("nji,nj->ni", R_pel, A - leg.hip)  # ankle relative to the hip, pelvis frame
+    a = leg.yaw_axis
+    c0, s0 = np.cos(q0), np.sin(q0)
+    v = _rotate(a, c0, -s0, A - leg.hip)  # R_pel^T (A - H): ankle relative to the hip, pelvis frame
     hr, rho = _roll_branch(v[:, 1], -v[:, 2])
     w_c = -rho + 1j * v[:, 0]  # ankle - hip in the hip-roll frame (z + i x)
     k = _planar_knee(leg, np.abs(w_c))
     t = leg.thigh[2] + 1j * leg.thigh[0]
     s = leg.shank[2] + 1j * leg.shank[0]
     hp = _wrap(np.angle(w_c) - np.angle(t + np.exp(1j * k) * s))
-    R_roll = post_rotate(R_pel, _EX, hr)
-    w = np.einsum("nji,nj->ni", R_roll, R[:, :, 2])  # target sole normal in the hip-roll frame
+    zp = _rotate(a, c0, -s0, R[:, :, 2])  # target sole normal in the pelvis frame
+    ch, sh = np.cos(hr), np.sin(hr)
+    w = np.stack([zp[:, 0], ch * zp[:, 1] + sh * zp[:, 2], ch * zp[:, 2] - sh * zp[:, 1]], axis=1)  # Rx(-hr)
     ar = np.arctan2(-w[:, 1], np.hypot(w[:, 0], w[:, 2]))
     phi = np.arctan2(w[:, 0], w[:, 2])
     ap = _wrap(phi - hp - k)
-    x_foot = post_rotate(post_rotate(R_roll, _EY, phi), _EX, ar)[:, :, 0]  # achieved foot x axis
-    e = np.einsum("nji,nj->ni", R, x_foot)  # in the target foot frame: (cos, sin, 0) of the yaw error
-    return np.stack([q0, hr, hp, k, ap, ar], axis=1), np.arctan2(e[:, 1], e[:, 0])
+    # achieved foot x axis R_pel Rx(hr) Ry(phi) Rx(ar) e_x = R_pel Rx(hr) (cos phi, 0, -sin phi)
+    cp, sp = np.cos(phi), np.sin(phi)
+    x_foot = _rotate(a, c0, s0, np.stack([cp, sp * sh, -sp * ch], axis=1))
+    e0 = np.einsum("ni,ni->n", R[:, :, 0], x_foot)  # in the target foot frame: (cos, sin) of the yaw error
+    e1 = np.einsum("ni,ni->n", R[:, :, 1], x_foot)
+    return np.stack([q0, hr, hp, k, ap, ar], axis=1), np.arctan2(e1, e0)

@@ -22,6 +22,7 @@ import numpy as np
 from zmpwalk.errors import Infeasible, InvalidParameter
 from zmpwalk.robot.ik import as_points, as_rotations, solve_leg_unchecked
 from zmpwalk.robot.kinematics import com_sum
+from zmpwalk.robot.leg_com import leg_com_sum
 from zmpwalk.robot.registry import SIDES, Robot
 from zmpwalk.validate import check_array_finite, check_range
 
@@ -204,7 +205,7 @@ def place_com(
     R_world_torso=None,
     q_upper=None,
     hip_yaw_pitch=None,
-    tol: float = 1e-6,
+    tol: float = 1e-5,
     max_iter: int = 30,
 ) -> ComPlacement:
     """Torso positions putting the whole-body CoM at ``p_world_com (N, 3) [m]``.
@@ -216,13 +217,15 @@ def place_com(
     with c(p) the CoM from leg IK + forward kinematics over every link and J the CoM/torso
     Jacobian of a nominal bent stance (torso frame, constant; about 0.8 I), so the error shrinks
     by roughly |I - J^-1 J(p)| per iteration. The first guess solves a linear model of the CoM in
-    the foot positions (:class:`_Linear`). The head/arm contribution is computed once.
+    the foot positions (:class:`_Linear`). The head/arm contribution is computed once; the legs' with
+    :func:`~zmpwalk.robot.leg_com.leg_com_sum`.
 
     Args:
         robot: the model. Foot poses as in :func:`solve_legs`.
         R_world_torso: (N, 3, 3) or (3, 3) torso orientation; default upright, yaw 0.
         q_upper, hip_yaw_pitch: as in :func:`solve_legs`.
-        tol: max CoM residual to stop at [m]. max_iter: iteration limit.
+        tol: max CoM residual to stop at [m] (default 10 um, 100 times finer than the walking
+            planner needs; each iteration gains about a factor 10). max_iter: iteration limit.
 
     Raises:
         Infeasible: no convergence within ``max_iter``; Unreachable/JointLimitError from the IK.
@@ -235,7 +238,8 @@ def place_com(
     tree = robot.tree
     leg_bodies = np.sort(np.concatenate([robot.legs[s].bodies for s in SIDES]))
     upper_bodies = np.setdiff1d(np.arange(len(tree.body_names)), leg_bodies)
-    upper_sum = com_sum(tree, q, upper_bodies)
+    same_upper = q_upper is None or np.ndim(q_upper) == 1  # one head/arm pose for all samples
+    upper_sum = com_sum(tree, q[:1] if same_upper else q, upper_bodies)
     lin = _linear(robot)
     J_inv = lin.J_inv
     # initial guess: the linear model solved for p, c* = p + R (c0 + sum_f G_f R^T (p_f - p))
@@ -249,7 +253,8 @@ def place_com(
     while True:
         feet_t = [(_to_torso(R_t, p_f - p), R) for (p_f, _), R in zip(feet, R_tf, strict=True)]
         sol = _solve_torso_frame(robot, feet_t, q, hip_yaw_pitch)
-        c_t = (upper_sum + com_sum(tree, sol.q, leg_bodies)) / robot.total_mass
+        legs_sum = sum(leg_com_sum(tree, leg, sol.q[:, leg.joint_index]) for leg in robot.legs.values())
+        c_t = (upper_sum + legs_sum) / robot.total_mass
         c = p + np.einsum("nij,nj->ni", R_t, c_t)
         err = c_star - c
         res = np.linalg.norm(err, axis=1)
