@@ -179,3 +179,22 @@ def test_rcss3d_joint_spheres_have_mass_but_no_collider():
         b = m.body(body).id
         geoms = [g for g in range(m.ngeom) if m.geom_bodyid[g] == b]
         assert m.body_mass[b] > 0 and all(m.geom_contype[g] == 0 for g in geoms)
+
+
+@pytest.mark.parametrize(
+    ("joint", "deg"),
+    [("LHipPitch", (-100, 25)), ("RKneePitch", (-1, 130)), ("LAnklePitch", (-75, 45)), ("LHipYawPitch", (-90, 1)),
+     ("RHipRoll", (-45, 25)), ("LShoulderRoll", (-1, 95)), ("RElbowRoll", (-1, 90)), ("HeadPitch", (-45, 45))],
+)  # fmt: skip
+def test_rcss3d_ranges_are_the_rsg_ranges_in_nao_signs(joint, deg):
+    """Facts 5.3: lj3 -25..100, lj4 -130..1, lj5 -45..75 flip sign (rsg axis = -y of ours)."""
+    m = model("nao-rcss3d")
+    np.testing.assert_allclose(np.degrees(m.jnt_range[m.joint(joint).id]), deg, atol=1e-6)
+
+
+def test_unknown_robot_name():
+    from zmpwalk.errors import InvalidParameter
+
+    with pytest.raises(InvalidParameter) as info:
+        get_robot("nao-v6")
+    assert str(info.value) == "robot = 'nao-v6' is not a valid choice; expected one of 'nao-v5', 'nao-rcss3d'"
