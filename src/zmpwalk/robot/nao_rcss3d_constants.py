@@ -72,7 +72,7 @@ _TABLE = {
     "RAnklePitch": ("rlj5/rle5", -1, (-75, 45), 0.82, "leg"),
     "RAnkleRoll": ("rlj6/rle6", 1, (-25, 45), 0.35, "leg"),
 }
-_GAINS = {"leg": (100.0, 1.0), "arm": (20.0, 0.2)}  # kp [N m/rad], kv [N m s/rad]
+_GAINS = {"leg": (600.0, 6.0), "arm": (20.0, 0.2)}  # kp [N m/rad], kv [N m s/rad]
 ARMATURE = 0.002  #: [kg m^2], numerical regulariser
 DAMPING = 0.01  #: [N m s/rad]
 

@@ -72,7 +72,7 @@ _GROUP = {  # ratio, stall torque [N m], continuous [N m], R/Kt^2, rotor inertia
     "W50": (50.61, 0.48, 0.25, 36.0, 1.0e-7),
 }
 _GAINS = {  # kp [N m/rad], kv [N m s/rad], damping [N m s/rad]
-    "leg": (100.0, 1.5, 0.05),
+    "leg": (600.0, 6.0, 0.05),
     "arm": (20.0, 0.2, 0.02),
     "wrist": (2.0, 0.02, 0.005),
 }

@@ -139,18 +139,18 @@
     <position name="LShoulderRoll" joint="LShoulderRoll" kp="20" kv="0.2" forcerange="-10 10" ctrlrange="-0.0174532925 1.65806279"/>
     <position name="LElbowYaw" joint="LElbowYaw" kp="20" kv="0.2" forcerange="-10 10" ctrlrange="-2.0943951 2.0943951"/>
     <position name="LElbowRoll" joint="LElbowRoll" kp="20" kv="0.2" forcerange="-10 10" ctrlrange="-1.57079633 0.0174532925"/>
-    <position name="LHipYawPitch" joint="LHipYawPitch" kp="100" kv="1" forcerange="-10 10" ctrlrange="-1.57079633 0.0174532925"/>
-    <position name="LHipRoll" joint="LHipRoll" kp="100" kv="1" forcerange="-10 10" ctrlrange="-0.436332313 0.785398163"/>
-    <position name="LHipPitch" joint="LHipPitch" kp="100" kv="1" forcerange="-10 10" ctrlrange="-1.74532925 0.436332313"/>
-    <position name="LKneePitch" joint="LKneePitch" kp="100" kv="1" forcerange="-10 10" ctrlrange="-0.0174532925 2.26892803"/>
-    <position name="LAnklePitch" joint="LAnklePitch" kp="100" kv="1" forcerange="-10 10" ctrlrange="-1.30899694 0.785398163"/>
-    <position name="LAnkleRoll" joint="LAnkleRoll" kp="100" kv="1" forcerange="-10 10" ctrlrange="-0.785398163 0.436332313"/>
-    <position name="RHipYawPitch" joint="RHipYawPitch" kp="100" kv="1" forcerange="-10 10" ctrlrange="-1.57079633 0.0174532925"/>
-    <position name="RHipRoll" joint="RHipRoll" kp="100" kv="1" forcerange="-10 10" ctrlrange="-0.785398163 0.436332313"/>
-    <position name="RHipPitch" joint="RHipPitch" kp="100" kv="1" forcerange="-10 10" ctrlrange="-1.74532925 0.436332313"/>
-    <position name="RKneePitch" joint="RKneePitch" kp="100" kv="1" forcerange="-10 10" ctrlrange="-0.0174532925 2.26892803"/>
-    <position name="RAnklePitch" joint="RAnklePitch" kp="100" kv="1" forcerange="-10 10" ctrlrange="-1.30899694 0.785398163"/>
-    <position name="RAnkleRoll" joint="RAnkleRoll" kp="100" kv="1" forcerange="-10 10" ctrlrange="-0.436332313 0.785398163"/>
+    <position name="LHipYawPitch" joint="LHipYawPitch" kp="600" kv="6" forcerange="-10 10" ctrlrange="-1.57079633 0.0174532925"/>
+    <position name="LHipRoll" joint="LHipRoll" kp="600" kv="6" forcerange="-10 10" ctrlrange="-0.436332313 0.785398163"/>
+    <position name="LHipPitch" joint="LHipPitch" kp="600" kv="6" forcerange="-10 10" ctrlrange="-1.74532925 0.436332313"/>
+    <position name="LKneePitch" joint="LKneePitch" kp="600" kv="6" forcerange="-10 10" ctrlrange="-0.0174532925 2.26892803"/>
+    <position name="LAnklePitch" joint="LAnklePitch" kp="600" kv="6" forcerange="-10 10" ctrlrange="-1.30899694 0.785398163"/>
+    <position name="LAnkleRoll" joint="LAnkleRoll" kp="600" kv="6" forcerange="-10 10" ctrlrange="-0.785398163 0.436332313"/>
+    <position name="RHipYawPitch" joint="RHipYawPitch" kp="600" kv="6" forcerange="-10 10" ctrlrange="-1.57079633 0.0174532925"/>
+    <position name="RHipRoll" joint="RHipRoll" kp="600" kv="6" forcerange="-10 10" ctrlrange="-0.785398163 0.436332313"/>
+    <position name="RHipPitch" joint="RHipPitch" kp="600" kv="6" forcerange="-10 10" ctrlrange="-1.74532925 0.436332313"/>
+    <position name="RKneePitch" joint="RKneePitch" kp="600" kv="6" forcerange="-10 10" ctrlrange="-0.0174532925 2.26892803"/>
+    <position name="RAnklePitch" joint="RAnklePitch" kp="600" kv="6" forcerange="-10 10" ctrlrange="-1.30899694 0.785398163"/>
+    <position name="RAnkleRoll" joint="RAnkleRoll" kp="600" kv="6" forcerange="-10 10" ctrlrange="-0.436332313 0.785398163"/>
     <position name="RShoulderPitch" joint="RShoulderPitch" kp="20" kv="0.2" forcerange="-10 10" ctrlrange="-2.0943951 2.0943951"/>
     <position name="RShoulderRoll" joint="RShoulderRoll" kp="20" kv="0.2" forcerange="-10 10" ctrlrange="-1.65806279 0.0174532925"/>
     <position name="RElbowYaw" joint="RElbowYaw" kp="20" kv="0.2" forcerange="-10 10" ctrlrange="-2.0943951 2.0943951"/>
@@ -194,6 +194,6 @@
   <keyframe>
     <!-- standing: feet side by side under the hips, knees 0.35 rad, torso upright, whole-body CoM 0.2879 m above the soles over the sole centres (x = 0.030 m ahead of the ankles); soles 0.03 mm into the floor (static contact penetration); ctrl = qpos + static holding torque / kp (measured in MuJoCo), so the servos hold this pose; computed with zmpwalk.robot.height.height_for_knee -->
     <key name="standing" qpos="0.0267606 0 0.38025 1 0 0 0 0 0 1.4 0.2 -1.2 -0.5 0 0 -0.0583646 0.35 -0.2916353 0 0 0 -0.0583646 0.35 -0.2916353 0 1.4 -0.2 1.2 0.5"
-         ctrl="0 -1e-07 1.3941253 0.2030495 -1.2005738 -0.5026473 0.0017092 6.4e-06 -0.0559475 0.3506885 -0.2854395 6.4e-06 0.0017092 -6.4e-06 -0.0559475 0.3506885 -0.2854395 -6.4e-06 1.3941253 -0.2030495 1.2005738 0.5026473"/>
+         ctrl="0 0 1.3941236 0.2030495 -1.2005739 -0.5026477 0.0002846 0.0000001 -0.0579621 0.3501141 -0.2906035 0.0000001 0.0002846 -0.0000001 -0.0579621 0.3501141 -0.2906035 -0.0000001 1.3941236 -0.2030495 1.2005739 0.5026477"/>
   </keyframe>
 </mujoco>

@@ -169,17 +169,17 @@
     <position name="LElbowYaw" joint="LElbowYaw" kp="20" kv="0.2" forcerange="-2.15 2.15" ctrlrange="-2.08567 2.08567"/>
     <position name="LElbowRoll" joint="LElbowRoll" kp="20" kv="0.2" forcerange="-2.48 2.48" ctrlrange="-1.54462 -0.0349066"/>
     <position name="LWristYaw" joint="LWristYaw" kp="2" kv="0.02" forcerange="-0.48 0.48" ctrlrange="-1.82387 1.82387"/>
-    <position name="HipYawPitch" joint="LHipYawPitch" kp="100" kv="1.5" forcerange="-13.09 13.09" ctrlrange="-1.14529 0.740718"/>
-    <position name="LHipRoll" joint="LHipRoll" kp="100" kv="1.5" forcerange="-13.09 13.09" ctrlrange="-0.379435 0.79046"/>
-    <position name="LHipPitch" joint="LHipPitch" kp="100" kv="1.5" forcerange="-8.51 8.51" ctrlrange="-1.53589 0.48398"/>
-    <position name="LKneePitch" joint="LKneePitch" kp="100" kv="1.5" forcerange="-8.51 8.51" ctrlrange="-0.0923279 2.11255"/>
-    <position name="LAnklePitch" joint="LAnklePitch" kp="100" kv="1.5" forcerange="-8.51 8.51" ctrlrange="-1.18944 0.922581"/>
-    <position name="LAnkleRoll" joint="LAnkleRoll" kp="100" kv="1.5" forcerange="-13.09 13.09" ctrlrange="-0.397761 0.768992"/>
-    <position name="RHipRoll" joint="RHipRoll" kp="100" kv="1.5" forcerange="-13.09 13.09" ctrlrange="-0.79046 0.379435"/>
-    <position name="RHipPitch" joint="RHipPitch" kp="100" kv="1.5" forcerange="-8.51 8.51" ctrlrange="-1.53589 0.48398"/>
-    <position name="RKneePitch" joint="RKneePitch" kp="100" kv="1.5" forcerange="-8.51 8.51" ctrlrange="-0.0923279 2.11255"/>
-    <position name="RAnklePitch" joint="RAnklePitch" kp="100" kv="1.5" forcerange="-8.51 8.51" ctrlrange="-1.1863 0.932006"/>
-    <position name="RAnkleRoll" joint="RAnkleRoll" kp="100" kv="1.5" forcerange="-13.09 13.09" ctrlrange="-0.768992 0.397761"/>
+    <position name="HipYawPitch" joint="LHipYawPitch" kp="600" kv="6" forcerange="-13.09 13.09" ctrlrange="-1.14529 0.740718"/>
+    <position name="LHipRoll" joint="LHipRoll" kp="600" kv="6" forcerange="-13.09 13.09" ctrlrange="-0.379435 0.79046"/>
+    <position name="LHipPitch" joint="LHipPitch" kp="600" kv="6" forcerange="-8.51 8.51" ctrlrange="-1.53589 0.48398"/>
+    <position name="LKneePitch" joint="LKneePitch" kp="600" kv="6" forcerange="-8.51 8.51" ctrlrange="-0.0923279 2.11255"/>
+    <position name="LAnklePitch" joint="LAnklePitch" kp="600" kv="6" forcerange="-8.51 8.51" ctrlrange="-1.18944 0.922581"/>
+    <position name="LAnkleRoll" joint="LAnkleRoll" kp="600" kv="6" forcerange="-13.09 13.09" ctrlrange="-0.397761 0.768992"/>
+    <position name="RHipRoll" joint="RHipRoll" kp="600" kv="6" forcerange="-13.09 13.09" ctrlrange="-0.79046 0.379435"/>
+    <position name="RHipPitch" joint="RHipPitch" kp="600" kv="6" forcerange="-8.51 8.51" ctrlrange="-1.53589 0.48398"/>
+    <position name="RKneePitch" joint="RKneePitch" kp="600" kv="6" forcerange="-8.51 8.51" ctrlrange="-0.0923279 2.11255"/>
+    <position name="RAnklePitch" joint="RAnklePitch" kp="600" kv="6" forcerange="-8.51 8.51" ctrlrange="-1.1863 0.932006"/>
+    <position name="RAnkleRoll" joint="RAnkleRoll" kp="600" kv="6" forcerange="-13.09 13.09" ctrlrange="-0.768992 0.397761"/>
     <position name="RShoulderPitch" joint="RShoulderPitch" kp="20" kv="0.2" forcerange="-2.15 2.15" ctrlrange="-2.08567 2.08567"/>
     <position name="RShoulderRoll" joint="RShoulderRoll" kp="20" kv="0.2" forcerange="-2.48 2.48" ctrlrange="-1.32645 0.314159"/>
     <position name="RElbowYaw" joint="RElbowYaw" kp="20" kv="0.2" forcerange="-2.15 2.15" ctrlrange="-2.08567 2.08567"/>
@@ -225,6 +225,6 @@
   <keyframe>
     <!-- standing: feet side by side under the hips, knees 0.35 rad, torso upright, whole-body CoM 0.2745 m above the soles over the sole centres (x = 0.030 m ahead of the ankles); soles 0.02 mm into the floor (static contact penetration); ctrl = qpos + static holding torque / kp (measured in MuJoCo), so the servos hold this pose; computed with zmpwalk.robot.height.height_for_knee -->
     <key name="standing" qpos="0.0269572 0 0.3281482 1 0 0 0 0 0 1.4 0.2 -1.2 -0.5 0 0 0 -0.0421948 0.35 -0.3078052 0 0 0 -0.0421948 0.35 -0.3078052 0 1.4 -0.2 1.2 0.5 0"
-         ctrl="0 0.0003282 1.3913553 0.2065779 -1.2010416 -0.5049326 0.0013157 0.0021064 3.29e-05 -0.0409312 0.3505594 -0.3003823 -0.0001263 -3.48e-05 -0.0410134 0.3504764 -0.3004646 0.0001243 1.3913553 -0.206578 1.2010416 0.5049326 -0.0013157"/>
+         ctrl="-0 0.000332 1.3913508 0.2065779 -1.2010418 -0.5049338 0.0013161 0.00035 -0.0000476 -0.0419463 0.3501307 -0.3065302 -0.0000739 0.0000493 -0.0420374 0.3500396 -0.3066225 0.0000757 1.3913508 -0.2065778 1.2010418 0.5049338 -0.0013161"/>
   </keyframe>
 </mujoco>
