@@ -9,7 +9,7 @@ other way the range is negated and :attr:`JointSpec.rsg_sign` is -1 (rsg angle =
 * R/Kt^2: the value of the real NAO joint each joint stands for (facts 4.3), so energies are
   comparable across the two models.
 * Servo gains (assumption; rcssserver3d drives ODE velocity motors, the agent closes the position
-  loop): kp 100 N m/rad, kv 1.0 N m s/rad on legs, 20 / 0.2 on head and arms.
+  loop): kp 600 N m/rad, kv 6 N m s/rad on legs (kp 100 and 300 let an open-loop walk fall: tracking errors of 0.05-0.1 rad), 20 / 0.2 on head and arms.
 * Armature 0.002 kg m^2 on every joint: a numerical regulariser (ODE has no rotor inertia).
   Damping 0.01 N m s/rad (ODE: none; the rsg drag of 0.01 on bodies is not modelled).
 * The hip yaw-pitch joints are independent, with one actuator each (facts 5.3).

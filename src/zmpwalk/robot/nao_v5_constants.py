@@ -18,9 +18,9 @@ Modelling choices (assumptions; the facts list damping, armature and servo gains
   1.0e-7 kg m^2 for the arm/head/wrist motors.
 * Damping: small passive gear-train viscous friction, 0.05 N m s/rad on legs, 0.02 on arms/head,
   0.005 on the wrists.
-* Servo gains: kp 100 N m/rad / kv 1.5 N m s/rad on legs, 20 / 0.2 on head and arms, 2 / 0.02
+* Servo gains: kp 600 N m/rad / kv 6 N m s/rad on legs (kp 100 let an open-loop walk fall), 20 / 0.2 on head and arms, 2 / 0.02
   on the wrists; damped close to critically against the armature. Standing on plain position
-  targets the robot sags by about 3 mm of torso travel (ankle torque 0.8 N m / kp); the standing
+  targets the robot sags by about 0.4 mm of torso travel (ankle torque 0.8 N m / kp); the standing
   keyframe's ctrl adds the holding torque / kp so it stands still to ~0.01 mm.
 * HipYawPitch: one motor drives both hinges (facts 2.1). The actuator ``HipYawPitch`` acts on
   ``LHipYawPitch``; ``RHipYawPitch`` follows through ``<equality><joint>``. The armature is put on
