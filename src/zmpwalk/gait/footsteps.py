@@ -107,6 +107,7 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
         )
     half = 0.5 * p.foot_spacing
     off = np.array([p.zmp_offset_x, 0.0])
+    inward = {"left": np.array([0.0, -p.zmp_inward_y]), "right": np.array([0.0, p.zmp_inward_y])}
     lateral = {"left": half, "right": -half}
     pos = {"left": np.array([0.0, half]), "right": np.array([0.0, -half])}
     code_of = {"left": int(Support.LEFT), "right": int(Support.RIGHT)}
@@ -118,7 +119,7 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
     swing = p.first_swing
     support = "right" if swing == "left" else "left"
     t_hold, t_first = p.start_hold_duration, p.first_step_time
-    zmp = [(0.0, t_hold, mid(), mid(), dbl), (t_hold, t_first, mid(), pos[support] + off, dbl)]
+    zmp = [(0.0, t_hold, mid(), mid(), dbl), (t_hold, t_first, mid(), pos[support] + off + inward[support], dbl)]
     sup = [(0.0, t_first, 0, 0, dbl)]
     feet: dict[str, list] = {s: [] for s in SIDES}
     last = {s: 0.0 for s in SIDES}
@@ -139,8 +140,8 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
         t_ss = t + (1.0 - p.double_support_ratio) * T
         x_front += st.step_length
         target = np.array([x_front, lateral[swing]])
-        zmp.append((t, t_ss, pos[support] + off, pos[support] + off, code_of[support]))
-        zmp.append((t_ss, t + T, pos[support] + off, target + off, dbl))
+        zmp.append((t, t_ss, pos[support] + off + inward[support], pos[support] + off + inward[support], code_of[support]))
+        zmp.append((t_ss, t + T, pos[support] + off + inward[support], target + off + inward[swing], dbl))
         sup += [(t, t_ss, 0, 0, code_of[support]), (t_ss, t + T, 0, 0, dbl)]
         swing_to(target, t, t_ss)
         swing, support = support, swing
@@ -149,13 +150,13 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
     boundaries.append(t)
     T_last = seq.steps[-1].step_period
     t_ss = t + (1.0 - p.double_support_ratio) * T_last
-    zmp.append((t, t_ss, pos[support] + off, pos[support] + off, code_of[support]))
+    zmp.append((t, t_ss, pos[support] + off + inward[support], pos[support] + off + inward[support], code_of[support]))
     sup.append((t, t_ss, 0, 0, code_of[support]))
     swing_to(np.array([x_front, lateral[swing]]), t, t_ss)
     # Stop: ZMP back between the feet, then stand.
     boundaries.append(t_ss)
     t_stop = t_ss + p.stop_shift_duration
-    zmp.append((t_ss, t_stop, pos[support] + off, mid(), dbl))
+    zmp.append((t_ss, t_stop, pos[support] + off + inward[support], mid(), dbl))
     zmp.append((t_stop, np.inf, mid(), mid(), dbl))
     sup.append((t_ss, np.inf, 0, 0, dbl))
     for s in SIDES:

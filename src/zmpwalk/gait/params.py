@@ -60,6 +60,8 @@ class GaitParams:
         window_ahead_steps: the window ends this many steps after the current one [-].
         zmp_offset_x: where the ZMP reference sits ahead of the foot-frame origin (the point on
             the sole below the ankle) in single support [m].
+        zmp_inward_y: in single support the ZMP reference sits this far from the foot-frame
+            origin towards the other foot [m] (0: under the ankle); it narrows the lateral sway.
         sole_length: sole length, for the support polygon [m] (NAO: 0.16).
         sole_width: sole width, for the support polygon [m] (NAO: about 0.09).
         sole_center_x: sole centre ahead of the foot-frame origin [m] (NAO: +0.03; 0 keeps the
@@ -82,6 +84,7 @@ class GaitParams:
     window_back_steps: int = 2
     window_ahead_steps: int = 5
     zmp_offset_x: float = 0.0
+    zmp_inward_y: float = 0.0
     sole_length: float = 0.16
     sole_width: float = 0.09
     sole_center_x: float = 0.0
@@ -116,6 +119,8 @@ class GaitParams:
         s(self, "zmp_offset_x", check_range(
             "zmp_offset_x", self.zmp_offset_x, self.sole_center_x - half, self.sole_center_x + half,
             "m", lo_open=True, hi_open=True))
+        s(self, "zmp_inward_y", check_range("zmp_inward_y", self.zmp_inward_y, 0.0,
+                                             0.5 * self.sole_width, "m", hi_open=True))
         for name in ("start_hold_duration", "start_shift_duration", "stop_shift_duration",
                      "stop_hold_duration"):
             s(self, name, check_range(name, getattr(self, name), 0.0, 10.0, "s"))

@@ -1,6 +1,6 @@
 """ZMP reference and the support polygon.
 
-The reference (built in :mod:`zmpwalk.gait.footsteps`) sits at ``foot origin + (zmp_offset_x, 0)``
+The reference (built in :mod:`zmpwalk.gait.footsteps`) sits at ``foot origin + (zmp_offset_x, -+zmp_inward_y)`` (inward, towards the other foot)
 of the support foot in single support, moves along a quintic smoothstep (continuous position,
 velocity and acceleration) from one foot to the next in double support, and between the feet while
 standing. Every point of a straight segment between two sole points lies in the convex hull of the

@@ -124,3 +124,14 @@ def rms(x: np.ndarray) -> float:
     if not ok.any():
         return float("inf")
     return float(np.sqrt(np.mean(np.sum(a[ok] ** 2, axis=1))))
+
+
+def centre_of_pressure_batch(points: np.ndarray, normal_forces: np.ndarray,
+                             min_force: float = 1.0) -> np.ndarray:
+    """Vectorised :func:`centre_of_pressure`: points (N, K, 2), forces (N, K) -> (N, 2)."""
+    f = np.asarray(normal_forces, dtype=float)
+    total = f.sum(axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        cop = (np.asarray(points) * f[..., None]).sum(axis=1) / total[:, None]
+    cop[total < min_force] = np.nan
+    return cop

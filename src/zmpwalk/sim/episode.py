@@ -1,0 +1,286 @@
+"""Open-loop walking episodes in MuJoCo: planner -> whole-body IK -> servo inputs -> rollout.
+
+An episode (:class:`EpisodeSpec`) starts from the standing keyframe, moves the joint targets to
+the walk's initial posture in :data:`PRELUDE_DURATION` (quintic blend), then follows the planned
+walk for ``duration`` seconds: it stands, shifts the ZMP, walks, stops with the feet together and
+stands. The joint trajectory is open-loop, so it is computed up front and MuJoCo is stepped by
+``mujoco.rollout`` without Python in the loop, several episodes per call and thread-parallel.
+
+Every measurement covers the planned walk (the prelude excluded): see :mod:`zmpwalk.sim.measure`
+for the energy terms. ``distance_m`` is the torso's forward travel; ``commanded_distance_m`` the
+planned travel of the feet midpoint; a fall is the torso up-vector's z below 0.6 or the torso
+origin below :data:`FALL_HEIGHT`.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+from mujoco import rollout
+
+from zmpwalk.errors import Infeasible, InvalidParameter, SimulationError, Unreachable, ZmpWalkError
+from zmpwalk.gait import WalkPlan, build_timeline, plan_walk
+from zmpwalk.gait.params import STEP_LENGTH_RANGE, STEP_PERIOD_RANGE
+from zmpwalk.gait.segments import smoothstep5
+from zmpwalk.robot import ROBOT_NAMES
+from zmpwalk.sim.measure import centre_of_pressure_batch, detect_fall, energy_terms, rms
+from zmpwalk.sim.model import SimModel, load_sim_model
+from zmpwalk.sim.servo import ServoInput, servo_input
+from zmpwalk.validate import check_choice, check_finite, check_range
+from zmpwalk.walking import JointTargets, fixed_height, joint_targets, robot_gait, walk_height
+
+#: Blend from the keyframe to the walk's first posture [s] (not measured).
+PRELUDE_DURATION = 0.5
+#: Torso origin below this height [m] counts as a fall (standing: ~0.33 m nao-v5, ~0.36 m rcss3d).
+FALL_HEIGHT = 0.15
+#: Total foot normal force below which the measured CoP is undefined [N].
+COP_MIN_FORCE = 5.0
+STATUSES = ("ok", "infeasible", "unreachable", "simulation_error")
+
+
+@dataclass(frozen=True)
+class EpisodeSpec:
+    """One walk to simulate.
+
+    Attributes:
+        robot: ``"nao-v5"`` or ``"nao-rcss3d"``.
+        step_length: forward distance between successive footholds [m].
+        step_period: one step [s].
+        height: Fourier terms ``(C, b1, b2, a1, a2)`` [m] of the CoM height, or None for the
+            robot's fixed-height rule (:func:`zmpwalk.walking.fixed_height`).
+        duration: planned walk [s] (the prelude comes on top).
+    """
+
+    robot: str
+    step_length: float
+    step_period: float
+    height: tuple[float, float, float, float, float] | None = None
+    duration: float = 10.0
+
+    def __post_init__(self) -> None:
+        check_choice("robot", self.robot, ROBOT_NAMES)
+        s = object.__setattr__
+        s(self, "step_length", check_range("step_length", self.step_length, *STEP_LENGTH_RANGE, "m"))
+        s(self, "step_period", check_range("step_period", self.step_period, *STEP_PERIOD_RANGE, "s"))
+        s(self, "duration", check_range("duration", self.duration, 2.0, 120.0, "s"))
+        if self.height is not None:
+            h = tuple(np.asarray(self.height, float).ravel().tolist())
+            if len(h) != 5:
+                raise InvalidParameter(
+                    f"height has {len(h)} values; expected 5 (C, b1, b2, a1, a2) [m]")
+            for name, v in zip(("C", "b1", "b2", "a1", "a2"), h, strict=True):
+                check_finite(name, v, "m")
+            s(self, "height", h)
+
+    def height_vector(self) -> np.ndarray:
+        """``(C, b1, b2, a1, a2)`` [m], the fixed-height rule's when ``height`` is None."""
+        if self.height is not None:
+            return np.array(self.height)
+        C = fixed_height(self.robot, self.step_length, self.step_period, self.duration)
+        return np.array([C, 0.0, 0.0, 0.0, 0.0])
+
+
+@dataclass(frozen=True)
+class EpisodeRecord:
+    """Trajectories of one episode at the control samples of the planned walk (N of them).
+
+    Attributes:
+        t: (N,) [s] from the start of the walk. plan: the planned walk. targets: IK targets.
+        tau: (N, U) actuator torques [N m]. q: (N, U) actuated joint angles [rad].
+        q_target: (N, U) servo targets [rad]. cop: (N, 2) measured CoP [m] (NaN in flight).
+        torso_pos: (N, 3) [m]. com_z_planned: (N,) [m].
+        qpos_phys: (T, nq) qpos at every physics step, prelude included (for video/inverse).
+        qvel_phys: (T, nv). tau_phys: (T, U). sim_dt: physics step [s].
+    """
+
+    t: np.ndarray
+    plan: WalkPlan
+    targets: JointTargets
+    tau: np.ndarray
+    q: np.ndarray
+    q_target: np.ndarray
+    cop: np.ndarray
+    torso_pos: np.ndarray
+    qpos_phys: np.ndarray
+    qvel_phys: np.ndarray
+    tau_phys: np.ndarray
+    sim_dt: float
+    n_prelude_steps: int
+
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    """Outcome of one episode: ``status`` in :data:`STATUSES`, a message, the named terms."""
+
+    spec: EpisodeSpec
+    status: str
+    message: str = ""
+    terms: dict = field(default_factory=dict)
+    record: EpisodeRecord | None = None
+
+
+@dataclass(frozen=True)
+class _Prepared:
+    spec: EpisodeSpec
+    sm: SimModel
+    plan: WalkPlan
+    targets: JointTargets
+    servo: ServoInput
+    n_pre: int
+
+
+@functools.lru_cache(maxsize=8)
+def _initial_state(robot: str) -> np.ndarray:
+    sm = load_sim_model(robot)
+    d = mujoco.MjData(sm.model)
+    d.qpos[:] = sm.key_qpos
+    d.ctrl[:] = sm.key_ctrl
+    mujoco.mj_forward(sm.model, d)
+    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    s = np.empty(mujoco.mj_stateSize(sm.model, spec))
+    mujoco.mj_getState(sm.model, d, s, spec)
+    return s
+
+
+def prepare(spec: EpisodeSpec) -> _Prepared:
+    """Plan, IK and servo inputs of an episode (raises Infeasible / Unreachable)."""
+    sm = load_sim_model(spec.robot)
+    robot = sm.robot
+    gait = robot_gait(robot, spec.step_length, spec.step_period)
+    seq = gait.steps_for(spec.duration)
+    timeline = build_timeline(seq, spec.duration)
+    height = walk_height(spec.height_vector(), spec.step_period, gait.first_step_time,
+                         timeline.footsteps[-1].t_land)
+    plan = plan_walk(seq, height, spec.duration)
+    targets = joint_targets(robot, plan)
+    n_pre = int(round(PRELUDE_DURATION / sm.ctrl_dt))
+    e = smoothstep5(np.linspace(0.0, 1.0, n_pre, endpoint=False))[0][:, None]
+    prelude = (1.0 - e) * sm.key_ctrl + e * targets.ctrl[0]
+    servo = servo_input(np.vstack([prelude, targets.ctrl]), sm.ctrl_dt, sm.n_substeps, sm.kp,
+                        sm.kv, sm.speed_limit)
+    return _Prepared(spec, sm, plan, targets, servo, n_pre)
+
+
+def _measure(p: _Prepared, state: np.ndarray, sens: np.ndarray, record: bool) -> EpisodeResult:
+    sm, m = p.sm, p.sm.model
+    if not (np.isfinite(state).all() and np.isfinite(sens).all()):
+        bad = int(np.argmax(~np.isfinite(state).all(axis=1)))
+        return EpisodeResult(p.spec, "simulation_error",
+                             f"non-finite simulation state at t = {bad * sm.sim_dt:.3f} s")
+    K = sm.n_substeps
+    p0 = p.n_pre * K  # physics index of the walk's start (sensordata[i] is at time i * sim_dt)
+    nq = m.nq
+    qpos = np.vstack([_initial_state(p.spec.robot)[None, 1:1 + nq], state[:-1, 1:1 + nq]])
+    qvel = np.vstack([np.zeros((1, m.nv)), state[:-1, 1 + nq:1 + nq + m.nv]])
+    tau = sens[:, sm.torque_slice]
+    walk = slice(p0, None)
+    energy = energy_terms(tau[walk], qvel[walk][:, sm.act_dof], sm.r_over_kt2, sm.sim_dt,
+                          sm.ctrl_dt, sm.robot.total_mass, 1.0)
+    t_phys = np.arange(len(sens)) * sm.sim_dt - p0 * sm.sim_dt
+    up_z = sm.sensor_data(sens, "torso_zaxis")[:, 2]
+    torso = sm.sensor_data(sens, "torso_pos")
+    fallen, t_fall = detect_fall(t_phys[walk], up_z[walk], torso[walk, 2], 0.6, FALL_HEIGHT)
+    distance = float(torso[-1, 0] - torso[p0, 0])
+    s = p.plan.samples()
+    commanded = float(0.5 * (s.left_pos[-1, 0] + s.right_pos[-1, 0])
+                      - 0.5 * (s.left_pos[0, 0] + s.right_pos[0, 0]))
+    idx = p0 + np.arange(len(s.t)) * K
+    idx = idx[idx < len(sens)]
+    cop = _cop(sm, sens[idx])
+    n = len(idx)
+    zmp_err = rms(cop - s.zmp[:n])
+    q_act = qpos[idx][:, sm.act_qpos]
+    q_tgt = p.servo.q_target[p.n_pre:p.n_pre + n]
+    legs = sm.leg_act
+    limits = np.array([sm.robot.constants.JOINTS[j].torque_limit
+                       for j in sm.robot.constants.ACTUATOR_JOINTS.values()])
+    terms = {
+        **energy.as_dict(),
+        "cot": energy.joule_energy_J / (sm.robot.total_mass * 9.81 * distance)
+        if distance > 1e-3 else float("inf"),
+        "distance_m": distance,
+        "commanded_distance_m": commanded,
+        "fallen": bool(fallen),
+        "time_to_fall_s": float(t_fall),
+        "zmp_rms_error_m": zmp_err,
+        "tracking_rms_rad": rms(q_tgt[:, legs] - q_act[:, legs]) / np.sqrt(len(legs)),
+        "peak_torque_ratio": float(np.max(np.abs(tau[walk]) / limits)),
+        "speed_clipped_samples": int(p.servo.speed_clipped),
+        "com_residual_m": p.targets.com_residual,
+    }
+    rec = None
+    if record:
+        rec = EpisodeRecord(
+            t=s.t[:n], plan=p.plan, targets=p.targets, tau=tau[idx], q=q_act, q_target=q_tgt,
+            cop=cop, torso_pos=torso[idx], qpos_phys=qpos, qvel_phys=qvel, tau_phys=tau,
+            sim_dt=sm.sim_dt, n_prelude_steps=p0,
+        )
+    return EpisodeResult(p.spec, "ok", "", terms, rec)
+
+
+def _cop(sm: SimModel, sens: np.ndarray) -> np.ndarray:
+    """Measured CoP (N, 2) of both feet from the touch zones and the foot-frame poses."""
+    c = sm.robot.constants
+    points, forces = [], []
+    for side in ("left", "right"):
+        p = sm.sensor_data(sens, f"{side}_foot_pos")
+        x = sm.sensor_data(sens, f"{side}_foot_xaxis")
+        z = sm.sensor_data(sens, f"{side}_foot_zaxis")
+        y = np.cross(z, x)
+        R = np.stack([x, y, z], axis=-1)  # columns: foot axes in world
+        local = sm.robot.touch_points(side)
+        points.append(p[:, None, :] + np.einsum("nij,kj->nki", R, local))
+        forces.append(np.column_stack([sm.sensor_data(sens, n)[:, 0] for n in c.TOUCH_SENSORS[side]]))
+    return centre_of_pressure_batch(np.concatenate(points, 1)[..., :2], np.concatenate(forces, 1),
+                                    COP_MIN_FORCE)
+
+
+def _failed(spec: EpisodeSpec, exc: ZmpWalkError) -> EpisodeResult:
+    kind = ("unreachable" if isinstance(exc, Unreachable)
+            else "infeasible" if isinstance(exc, Infeasible | InvalidParameter)
+            else "simulation_error")
+    return EpisodeResult(spec, kind, str(exc))
+
+
+def run_episodes(specs: Sequence[EpisodeSpec], *, nthread: int = 1,
+                 record: bool = False) -> list[EpisodeResult]:
+    """Simulate episodes (deterministic; per-episode failures become a status, never raise).
+
+    Episodes of the same robot and duration share one ``mujoco.rollout`` call over ``nthread``
+    threads (results do not depend on ``nthread``).
+    """
+    results: list[EpisodeResult | None] = [None] * len(specs)
+    groups: dict[tuple, list[tuple[int, _Prepared]]] = {}
+    for i, spec in enumerate(specs):
+        try:
+            p = prepare(spec)
+        except ZmpWalkError as exc:
+            results[i] = _failed(spec, exc)
+            continue
+        groups.setdefault((spec.robot, p.servo.u.shape[0]), []).append((i, p))
+    for (robot, _), items in groups.items():
+        m = items[0][1].sm.model
+        datas = [mujoco.MjData(m) for _ in range(max(1, nthread))]
+        init = np.repeat(_initial_state(robot)[None], len(items), axis=0)
+        u = np.stack([p.servo.u for _, p in items])
+        try:
+            state, sens = rollout.rollout(m, datas if nthread > 1 else datas[0], init, u)
+        except Exception as exc:  # mujoco raises plain errors on bad inputs or divergence
+            err = SimulationError(f"mujoco.rollout failed: {exc}")
+            for i, p in items:
+                results[i] = _failed(p.spec, err)
+            continue
+        for b, (i, p) in enumerate(items):
+            results[i] = _measure(p, state[b], sens[b], record)
+    return results  # type: ignore[return-value]
+
+
+def run_episode(spec: EpisodeSpec, *, record: bool = True) -> EpisodeResult:
+    """One episode; raises the planning/IK error instead of returning a failed status."""
+    p = prepare(spec)
+    del p
+    return run_episodes([spec], record=record)[0]
