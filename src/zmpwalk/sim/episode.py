@@ -124,7 +124,16 @@ class EpisodeResult:
 
 
 @dataclass(frozen=True)
-class _Prepared:
+class PreparedEpisode:
+    """Everything an episode needs before the physics: plan, IK targets, servo inputs.
+
+    Attributes:
+        spec: the episode's description (for a custom plan, any :class:`EpisodeSpec` naming the
+            robot and duration; it is carried into the result).
+        sm: the compiled model. plan: the planned walk. targets: IK targets.
+        servo: physics-rate inputs, prelude included. n_pre: prelude length [control samples].
+    """
+
     spec: EpisodeSpec
     sm: SimModel
     plan: WalkPlan
@@ -146,26 +155,34 @@ def _initial_state(robot: str) -> np.ndarray:
     return s
 
 
-def prepare(spec: EpisodeSpec) -> _Prepared:
-    """Plan, IK and servo inputs of an episode (raises Infeasible / Unreachable)."""
+def prepare_plan(spec: EpisodeSpec, plan: WalkPlan) -> PreparedEpisode:
+    """Targets and servo inputs for any planned walk (e.g. one whose speed changes).
+
+    Raises:
+        Unreachable, Infeasible: from the whole-body IK.
+    """
     sm = load_sim_model(spec.robot)
-    robot = sm.robot
-    gait = robot_gait(robot, spec.step_length, spec.step_period)
-    seq = gait.steps_for(spec.duration)
-    timeline = build_timeline(seq, spec.duration)
-    height = walk_height(spec.height_vector(), spec.step_period, gait.first_step_time,
-                         timeline.footsteps[-1].t_land)
-    plan = plan_walk(seq, height, spec.duration)
-    targets = joint_targets(robot, plan)
+    targets = joint_targets(sm.robot, plan)
     n_pre = int(round(PRELUDE_DURATION / sm.ctrl_dt))
     e = smoothstep5(np.linspace(0.0, 1.0, n_pre, endpoint=False))[0][:, None]
     prelude = (1.0 - e) * sm.key_ctrl + e * targets.ctrl[0]
     servo = servo_input(np.vstack([prelude, targets.ctrl]), sm.ctrl_dt, sm.n_substeps, sm.kp,
                         sm.kv, sm.speed_limit)
-    return _Prepared(spec, sm, plan, targets, servo, n_pre)
+    return PreparedEpisode(spec, sm, plan, targets, servo, n_pre)
 
 
-def _measure(p: _Prepared, state: np.ndarray, sens: np.ndarray, record: bool) -> EpisodeResult:
+def prepare(spec: EpisodeSpec) -> PreparedEpisode:
+    """Plan, IK and servo inputs of a constant-speed episode (raises Infeasible / Unreachable)."""
+    robot = load_sim_model(spec.robot).robot
+    gait = robot_gait(robot, spec.step_length, spec.step_period)
+    seq = gait.steps_for(spec.duration)
+    timeline = build_timeline(seq, spec.duration)
+    height = walk_height(spec.height_vector(), spec.step_period, gait.first_step_time,
+                         timeline.footsteps[-1].t_land)
+    return prepare_plan(spec, plan_walk(seq, height, spec.duration))
+
+
+def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bool) -> EpisodeResult:
     sm, m = p.sm, p.sm.model
     if not (np.isfinite(state).all() and np.isfinite(sens).all()):
         bad = int(np.argmax(~np.isfinite(state).all(axis=1)))
@@ -246,6 +263,34 @@ def _failed(spec: EpisodeSpec, exc: ZmpWalkError) -> EpisodeResult:
     return EpisodeResult(spec, kind, str(exc))
 
 
+def simulate(prepared: Sequence[PreparedEpisode], *, nthread: int = 1, record: bool = False,
+             models: Sequence[mujoco.MjModel] | None = None) -> list[EpisodeResult]:
+    """Simulate prepared episodes of one robot and length in one ``mujoco.rollout`` call.
+
+    Args:
+        prepared: episodes with equal robot and input length.
+        nthread: rollout threads (results do not depend on it).
+        record: keep the trajectories (:class:`EpisodeRecord`).
+        models: optional per-episode variants of the compiled model (same sizes), e.g. with
+            perturbed masses or friction; default the robot's model for all.
+    """
+    if not prepared:
+        return []
+    sm = prepared[0].sm
+    if any(p.sm is not sm or p.servo.u.shape != prepared[0].servo.u.shape for p in prepared):
+        raise InvalidParameter("simulate() needs episodes of one robot and one length")
+    m = sm.model if models is None else list(models)
+    datas = [mujoco.MjData(sm.model) for _ in range(max(1, nthread))]
+    init = np.repeat(_initial_state(prepared[0].spec.robot)[None], len(prepared), axis=0)
+    u = np.stack([p.servo.u for p in prepared])
+    try:
+        state, sens = rollout.rollout(m, datas if nthread > 1 else datas[0], init, u)
+    except Exception as exc:  # mujoco raises plain errors on bad inputs or divergence
+        err = SimulationError(f"mujoco.rollout failed: {exc}")
+        return [_failed(p.spec, err) for p in prepared]
+    return [_measure(p, state[b], sens[b], record) for b, p in enumerate(prepared)]
+
+
 def run_episodes(specs: Sequence[EpisodeSpec], *, nthread: int = 1,
                  record: bool = False) -> list[EpisodeResult]:
     """Simulate episodes (deterministic; per-episode failures become a status, never raise).
@@ -254,7 +299,7 @@ def run_episodes(specs: Sequence[EpisodeSpec], *, nthread: int = 1,
     threads (results do not depend on ``nthread``).
     """
     results: list[EpisodeResult | None] = [None] * len(specs)
-    groups: dict[tuple, list[tuple[int, _Prepared]]] = {}
+    groups: dict[tuple, list[tuple[int, PreparedEpisode]]] = {}
     for i, spec in enumerate(specs):
         try:
             p = prepare(spec)
@@ -262,25 +307,13 @@ def run_episodes(specs: Sequence[EpisodeSpec], *, nthread: int = 1,
             results[i] = _failed(spec, exc)
             continue
         groups.setdefault((spec.robot, p.servo.u.shape[0]), []).append((i, p))
-    for (robot, _), items in groups.items():
-        m = items[0][1].sm.model
-        datas = [mujoco.MjData(m) for _ in range(max(1, nthread))]
-        init = np.repeat(_initial_state(robot)[None], len(items), axis=0)
-        u = np.stack([p.servo.u for _, p in items])
-        try:
-            state, sens = rollout.rollout(m, datas if nthread > 1 else datas[0], init, u)
-        except Exception as exc:  # mujoco raises plain errors on bad inputs or divergence
-            err = SimulationError(f"mujoco.rollout failed: {exc}")
-            for i, p in items:
-                results[i] = _failed(p.spec, err)
-            continue
-        for b, (i, p) in enumerate(items):
-            results[i] = _measure(p, state[b], sens[b], record)
+    for items in groups.values():
+        for (i, _), res in zip(items, simulate([p for _, p in items], nthread=nthread,
+                                               record=record), strict=True):
+            results[i] = res
     return results  # type: ignore[return-value]
 
 
 def run_episode(spec: EpisodeSpec, *, record: bool = True) -> EpisodeResult:
     """One episode; raises the planning/IK error instead of returning a failed status."""
-    p = prepare(spec)
-    del p
-    return run_episodes([spec], record=record)[0]
+    return simulate([prepare(spec)], record=record)[0]
