@@ -1,0 +1,114 @@
+"""MuJoCo walking episodes: they walk, the terms add up, inverse dynamics agrees, determinism."""
+
+import copy
+
+import mujoco
+import numpy as np
+import pytest
+
+from zmpwalk.errors import InvalidParameter
+from zmpwalk.gait import polygon_margin, support_polygon
+from zmpwalk.sim.episode import EpisodeSpec, run_episode, run_episodes
+from zmpwalk.sim.model import load_sim_model
+
+
+@pytest.fixture(scope="module")
+def walk():
+    """A recorded 10 s walk of the RoboCup 3D NAO at 0.06 m / 0.8 s (fixed-height rule)."""
+    return run_episode(EpisodeSpec("nao-rcss3d", 0.06, 0.8))
+
+
+def test_spec_validation_messages():
+    with pytest.raises(InvalidParameter, match=r"^robot = 'nao' is not a valid choice; expected one of 'nao-v5', 'nao-rcss3d'$"):
+        EpisodeSpec("nao", 0.1, 0.4)
+    with pytest.raises(InvalidParameter, match=r"^step_period = nan s is not finite$"):
+        EpisodeSpec("nao-v5", 0.1, float("nan"))
+    with pytest.raises(InvalidParameter, match=r"^height has 3 values; expected 5 \(C, b1, b2, a1, a2\) \[m\]$"):
+        EpisodeSpec("nao-v5", 0.1, 0.4, height=(0.25, 0.0, 0.0))
+
+
+def test_walks_the_commanded_distance(walk):
+    t = walk.terms
+    assert walk.status == "ok" and not t["fallen"]
+    # Start and stop: the torso ends over the feet midpoint with the CoM pinned by the planner;
+    # allow 5 % of the distance + 1 cm for the open-loop slip of the feet.
+    assert abs(t["distance_m"] - t["commanded_distance_m"]) < 0.05 * t["commanded_distance_m"] + 0.01
+    assert t["zmp_rms_error_m"] < 0.05  # measured 0.026 m; the planned ZMP is open-loop
+    assert t["tracking_rms_rad"] < 0.01  # measured 0.0012 rad with the 600 N m/rad leg servos
+
+
+def test_cop_inside_the_planned_support_polygon(walk):
+    rec = walk.record
+    s = rec.plan.samples()
+    params = rec.plan.params
+    assert np.isfinite(rec.cop).all()  # the robot never leaves the ground
+    hull = np.array([polygon_margin(support_polygon(params, 0, s.left_pos[i, :2], s.right_pos[i, :2]),
+                                    rec.cop[i]) for i in range(len(s.t))])
+    phase = np.array([polygon_margin(support_polygon(params, int(s.support[i]), s.left_pos[i, :2],
+                                                     s.right_pos[i, :2]), rec.cop[i])
+                      for i in range(len(s.t))])
+    # The measured CoP is a convex combination of the sole corners in contact: it stays within
+    # the planned footholds' hull (measured min margin -1.2 mm; 5 mm slack for foot slip) ...
+    assert hull.min() > -0.005
+    # ... and inside the planned support phase's polygon except when the swing foot touches down
+    # early: the swing height 64 s^3 (1 - s)^3 h keeps the sole within 1 mm of the floor for the
+    # last 10 % of the swing, so a slight foot tilt lands it early (measured: up to 80 ms before
+    # the planned touch-down, 98.4 % of samples inside). Bound: 15 % of the single support.
+    out = np.flatnonzero(phase < -0.005)
+    touchdowns = np.flatnonzero((s.support[:-1] != 0) & (s.support[1:] == 0)) + 1
+    lead = np.array([touchdowns[touchdowns >= i].min() - i for i in out]) * params.dt
+    assert len(out) < 0.03 * len(s.t)
+    single = (1 - params.double_support_ratio) * params.step_period
+    assert lead.max() <= 0.15 * single
+
+
+def test_energy_terms_add_up(walk):
+    rec, t = walk.record, walk.terms
+    sm = load_sim_model("nao-rcss3d")
+    tau = rec.tau_phys[rec.n_prelude_steps:]
+    qd = rec.qvel_phys[rec.n_prelude_steps:][:, sm.act_dof]
+    per_joint = (tau**2).sum(axis=0) * sm.sim_dt / sm.ctrl_dt
+    assert t["sum_tau2"] == pytest.approx(per_joint.sum(), rel=1e-12)
+    assert t["joule_energy_J"] == pytest.approx((per_joint * sm.r_over_kt2).sum() * sm.ctrl_dt, rel=1e-12)
+    assert t["mech_work_J"] == pytest.approx(np.abs(tau * qd).sum() * sm.sim_dt, rel=1e-12)
+    assert t["cot"] == pytest.approx(t["joule_energy_J"] / (sm.robot.total_mass * 9.81 * t["distance_m"]))
+
+
+@pytest.mark.parametrize("robot", ["nao-rcss3d", "nao-v5"])
+def test_torques_match_inverse_dynamics(robot, walk):
+    rec = walk.record if robot == "nao-rcss3d" else run_episode(EpisodeSpec(robot, 0.06, 0.8, duration=4.0)).record
+    sm = load_sim_model(robot)
+    m = copy.copy(sm.model)
+    m.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_INVDISCRETE)  # match the implicit step
+    d = mujoco.MjData(m)
+    i0 = rec.n_prelude_steps + 1500
+    inv = []
+    for i in range(i0, i0 + 800):  # 0.8 s of walking: single and double support, a touch-down
+        d.qpos[:], d.qvel[:] = rec.qpos_phys[i], rec.qvel_phys[i]
+        d.qacc[:] = (rec.qvel_phys[i + 1] - rec.qvel_phys[i]) / sm.sim_dt
+        mujoco.mj_inverse(m, d)
+        inv.append(d.qfrc_inverse[sm.act_dof].copy())
+    inv = np.array(inv)
+    tau = rec.tau_phys[i0:i0 + 800]
+    # qfrc_inverse = qfrc_actuator + qfrc_applied (= 0): equal up to round-off (measured 2e-12).
+    assert np.abs(inv - tau).max() < 1e-8
+    assert (inv**2).sum() == pytest.approx((tau**2).sum(), rel=1e-9)
+
+
+def test_deterministic_and_thread_independent():
+    specs = [EpisodeSpec("nao-v5", 0.06, 0.6, duration=4.0),
+             EpisodeSpec("nao-v5", 0.06, 0.6, height=(0.262, 0.0, -0.003, 0.0, 0.002), duration=4.0)]
+    a = run_episodes(specs, nthread=1)
+    b = run_episodes(specs, nthread=2)
+    c = run_episodes(specs, nthread=2)
+    assert [r.terms for r in a] == [r.terms for r in b] == [r.terms for r in c]
+    assert a[0].terms["sum_tau2"] != a[1].terms["sum_tau2"]
+
+
+def test_failures_become_statuses():
+    res = run_episodes([EpisodeSpec("nao-v5", 0.18, 0.4),
+                        EpisodeSpec("nao-v5", 0.06, 0.6, height=(0.35, 0, 0, 0, 0), duration=4.0),
+                        EpisodeSpec("nao-v5", 0.06, 0.6, height=(0.25, 0, 0.2, 0, 0), duration=4.0)])
+    assert res[0].status == "infeasible" and res[0].message.startswith("no fixed height between")
+    assert res[1].status == "unreachable" and "out of reach by" in res[1].message
+    assert res[2].status == "infeasible" and "g + zdd" in res[2].message
