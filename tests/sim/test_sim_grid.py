@@ -1,9 +1,10 @@
-"""The 12-speed grid at fixed height on both robots (24 walks of 10 s, ~7 s on 2 cores).
+"""The 12-speed grid at fixed height on both robots (24 walks of 10 s, ~10 s on 2 cores).
 
 Measured (see the issue note for the table): every walk whose plan is in reach and whose joint
 targets stay under the motors' speed limits walks the full 10 s and covers the commanded
-distance; the 0.18 m steps (both robots) and 0.14 m / 0.8 s (nao-v5) are out of the legs' reach,
-and the 0.4 s-period walks need 1.3-1.8x the knee speed limit.
+distance; 15 of 24 walk. The 0.18 m steps are out of the legs' reach (nao-v5 all three periods,
+nao-rcss3d at 0.6 and 0.8 s), and the fast ones (0.10-0.18 m at 0.4 s, 0.14 m at 0.6 s) need
+more than the knee speed limit, so the rate-limited servo lags and the robot falls.
 """
 
 import pytest
@@ -33,16 +34,16 @@ def test_feasible_speed_limited_walks_do_not_fall(grid):
 
 
 def test_slightly_speed_limited_walks_still_walk(grid):
-    # At 0.10 m / 0.6 s the knee targets exceed the limit for ~1 % of the samples (rate-limited);
-    # the servo lag that causes is small enough to keep walking on both robots.
-    for r in grid:
-        if (r.spec.step_length, r.spec.step_period) == (0.10, 0.6):
-            assert r.status == "ok" and 0 < r.terms["speed_clipped_samples"] < 0.02 * 2100 * 23
-            assert not r.terms["fallen"]
+    # Rate-limited targets lag the plan; a few hundred clipped (sample, joint) pairs out of
+    # 2001 x 23 are absorbed (measured: nao-v5 at 0.06/0.4 104, 0.10/0.6 6, 0.14/0.8 49, all walk).
+    few = [r for r in grid if r.status == "ok" and 0 < r.terms["speed_clipped_samples"] < 200]
+    assert len(few) >= 3
+    for r in few:
+        assert not r.terms["fallen"], r.spec
 
 
 def test_unreachable_speeds_are_reported_not_hidden(grid):
     for r in grid:
-        if r.spec.step_length == 0.18:
+        if r.spec.step_length == 0.18 and (r.spec.robot == "nao-v5" or r.spec.step_period > 0.5):
             assert r.status == "infeasible"
             assert r.message.startswith("no fixed height between")

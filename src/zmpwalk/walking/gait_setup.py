@@ -7,6 +7,11 @@ from dataclasses import replace
 from zmpwalk.gait import GaitParams
 from zmpwalk.robot import Robot
 
+#: Swing apex [m] and double-support fraction: the joint speed limits (knee 6.1-6.4 rad/s) bind
+#: in the swing; at 0.06 m / 0.4 s the knee target peaks at 1.30x (rcss3d) / 1.41x (V5) the
+#: limit with 20 mm and 20 %, and at 0.95x / 1.04x with 15 mm and 10 %.
+SWING_HEIGHT = 0.015
+DOUBLE_SUPPORT_RATIO = 0.1
 #: ZMP reference ahead of the ankle in single support [m].
 ZMP_OFFSET_X = 0.015
 #: ZMP reference offset towards the other foot in single support [m] (narrows the lateral sway).
@@ -25,6 +30,9 @@ def robot_gait(robot: Robot, step_length: float, step_period: float, **overrides
       centre): the sole centre has the largest stability margin, but every millimetre the ZMP
       sits ahead of the ankle adds to the trailing leg's reach at lift-off (hip extension limit:
       27.7 deg on the V5, 25 deg on rcss3d), which bounds the feasible step length;
+    * ``swing_height`` = :data:`SWING_HEIGHT`, ``double_support_ratio`` =
+      :data:`DOUBLE_SUPPORT_RATIO`: a low swing and a long single support keep the swing knee
+      under its speed limit;
     * ``zmp_inward_y`` = :data:`ZMP_INWARD_Y`: narrows the lateral sway (at 0.8 s per step the
       CoM would otherwise swing within 3 mm of the foot line and the ankle-roll limit binds).
 
@@ -43,5 +51,7 @@ def robot_gait(robot: Robot, step_length: float, step_period: float, **overrides
         sole_center_x=centre,
         zmp_offset_x=ZMP_OFFSET_X,
         zmp_inward_y=ZMP_INWARD_Y,
+        swing_height=SWING_HEIGHT,
+        double_support_ratio=DOUBLE_SUPPORT_RATIO,
     )
     return replace(gait, **overrides) if overrides else gait
