@@ -1,0 +1,131 @@
+"""``zmpwalk learn`` (one scenario) and ``zmpwalk reproduce`` (the paper's 12-scenario grid)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from zmpwalk.cli.common import finite_float
+
+ROBOT_CHOICES = ("nao-v5", "nao-rcss3d")
+
+
+def _positive_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"{text!r} is out of range; expected an integer >= 1")
+    return v
+
+
+def _common(p) -> None:
+    p.add_argument("--workers", type=_positive_int, default=None, metavar="N",
+                   help="local worker processes (default: the usable CPUs; 1 = in this process)")
+    p.add_argument("--scheduler", default=None, metavar="URL",
+                   help="evaluate on a Dask distributed cluster at tcp://HOST:PORT instead")
+    p.add_argument("--resume", action="store_true",
+                   help="continue from the checkpoints under --out (without it, start afresh)")
+    p.add_argument("--seed", type=int, default=1, metavar="K",
+                   help="CMA-ES seed, an integer >= 0 (default 1)")
+    p.add_argument("--cost", choices=("tau2", "joule"), default="tau2",
+                   help="energy to minimise: sum of squared torques [N^2 m^2] (the paper's) or "
+                   "Joule winding losses [J] (default tau2)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--evaluator", default=None, help=argparse.SUPPRESS)  # tests: module:function
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser(
+        "learn", help="learn the energy-efficient vertical CoM motion of one walk with CMA-ES",
+        description="CMA-ES over the 5 Fourier terms (C, b1, b2, a1, a2) of the vertical CoM for one "
+        "step length and period; writes results.json, a checkpoint every iteration and figures.",
+    )
+    p.add_argument("--robot", choices=ROBOT_CHOICES, required=True)
+    p.add_argument("--step-length", type=finite_float, required=True, metavar="M",
+                   help="forward distance between successive footholds [m], 0..0.30")
+    p.add_argument("--step-period", type=finite_float, required=True, metavar="S",
+                   help="duration of one step [s], 0.2..2.0")
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder")
+    p.add_argument("--iterations", type=_positive_int, default=30, metavar="N",
+                   help="CMA-ES iterations (default 30)")
+    p.add_argument("--popsize", type=_positive_int, default=8, metavar="N",
+                   help="candidates per iteration (default 8)")
+    _common(p)
+    p.set_defaults(func=run_learn)
+
+    r = subparsers.add_parser(
+        "reproduce", help="reproduce the paper: learn all 12 walks per robot, write results and report",
+        description="For each robot, the 12 scenarios (step length 0.06-0.18 m x period 0.4-0.8 s), "
+        "240 trials each, both baselines, a 10 s re-evaluation; writes OUT/<robot>/results.json and "
+        "report.md with figures. Checkpoints per scenario; --resume continues.",
+    )
+    r.add_argument("--robot", choices=(*ROBOT_CHOICES, "all"), default="all")
+    r.add_argument("--out", default="out/reproduce", metavar="DIR",
+                   help="output folder (default out/reproduce)")
+    r.add_argument("--quick", action="store_true",
+                   help="small-budget demo: 2 scenarios x 2 iterations per robot")
+    _common(r)
+    r.set_defaults(func=run_reproduce)
+
+
+def _executor(args):
+    from zmpwalk.learn.evaluators import MUJOCO
+    from zmpwalk.learn.executors import make_executor
+
+    return make_executor(args.workers, args.scheduler, args.evaluator or MUJOCO)
+
+
+def _progress(args) -> bool:
+    return not args.quiet and sys.stderr.isatty()
+
+
+def run_learn(args: argparse.Namespace) -> int:
+    from zmpwalk.learn import CmaConfig, Scenario, learn
+
+    scenario = Scenario(args.robot, args.step_length, args.step_period)
+    config = CmaConfig(popsize=args.popsize, iterations=args.iterations, seed=args.seed, cost=args.cost)
+    executor = _executor(args)
+    try:
+        doc = learn(scenario, config, args.out, executor, resume=args.resume, progress=_progress(args))
+    finally:
+        executor.close()
+    s = doc["scenarios"][0]
+    if s["status"] != "ok":
+        print(f"{scenario.key}: {s['status']}: {s['message']}")
+        return 1
+    p = s["params"]
+    print(f"{scenario.key}: C={p['C']:.4f} b1={p['b1']:+.4f} b2={p['b2']:+.4f} a1={p['a1']:+.4f} "
+          f"a2={p['a2']:+.4f} m; sum_tau2 {s['sum_tau2_learned']:.4g} vs {s['sum_tau2_fixed_offset']:.4g} "
+          f"at offset ({_pct(s['reduction_vs_offset'])}), {_pct(s['reduction_vs_best_fixed'])} vs best "
+          f"fixed; {'FELL' if s['fallen_learned'] else 'walked 10 s'}; {s['trials']} trials in "
+          f"{doc['session_wall_time_s']:.1f} s -> {args.out}/results.json")
+    return 0
+
+
+def _pct(v) -> str:
+    return "n/a" if v is None else f"{100 * v:+.1f} %"
+
+
+def run_reproduce(args: argparse.Namespace) -> int:
+    from zmpwalk.learn import CmaConfig, reproduce
+
+    robots = ROBOT_CHOICES if args.robot == "all" else (args.robot,)
+    config = CmaConfig(seed=args.seed, cost=args.cost)
+    executor = _executor(args)
+    failed = 0
+    try:
+        for robot in robots:
+            doc = reproduce(robot, args.out, config, executor, resume=args.resume, quick=args.quick,
+                            progress=_progress(args))
+            sm = doc["summary"]
+            failed += sm["scenarios"] - sm["scenarios_ok"] + sm["learned_fallen"]
+            print(f"{robot}: {sm['scenarios_ok']}/{sm['scenarios']} scenarios, mean reduction "
+                  f"{_pct(sm['mean_reduction_vs_offset'])} vs offset (paper +25.0 %), "
+                  f"{_pct(sm['mean_reduction_vs_best_fixed'])} vs best fixed, Joule "
+                  f"{_pct(sm['mean_joule_reduction_vs_offset'])}; {sm['learned_fallen']} learned fell; "
+                  f"{doc['session_wall_time_s']:.1f} s -> {args.out}/{robot}/report.md")
+    finally:
+        executor.close()
+    return 1 if failed else 0

@@ -1,0 +1,63 @@
+"""Fixed-height baselines: the walk at the learned offset C, and the best fixed height.
+
+The best fixed height minimises the same objective over ``C`` alone (all amplitudes 0) on
+``[C_rule - below, C_rule]`` with ``fixed_budget`` episodes (12 by default) in **two parallel
+rounds** instead of a sequential golden-section search, whose 12 serial episodes would idle all
+but one worker:
+
+1. a uniform grid of ``n1 = budget // 2`` heights from ``C_rule - below`` up to ``C_rule``, the
+   top one being the learning start itself (8 mm apart with the defaults);
+2. ``n2 = budget - n1`` heights around round 1's best, at ``+-k h / (n2 // 2 + 1)``,
+   ``k = 1..n2 // 2``, with ``h`` the grid spacing (+-2, 4, 6 mm by default), clipped to the range.
+
+Heights above the rule are not searched: by the rule's definition a fixed height more than a
+couple of millimetres higher leaves the legs' reach (see :mod:`zmpwalk.learn.bounds`). The
+learned offset is a fixed height too, so it takes part in the minimum: the best fixed height is
+never worse than the paper's baseline or the start. Resolution 2 mm: a unimodal cost with
+curvature ``k`` [cost/m^2] is then within ``k (1 mm)^2 / 2`` of its optimum.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from zmpwalk.learn.bounds import ParamSpace
+
+
+def fixed(height: float) -> np.ndarray:
+    """``(C, 0, 0, 0, 0)`` [m]."""
+    return np.array([float(height), 0.0, 0.0, 0.0, 0.0])
+
+
+def search_range(space: ParamSpace) -> tuple[float, float]:
+    """``(lowest, highest)`` fixed height searched [m]: from the box's bottom up to the rule."""
+    return float(space.lower[0]), float(space.rule_height)
+
+
+def first_round(space: ParamSpace, budget: int) -> list[float]:
+    """Heights [m] of round 1 (``budget // 2`` points; the last one is the rule height)."""
+    lo, hi = search_range(space)
+    return [float(c) for c in np.linspace(lo, hi, max(2, budget // 2))]
+
+
+def second_round(space: ParamSpace, budget: int, best: float) -> list[float]:
+    """Heights [m] of round 2 around ``best`` (clipped to the range, repeats dropped)."""
+    n1 = max(2, budget // 2)
+    n2 = budget - n1
+    lo, hi = search_range(space)
+    h = (hi - lo) / (n1 - 1)
+    m = n2 // 2
+    offsets = [s * k * h / (m + 1) for k in range(1, m + 1) for s in (-1.0, 1.0)]
+    if n2 % 2:
+        offsets.append(-(m + 1) * h / (m + 2))  # an odd extra point, on the lower side
+    out: list[float] = []
+    for o in offsets:
+        c = float(min(max(best + o, lo), hi))
+        if all(abs(c - x) > 1e-12 for x in out) and abs(c - best) > 1e-12:
+            out.append(c)
+    return out
+
+
+def best_fixed(evaluated: list[tuple[float, float, dict]]) -> tuple[float, float, dict]:
+    """``(C, cost, record)`` with the lowest cost (ties: the lowest C) among fixed-height walks."""
+    return min(evaluated, key=lambda e: (e[1], e[0]))

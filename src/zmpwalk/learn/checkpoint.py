@@ -1,0 +1,74 @@
+"""Atomic files: pickled checkpoints and JSON results (temp file in the same folder, fsync, rename).
+
+A reader sees either the previous complete file or the new complete one, never a torn write, so a
+run killed at any instant (SIGKILL included) resumes from its last finished iteration.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import pickle
+import tempfile
+from pathlib import Path
+
+from zmpwalk.errors import InvalidParameter
+
+FORMAT = 1  #: checkpoint format version
+
+
+def atomic_write_bytes(path, data: bytes) -> None:
+    """Write ``data`` to ``path`` atomically (creating its folder)."""
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, target)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+def save_checkpoint(path, state) -> None:
+    """Pickle ``state`` to ``path`` atomically."""
+    atomic_write_bytes(path, pickle.dumps({"format": FORMAT, "state": state}, protocol=5))
+
+
+def load_checkpoint(path):
+    """The state saved by :func:`save_checkpoint`.
+
+    Raises:
+        InvalidParameter: the file is not a zmpwalk checkpoint of this format.
+    """
+    try:
+        with open(path, "rb") as f:
+            blob = pickle.load(f)
+    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError) as exc:
+        raise InvalidParameter(f"checkpoint {str(path)!r} cannot be read ({exc})") from None
+    if not isinstance(blob, dict) or blob.get("format") != FORMAT:
+        raise InvalidParameter(f"checkpoint {str(path)!r} is not a zmpwalk checkpoint of format {FORMAT}")
+    return blob["state"]
+
+
+def _json_safe(obj):
+    """Replace non-finite floats by None (strict JSON has no NaN/inf)."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {str(k): _json_safe(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_json_safe(v) for v in obj]
+    if hasattr(obj, "tolist"):
+        return _json_safe(obj.tolist())
+    return obj
+
+
+def atomic_write_json(path, obj) -> None:
+    """Write ``obj`` as indented, strict JSON to ``path`` atomically."""
+    text = json.dumps(_json_safe(obj), indent=2, allow_nan=False)
+    atomic_write_bytes(path, (text + "\n").encode())

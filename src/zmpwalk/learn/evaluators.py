@@ -1,0 +1,133 @@
+"""Batch evaluators: a list of trials -> a list of plain result dicts, in the same order.
+
+A **trial** is the tuple ``(robot, step_length [m], step_period [s], height, duration [s])`` with
+``height`` = ``(C, b1, b2, a1, a2)`` [m] or ``None`` (the robot's fixed-height rule); a **result**
+is ``{"status": str, "message": str, "terms": dict}``, the fields of
+:class:`zmpwalk.sim.episode.EpisodeResult`. Both are plain data so that they pickle small and
+cheaply to worker processes and Dask workers.
+
+Evaluators are named ``"module:function"`` so that a worker imports them itself:
+
+* :data:`MUJOCO` (the default): builds :class:`~zmpwalk.sim.episode.EpisodeSpec` objects and calls
+  :func:`~zmpwalk.sim.episode.run_episodes` once per batch (one thread per worker).
+* :data:`FAKE`: a cheap, deterministic synthetic landscape with the same outcomes (falls, IK
+  failures, short walks); for tests and for trying the machinery without MuJoCo.
+* :data:`SLOW_FAKE`: the same with 20 ms per trial, so a test can kill a run mid-way.
+"""
+
+from __future__ import annotations
+
+import functools
+import importlib
+import math
+import time
+from collections.abc import Callable, Sequence
+
+from zmpwalk.errors import InvalidParameter, ZmpWalkError
+
+Trial = tuple  # (robot, step_length, step_period, height | None, duration)
+MUJOCO = "zmpwalk.learn.evaluators:mujoco_batch"
+FAKE = "zmpwalk.learn.evaluators:fake_batch"
+SLOW_FAKE = "zmpwalk.learn.evaluators:slow_fake_batch"
+
+
+@functools.lru_cache(maxsize=16)
+def resolve(name: str) -> Callable[[Sequence[Trial]], list[dict]]:
+    """The batch function named ``"module:function"``."""
+    module, sep, attr = name.partition(":")
+    if not sep or not module or not attr:
+        raise InvalidParameter(f"evaluator = {name!r} is not of the form 'module:function'")
+    try:
+        fn = getattr(importlib.import_module(module), attr)
+    except (ImportError, AttributeError) as exc:
+        raise InvalidParameter(f"evaluator = {name!r} cannot be imported ({exc})") from None
+    if not callable(fn):
+        raise InvalidParameter(f"evaluator = {name!r} is not callable")
+    return fn
+
+
+def run_batch(name: str, trials: Sequence[Trial]) -> list[dict]:
+    """Evaluate ``trials`` with the evaluator ``name`` (the function executors ship to workers)."""
+    out = resolve(name)(list(trials))
+    if len(out) != len(trials):
+        raise InvalidParameter(f"evaluator {name!r} returned {len(out)} results for {len(trials)} trials")
+    return out
+
+
+def mujoco_batch(trials: Sequence[Trial]) -> list[dict]:
+    """MuJoCo episodes for ``trials`` (one :func:`run_episodes` call, ``nthread=1``)."""
+    from zmpwalk.sim.episode import EpisodeSpec, run_episodes
+
+    specs = [
+        EpisodeSpec(robot=r, step_length=sl, step_period=sp,
+                    height=None if h is None else tuple(float(v) for v in h), duration=d)
+        for r, sl, sp, h, d in trials
+    ]
+    return [
+        {"status": str(res.status), "message": str(res.message), "terms": _plain(res.terms)}
+        for res in run_episodes(specs, nthread=1)
+    ]
+
+
+def _plain(terms) -> dict:
+    out = {}
+    for k, v in dict(terms or {}).items():
+        if isinstance(v, bool) or v is None:
+            out[k] = v
+        else:
+            try:
+                out[k] = float(v)
+            except (TypeError, ValueError):
+                out[k] = str(v)
+    return out
+
+
+def _rule(robot: str, step_length: float, step_period: float, duration: float) -> float:
+    from zmpwalk.walking import fixed_height  # cached per process
+
+    return float(fixed_height(robot, step_length, step_period, duration))
+
+
+def fake_episode(trial: Trial) -> dict:
+    """A synthetic episode: a smooth bowl with a fall region, an IK limit and a short-walk region.
+
+    With the rule height ``R`` (:func:`zmpwalk.walking.fixed_height`, the learning start): the energy is lowest at ``C = R - 12 mm``, ``b2 = -4 mm``,
+    ``a1 = 3 mm`` (about 30 % below the start), the robot falls when ``C < R - 35 mm`` (earlier the
+    lower), the IK fails when the peak height exceeds ``R + 12 mm``, and the walk comes up short
+    when ``|b1| > 12 mm``.
+    """
+    robot, step_length, step_period, height, duration = trial
+    try:
+        rule = _rule(robot, float(step_length), float(step_period), float(duration))
+    except ZmpWalkError as exc:
+        return {"status": "infeasible", "message": f"fake: {exc}", "terms": {}}
+    C, b1, b2, a1, a2 = (rule, 0.0, 0.0, 0.0, 0.0) if height is None else map(float, height)
+    d_cmd = float(step_length) * duration / float(step_period) * 0.8
+    if C + abs(b1) + abs(b2) + abs(a1) + abs(a2) > rule + 0.012:
+        return {"status": "unreachable", "message": "fake: leg out of reach", "terms": {}}
+    scale = 100.0 * (1.0 + 4.0 * step_length) / step_period
+    e = scale * (1.0 + 2.0e3 * (C - rule + 0.012) ** 2 + 4.0e3 * ((b2 + 0.004) ** 2 + (a1 - 0.003) ** 2
+                                                               + b1**2 + a2**2) - 0.29)
+    terms = {
+        "sum_tau2": e, "joule_energy_J": 0.05 * e + 2.0 * abs(a2) * scale, "mech_work_J": 0.01 * e,
+        "distance_m": d_cmd, "commanded_distance_m": d_cmd, "fallen": False,
+        "time_to_fall_s": duration, "zmp_rms_error_m": 0.005, "tracking_rms_rad": 0.01,
+    }
+    terms["cot"] = terms["joule_energy_J"] / (5.0 * 9.81 * d_cmd) if d_cmd > 0 else math.inf
+    if C < rule - 0.035:
+        t_fall = max(0.0, duration * (1.0 - (rule - 0.035 - C) / 0.005))
+        terms.update(fallen=True, time_to_fall_s=t_fall, sum_tau2=e * t_fall / duration)
+    elif abs(b1) > 0.012:
+        terms["distance_m"] = d_cmd * 0.5
+    return {"status": "ok", "message": "", "terms": terms}
+
+
+def fake_batch(trials: Sequence[Trial]) -> list[dict]:
+    """:func:`fake_episode` for each trial."""
+    return [fake_episode(t) for t in trials]
+
+
+def slow_fake_batch(trials: Sequence[Trial]) -> list[dict]:
+    """:func:`fake_batch` taking 20 ms per trial."""
+    time.sleep(0.02 * len(trials))
+    return fake_batch(trials)

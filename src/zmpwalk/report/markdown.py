@@ -1,0 +1,120 @@
+"""``report.md`` of one robot's reproduction: table beside the paper, figures, heat map, notes."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from zmpwalk.learn.checkpoint import atomic_write_bytes
+from zmpwalk.learn.grid import PAPER_FIGURES
+from zmpwalk.report import figures as F
+
+
+def _pct(v) -> str:
+    return "n/a" if v is None else f"{100 * v:+.1f} %"
+
+
+def _num(v, fmt="{:.4g}") -> str:
+    return "n/a" if v is None else fmt.format(v)
+
+
+def _mm(v) -> str:
+    return f"{1e3 * v:.1f}"
+
+
+def table(doc: dict) -> list[str]:
+    rows = [
+        "| L [m] | T [s] | C [mm] | b1, b2, a1, a2 [mm] | sum tau^2 learned | at offset C | best fixed "
+        "(C [mm]) | reduction vs offset (paper: 25 % mean) | vs best fixed | Joule learned / offset [J] "
+        "| Joule reduction vs offset | learned walk 10 s |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for s in doc["scenarios"]:
+        if s.get("status") != "ok":
+            rows.append(f"| {s['step_length_m']:.2f} | {s['step_period_s']:.1f} | {s['status']}: "
+                        f"{s.get('message', '')} |||||||||")
+            continue
+        p = s["params"]
+        walk = "fell" if s["fallen_learned"] else f"ok, {_num(s.get('distance_learned_m'), '{:.2f}')} m"
+        rows.append(
+            f"| {s['step_length_m']:.2f} | {s['step_period_s']:.1f} | {_mm(p['C'])} | "
+            f"{', '.join(_mm(p[k]) for k in ('b1', 'b2', 'a1', 'a2'))} | "
+            f"{_num(s['sum_tau2_learned'])} | {_num(s['sum_tau2_fixed_offset'])} | "
+            f"{_num(s['sum_tau2_best_fixed'])} ({_mm(s['best_fixed_height_m'])}) | "
+            f"{_pct(s['reduction_vs_offset'])} | {_pct(s['reduction_vs_best_fixed'])} | "
+            f"{_num(s['joule_learned_J'])} / {_num(s['joule_fixed_offset_J'])} | "
+            f"{_pct(s['joule_reduction_vs_offset'])} | {walk} |"
+        )
+    return rows
+
+
+def write_report(doc: dict, folder) -> Path:
+    """Write ``folder/report.md`` and its figures in ``folder/figures``; returns the report path."""
+    folder = Path(folder)
+    figdir = folder / "figures"
+    sm = doc["summary"]
+    cfg = doc["config"]
+    lines = [
+        f"# Reproduction: {doc['robot']}" + (" (quick demo, reduced budget)" if doc.get("quick") else ""),
+        "",
+        f"CMA-ES (pycma), population {cfg['popsize']}, {cfg['iterations']} iterations "
+        f"({cfg['popsize'] * cfg['iterations']} trials) per scenario, seed {cfg['seed']}, "
+        f"sigma0 {cfg['sigma0']} (normalised), cost `{cfg['cost']}`; best fixed height from "
+        f"{cfg['fixed_budget']} episodes. Executor: {doc['executor']}. Wall time "
+        f"{doc['wall_time_s']:.1f} s ({sm['scenarios_ok']}/{sm['scenarios']} scenarios finished).",
+        "",
+        "## Headline, measured beside the paper",
+        "",
+        "| mean reduction | measured | paper |",
+        "|---|---|---|",
+        f"| sum tau^2 vs fixed height at learned offset C | {_pct(sm['mean_reduction_vs_offset'])} "
+        f"| {_pct(sm['paper_mean_reduction_vs_offset'])} |",
+        f"| sum tau^2 vs best fixed height | {_pct(sm['mean_reduction_vs_best_fixed'])} | not reported |",
+        f"| sum tau^2 vs fixed-height rule (learning start) | {_pct(sm['mean_reduction_vs_rule'])} "
+        "| not reported |",
+        f"| Joule energy vs offset C | {_pct(sm['mean_joule_reduction_vs_offset'])} | not reported |",
+        f"| Joule energy vs best fixed height | {_pct(sm['mean_joule_reduction_vs_best_fixed'])} "
+        "| not reported |",
+        "",
+        f"Learned gaits re-evaluated for 10 s: {sm['scenarios_ok'] - sm['learned_fallen']} walked, "
+        f"{sm['learned_fallen']} fell. Reduction = 1 - learned / baseline (positive: the learned walk "
+        "is cheaper). The paper reports only the 25 % mean, no per-scenario numbers.",
+        "",
+        "## Per scenario",
+        "",
+        *table(doc),
+        "",
+    ]
+    heat = F.plot_heatmap(doc, figdir / "heatmap_reduction.png")
+    if heat:
+        lines += ["## Reduction over the grid", "", f"![heat map]({heat.relative_to(folder)})", ""]
+    conv = F.plot_convergence_grid(doc, figdir / "convergence_all.png")
+    if conv:
+        lines += ["## Convergence, all scenarios", "", f"![convergence]({conv.relative_to(folder)})", ""]
+    lines += ["## The paper's figure scenarios (Figs. 4-9)", ""]
+    for s in doc["scenarios"]:
+        key = (round(s["step_length_m"], 3), round(s["step_period_s"], 3))
+        if key not in {(round(a, 3), round(b, 3)) for a, b in PAPER_FIGURES} and len(doc["scenarios"]) > 2:
+            continue
+        figs = F.write_scenario_figures(s, figdir)
+        lines.append(f"### step {s['step_length_m']:.2f} m, period {s['step_period_s']:.1f} s")
+        lines.append("")
+        lines += [f"![{k}]({p.relative_to(folder)})" for k, p in figs.items()]
+        lines.append("")
+    lines += [
+        "## Video",
+        "",
+        "A side-by-side video of a learned walk and its fixed-height walk will be rendered with "
+        "`zmpwalk.sim.render` (not written by this command yet).",
+        "",
+        "## Method notes",
+        "",
+        "- Search box (normalised to [0, 1]^5): C in [rule - 4 cm, rule + 1 cm], |b1|, |b2|, |a1|, "
+        "|a2| <= 15 mm; start = the fixed-height rule walk (zero amplitudes).",
+        *[f"- Penalty `{k}`: {v}" for k, v in doc["penalties"].items()],
+        "- Baselines: (a) the paper's fixed height at the learned offset C; (b) the best fixed height "
+        "over the same C range (two parallel rounds; the rule and learned C count too).",
+        "",
+    ]
+    path = folder / "report.md"
+    atomic_write_bytes(path, "\n".join(lines).encode())
+    return path
