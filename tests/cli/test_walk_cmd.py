@@ -1,0 +1,132 @@
+"""``zmpwalk walk``: JSON terms by name, plot and video files, one-line errors with exit code 2."""
+
+import json
+import math
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from zmpwalk.cli.main import main
+from zmpwalk.cli.walk_cmd import json_safe
+
+#: Key names the issue fixes for ``--json`` (plus the runner's other terms).
+ISSUE_KEYS = {"sum_tau2", "joule_energy_J", "mech_work_J", "cot", "distance_m", "fallen",
+              "time_to_fall_s", "zmp_rms_error_m", "tracking_rms_rad"}
+WALK = ["walk", "--robot", "nao-v5", "--step-length", "0.06", "--step-period", "0.4",
+        "--duration", "3"]
+
+
+def _strict_json(text: str) -> dict:
+    def reject(name):
+        raise AssertionError(f"non-standard JSON constant {name}")
+
+    return json.loads(text, parse_constant=reject)
+
+
+def test_walk_json_plot_video(tmp_path, capsys):
+    png, mp4 = tmp_path / "figs" / "walk.png", tmp_path / "vid" / "deep" / "walk.mp4"
+    rc = main([*WALK, "--json", "--plot", str(png), "--video", str(mp4), "--video-size", "160x120"])
+    out = capsys.readouterr().out
+    assert rc == 0
+    rep = _strict_json(out)
+    assert ISSUE_KEYS <= rep.keys()
+    assert rep["status"] == "ok" and rep["message"] == ""
+    assert rep["height_rule"] == "fixed" and len(rep["height_m"]) == 5
+    assert 0.2 < rep["height_m"][0] < 0.3 and rep["height_m"][1:] == [0.0] * 4
+    assert isinstance(rep["fallen"], bool)
+    for key in ISSUE_KEYS - {"fallen", "cot"}:
+        assert isinstance(rep[key], float) and math.isfinite(rep[key]), key
+    assert rep["files"] == {"plot": str(png), "video": str(mp4)}
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 50_000
+    assert mp4.stat().st_size > 1_000
+    names = sorted(p.name for p in tmp_path.rglob("*"))
+    assert names == ["deep", "figs", "vid", "walk.mp4", "walk.png"]  # no temporary files left
+
+
+def test_walk_table_with_given_height(capsys):
+    rc = main([*WALK, "--height", "0.25,0,0.002,0,0"])
+    out = capsys.readouterr().out
+    assert rc == 0
+    assert out.startswith("nao-v5: step 0.06 m every 0.4 s for 3 s, height C,b1,b2,a1,a2 = "
+                          "0.2500, 0.0000, 0.0020, 0.0000, 0.0000 m (given)\nstatus: ok\n")
+    assert re.search(r"^  sum_tau2 +[0-9.e+]+ N\^2 m\^2$", out, re.M)
+    assert re.search(r"^  fallen +(True|False)$", out, re.M)
+
+
+def test_json_safe_makes_non_finite_null():
+    rep = json_safe({"cot": float("inf"), "a": np.float64(1.5), "n": [np.nan, np.int64(3)],
+                     "ok": np.bool_(True)})
+    assert json.dumps(rep, allow_nan=False) == '{"cot": null, "a": 1.5, "n": [null, 3], "ok": true}'
+
+
+def test_simulation_failure_exits_1_after_printing(monkeypatch, capsys):
+    import zmpwalk.sim.episode as episode
+
+    def failing(spec, *, record=True):
+        return episode.EpisodeResult(spec, "simulation_error", "non-finite simulation state at t = 1.000 s")
+
+    monkeypatch.setattr(episode, "run_episode", failing)
+    rc = main([*WALK, "--height", "0.25,0,0,0,0", "--json"])
+    out, err = capsys.readouterr()
+    assert rc == 1
+    assert _strict_json(out)["status"] == "simulation_error"
+    assert err == "zmpwalk: error: simulation failed: non-finite simulation state at t = 1.000 s\n"
+
+
+BASE = ["walk", "--robot", "nao-v5", "--step-length", "0.1", "--step-period", "0.4", "--duration", "3"]
+
+
+@pytest.mark.parametrize(
+    "args,pattern",
+    [
+        (["walk", "--robot", "nao-v6", "--step-length", "0.1", "--step-period", "0.4"],
+         r"argument --robot: invalid choice: 'nao-v6' \(choose from 'nao-v5', 'nao-rcss3d'\)$"),
+        (["walk", "--robot", "nao-v5", "--step-length", "nan", "--step-period", "0.4"],
+         r"argument --step-length: 'nan' is not finite$"),
+        (["walk", "--robot", "nao-v5", "--step-length", "0.1", "--step-period", "5"],
+         r"step_period = 5 s is out of range; expected 0\.2 <= step_period <= 2$"),
+        ([*BASE, "--height=-0.1,0,0,0,0"],
+         r"cannot plan nao-v5 at 0\.1 m / 0\.4 s: C = -0\.1 m is infeasible; "
+         r"expected a CoM height C > 0$"),
+        ([*BASE, "--height", "0.26,0,0.05,0,0"],
+         r"cannot plan nao-v5 at 0\.1 m / 0\.4 s: g \+ zdd = -[0-9.]+ m/s\^2 at t = [0-9.]+ s "
+         r"is infeasible \(the CoM would fall faster than gravity\); expected g \+ zdd > 0$"),
+        ([*BASE, "--height", "nan,0,0,0,0"], r"argument --height: 'nan' is not finite$"),
+        ([*BASE, "--height", "0.26"],
+         r"argument --height: '0\.26' is neither 'fixed' nor 5 comma-separated values "
+         r"C,b1,b2,a1,a2$"),
+        (["walk", "--robot", "nao-v5", "--step-length", "0.3", "--step-period", "0.4"],
+         r"cannot plan nao-v5 at 0\.3 m / 0\.4 s: .*out of reach.*$"),
+        ([*BASE, "--video", "v.mp4", "--video-size", "100x100"],
+         r"video size = 100x100 px is invalid; expected multiples of 8 within 16\.\.1280 x "
+         r"16\.\.720 \(the offscreen buffer\)$"),
+    ],
+    ids=["robot", "nan", "period", "negative-C", "g+zdd", "nan-height", "height-format",
+         "unreachable", "video-size"],
+)
+def test_bad_input_exits_2_with_one_line(tmp_path, monkeypatch, capsys, args, pattern):
+    monkeypatch.chdir(tmp_path)
+    rc = main([*args, "--plot", "w.png"])
+    out, err = capsys.readouterr()
+    assert rc == 2 and out == ""
+    assert err.count("\n") == 1 and re.match(r"zmpwalk: error: " + pattern, err.rstrip("\n")), err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_unreachable_step_from_console_has_no_traceback():
+    proc = subprocess.run(
+        [sys.executable, "-m", "zmpwalk.cli.main", *BASE[:3], "--step-length", "0.3",
+         "--step-period", "0.4"], capture_output=True, text=True,
+    )
+    assert proc.returncode == 2 and proc.stdout == ""
+    assert proc.stderr.startswith("zmpwalk: error: cannot plan nao-v5 at 0.3 m / 0.4 s: ")
+    assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr
+
+
+def test_help_says_how_to_pass_a_negative_height(capsys):
+    with pytest.raises(SystemExit):
+        main(["walk", "--help"])
+    assert "--height=..." in " ".join(capsys.readouterr().out.split())
