@@ -1,0 +1,273 @@
+"""The speed-change experiment (paper Sect. 5, Figs. 10-11): three methods, N perturbed trials.
+
+A trial walks ``duration`` seconds at the first speed and is commanded the second at
+``t_command = at + jitter``. The **footsteps change the same way in every method**:
+:meth:`StepSequence.from_schedule` gives each step the command in force when the step starts, so
+the first step of the new speed is the first step starting at or after ``t_command``; its start
+``t_boundary`` (a lift-off) is *the step boundary*. Only the height differs:
+
+* ``abrupt``: the Fourier height switches from the first speed's to the second's at
+  ``t_command``, mid-step (the paper's Fig. 11);
+* ``latched``: it switches at ``t_boundary``;
+* ``cpg``: the CPG taught the first speed before the walk has its teaching signal switched at
+  ``t_command``; its output is the height (Fig. 10), see :mod:`zmpwalk.transition.sources`.
+
+The second speed's series is phase-locked to its own steps: time origin ``t_boundary`` (one stride
+earlier when the boundary step swings the other foot than the walk's first step), so each series
+meets its steps at the same phase as in a constant-speed walk. Heights come from
+:mod:`zmpwalk.transition.heights`; perturbations from :mod:`zmpwalk.transition.perturb`; the
+three methods of a trial share its perturbation. All 3 N episodes run in one ``mujoco.rollout``.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from zmpwalk.errors import InvalidParameter, ZmpWalkError
+from zmpwalk.gait import FourierHeight, StepSequence, WalkPlan, build_timeline, plan_walk
+from zmpwalk.gait.params import StepCommand
+from zmpwalk.robot import ROBOT_NAMES, get_robot
+from zmpwalk.sim.episode import EpisodeSpec, prepare_plan, simulate
+from zmpwalk.sim.model import load_sim_model
+from zmpwalk.transition import perturb
+from zmpwalk.transition.heights import HeightTable, speed_height
+from zmpwalk.transition.metrics import switch_metrics
+from zmpwalk.transition.sources import (
+    CPG_BLEND_DURATION,
+    ONLINE_ETA_BIAS,
+    SwitchedFourier,
+    cpg_source,
+    faded,
+    learned_cpg,
+)
+from zmpwalk.validate import check_choice, check_range
+
+METHODS = ("abrupt", "latched", "cpg")
+#: Steps of the new speed the change must leave before the walk stops [-].
+MIN_NEW_STEPS = 2
+
+
+@dataclass(frozen=True)
+class TransitionSpec:
+    """One experiment.
+
+    Attributes:
+        robot: ``"nao-v5"`` or ``"nao-rcss3d"``.
+        before, after: ``(step_length [m], step_period [s])`` of the two speeds.
+        at: nominal command time [s] from the start of the walk.
+        trials: number of perturbed trials [-], >= 1.
+        duration: walk length [s].
+        seed: seed of the perturbations.
+        table: learned heights ``{(L, T): (C, b1, b2, a1, a2)}`` [m]; missing speeds get the default.
+    """
+
+    robot: str
+    before: tuple[float, float]
+    after: tuple[float, float]
+    at: float
+    trials: int = 10
+    duration: float = 10.0
+    seed: int = 0
+    table: HeightTable = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        check_choice("robot", self.robot, ROBOT_NAMES)
+        for name in ("before", "after"):
+            v = tuple(getattr(self, name))
+            if len(v) != 2:
+                raise InvalidParameter(
+                    f"{name} has {len(v)} values; expected (step length [m], step period [s])")
+            c = StepCommand(*v)
+            object.__setattr__(self, name, (c.step_length, c.step_period))
+        check_range("duration", self.duration, 2.0, 120.0, "s")
+        check_range("at", self.at, 0.0, self.duration, "s")
+        if int(self.trials) != self.trials or self.trials < 1:
+            raise InvalidParameter(f"trials = {self.trials} is out of range; expected trials >= 1")
+
+
+def change_range(spec: TransitionSpec) -> tuple[float, float]:
+    """Command times ``(lo, hi]`` [s] that leave a step of the first speed before the change and
+    :data:`MIN_NEW_STEPS` of the second after it (the switch jitter not included)."""
+    from zmpwalk.walking import robot_gait
+
+    g = robot_gait(get_robot(spec.robot), *spec.before)
+    (_, T1), (_, T2) = spec.before, spec.after
+    ss2 = (1.0 - g.double_support_ratio) * T2
+    latest = spec.duration - g.stop_shift_duration - g.stop_hold_duration - ss2 - MIN_NEW_STEPS * T2
+    lo = g.first_step_time
+    n = int(np.floor((latest - lo) / T1 + 1e-9))
+    if n < 1:
+        raise InvalidParameter(
+            f"duration = {spec.duration:g} s is too short for a change from {spec.before} to "
+            f"{spec.after}; expected room for a step of each speed")
+    return lo, lo + n * T1
+
+
+def check_change_time(spec: TransitionSpec) -> None:
+    """Raise InvalidParameter when ``at`` +- the jitter leaves the walk (see :func:`change_range`)."""
+    lo, hi = change_range(spec)
+    j = perturb.SWITCH_JITTER
+    if not (lo + j < spec.at <= hi - j):
+        raise InvalidParameter(
+            f"at = {spec.at:g} s is outside the walk; expected {lo + j:g} < at <= {hi - j:g} s "
+            f"(a step of each speed around the change, {MIN_NEW_STEPS} after it, switch jitter "
+            f"+-{j:g} s)")
+
+
+@dataclass(frozen=True)
+class TrialPlan:
+    """A planned trial: ``plan`` of ``method`` with the change at ``t_command`` and the first new
+    step at ``t_boundary`` [s]."""
+
+    method: str
+    trial: int
+    perturbation: perturb.Perturbation
+    t_command: float
+    t_boundary: float
+    plan: WalkPlan
+    heights: tuple[FourierHeight, FourierHeight]
+
+
+def _heights(spec: TransitionSpec) -> tuple[tuple[np.ndarray, str], tuple[np.ndarray, str]]:
+    return (speed_height(spec.robot, *spec.before, spec.table),
+            speed_height(spec.robot, *spec.after, spec.table))
+
+
+def plan_trial(spec: TransitionSpec, method: str, trial: int = 0,
+               p: perturb.Perturbation = perturb.NOMINAL) -> TrialPlan:
+    """Plan one trial of ``method`` (raises the planner's Infeasible / InvalidParameter)."""
+    from zmpwalk.walking import robot_gait
+
+    check_choice("method", method, METHODS)
+    (v1, _), (v2, _) = _heights(spec)
+    (L1, T1), (L2, T2) = spec.before, spec.after
+    gait = robot_gait(get_robot(spec.robot), L1, T1)
+    t_cmd = spec.at + p.switch_jitter
+    seq = StepSequence.from_schedule(gait, [(0.0, L1, T1), (t_cmd, L2, T2)], spec.duration)
+    starts = gait.first_step_time + np.concatenate([[0.0], np.cumsum([s.step_period
+                                                                      for s in seq.steps])])
+    k_b = int(np.searchsorted(starts, t_cmd - 1e-9))
+    new = StepCommand(L2, T2)
+    if not 1 <= k_b <= len(seq.steps) - MIN_NEW_STEPS or seq.steps[k_b] != new:
+        check_change_time(spec)
+        raise InvalidParameter(
+            f"the change at {t_cmd:g} s leaves fewer than {MIN_NEW_STEPS} steps of the new speed")
+    t_b = float(starts[k_b])
+    last_landing = build_timeline(seq, spec.duration).footsteps[-1].t_land
+    f1 = FourierHeight.from_vector(v1, T1, t0=gait.first_step_time)
+    f2 = FourierHeight.from_vector(v2, T2, t0=t_b - (k_b % 2) * T2)
+    if method == "cpg":
+        src = cpg_source(f1, f2, t_cmd)[0]
+    else:
+        src = SwitchedFourier(f1, f2, t_cmd if method == "abrupt" else t_b)
+    height = faded(src, v1[0], v2[0], gait.first_step_time, last_landing)
+    plan = plan_walk(seq, height, spec.duration)
+    return TrialPlan(method, trial, p, t_cmd, t_b, plan, (f1, f2))
+
+
+@dataclass(frozen=True)
+class TransitionResult:
+    """``doc``: the JSON document (see :func:`run_transition`); ``plans``: every trial's plan."""
+
+    doc: dict
+    plans: dict[str, list[TrialPlan]]
+
+
+def _mean(values) -> float | None:
+    v = [x for x in values if x is not None]
+    return float(np.mean(v)) if v else None
+
+
+def _summary(outcomes: list[dict]) -> dict:
+    walked = [o for o in outcomes if o["status"] == "ok" and not o["fallen"]]
+    fell = [o for o in outcomes if o["fallen"]]
+    return {
+        "falls": len(fell),
+        "sim_errors": sum(o["status"] != "ok" for o in outcomes),
+        "peak_zdd": max(o["peak_zdd"] for o in outcomes),
+        "peak_zdd_mean": _mean(o["peak_zdd"] for o in outcomes),
+        "peak_zdd_analytic": max(o["peak_zdd_analytic"] for o in outcomes),
+        "max_dz_step_m": max(o["max_dz_step"] for o in outcomes),
+        "max_dzd_step_m_s": max(o["max_dzd_step"] for o in outcomes),
+        "mean_sum_tau2": _mean(o["sum_tau2"] for o in outcomes),
+        "mean_sum_tau2_walked": _mean(o["sum_tau2"] for o in walked),
+        "mean_joule_energy_J": _mean(o["joule_energy_J"] for o in outcomes),
+        "mean_time_to_fall_s": _mean(o["time_to_fall_s"] for o in fell),
+        "outcomes": outcomes,
+    }
+
+
+def run_transition(spec: TransitionSpec, *, nthread: int = 2,
+                   methods: tuple[str, ...] = METHODS) -> TransitionResult:
+    """Plan, simulate and measure every trial of every method.
+
+    Returns the document ``{"trials": N, "methods": {m: {"falls", "peak_zdd", ...}}, ...}``:
+    per method the falls, the largest ``peak_zdd`` over the trials (and its mean, see
+    :mod:`zmpwalk.transition.metrics`), mean ``sum_tau2`` over all trials and over those that
+    did not fall, mean Joule energy, mean time to fall over the trials that fell (None if none),
+    and each trial's outcome.
+
+    Raises:
+        InvalidParameter: ``at`` outside the walk.
+        ZmpWalkError: a trial's plan or IK cannot be built (the message names method and trial).
+    """
+    t0 = time.perf_counter()
+    check_change_time(spec)
+    for m in methods:
+        check_choice("method", m, METHODS)
+    (v1, src1), (v2, src2) = _heights(spec)
+    draws = perturb.draw(spec.trials, spec.seed)
+    sm = load_sim_model(spec.robot)
+    espec = EpisodeSpec(spec.robot, *spec.after, duration=spec.duration)
+    plans: dict[str, list[TrialPlan]] = {m: [] for m in methods}
+    prepared, models, keys = [], [], []
+    for m in methods:
+        for k, p in enumerate(draws):
+            try:
+                tp = plan_trial(spec, m, k, p)
+                prepared.append(prepare_plan(espec, tp.plan))
+            except ZmpWalkError as exc:
+                exc.args = (f"{m} trial {k}: {exc}", *exc.args[1:])
+                raise
+            plans[m].append(tp)
+            models.append(perturb.perturbed_model(sm, p))
+            keys.append((m, k))
+    results = simulate(prepared, nthread=nthread, models=models)
+    outcomes: dict[str, list[dict]] = {m: [] for m in methods}
+    for (m, k), res in zip(keys, results, strict=True):
+        tp = plans[m][k]
+        terms = res.terms
+        outcomes[m].append({
+            "trial": k, "status": res.status, "message": res.message,
+            "switch_time_s": tp.t_command, "step_boundary_s": tp.t_boundary,
+            **tp.perturbation.as_dict(),
+            "fallen": bool(terms.get("fallen", False)),
+            "time_to_fall_s": terms.get("time_to_fall_s") if terms.get("fallen") else None,
+            "sum_tau2": terms.get("sum_tau2"),
+            "joule_energy_J": terms.get("joule_energy_J"),
+            "distance_m": terms.get("distance_m"),
+            **switch_metrics(tp.plan, tp.t_command, tp.t_boundary),
+        })
+    learn = learned_cpg(plans[methods[0]][0].heights[0]) if "cpg" in methods else None
+    doc = {
+        "robot": spec.robot,
+        "from": {"step_length_m": spec.before[0], "step_period_s": spec.before[1],
+                 "height": v1.tolist(), "height_source": src1},
+        "to": {"step_length_m": spec.after[0], "step_period_s": spec.after[1],
+               "height": v2.tolist(), "height_source": src2},
+        "at_s": spec.at, "duration_s": spec.duration, "seed": spec.seed,
+        "trials": spec.trials,
+        "perturbations": {"switch_jitter_s": perturb.SWITCH_JITTER,
+                          "torso_mass_spread": perturb.MASS_SPREAD,
+                          "friction_range": list(perturb.FRICTION_RANGE), "pushes": None},
+        "cpg": None if learn is None else {
+            "learn_converged": learn.converged, "learn_duration_s": learn.duration,
+            "learn_final_error_m": learn.final_error, "online_eta_bias": ONLINE_ETA_BIAS,
+            "blend_duration_s": CPG_BLEND_DURATION},
+        "methods": {m: _summary(outcomes[m]) for m in methods},
+        "wall_s": time.perf_counter() - t0,
+    }
+    return TransitionResult(doc, plans)

@@ -1,0 +1,141 @@
+"""Height sources of a speed change, one per method, all faded in and out like a plain walk.
+
+* :class:`SwitchedFourier`: the Fourier height of the first speed, then that of the second from
+  ``t_switch`` on. With ``t_switch`` = the command time it is the paper's abrupt switch (Fig. 11);
+  with ``t_switch`` = the first step of the new speed it is the latched switch. z jumps by
+  ``F2(t_switch) - F1(t_switch)``.
+* :func:`cpg_source`: the programmed CPG (:mod:`zmpwalk.cpg`), taught the first speed before the
+  walk; its teaching signal switches at the command time and its output ``(z, zd, zdd)`` is the
+  height (paper Fig. 10). For the horizontal solve the planner gets future z by integrating a copy
+  of the CPG forward with the planned teaching schedule (:class:`zmpwalk.cpg.CpgHeightSource`).
+
+Every source is wrapped in :class:`Faded`: ``z = c + e(t) (z_src - c)`` with the envelope ``e`` of
+:class:`zmpwalk.gait.envelope.FadedHeight` (0 -> 1 over the 0.5 s before the first step, 1 -> 0
+over the 0.5 s after the last landing) and ``c`` the first speed's offset during the fade-in, the
+second's during the fade-out, so the robot starts and ends at rest exactly as a constant-speed
+walk does (:func:`zmpwalk.walking.walk_height`). The change must lie between the two fades.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from zmpwalk.cpg import CpgHeightSource, CpgModulator, HopfParams, LearnResult, learn
+from zmpwalk.gait import FourierHeight
+from zmpwalk.gait.envelope import FadedHeight
+from zmpwalk.walking.targets import HEIGHT_FADE_DURATION
+
+#: Offset learning rate of the CPG while it runs online [1/s]. It learns the first speed with the
+#: default :class:`HopfParams` (``eta_bias = 0.5/s``: slow enough not to steal the fundamental from
+#: oscillator 0 while learning from scratch); once programmed it runs with ``eta_bias = 4/s``, so
+#: the offset follows a change of C with a time constant of 0.25 s. Measured (default heights,
+#: change at 4 s): with 0.5/s the CoM stays up to 9 mm above the new speed's heights for a second
+#: and the longer steps' legs run 1-4 mm out of reach (nao-v5 and nao-rcss3d, both speed pairs);
+#: 2/s still fails by 0.4-1 mm on two of the four; 4/s plans all four, peak |zdd| 0.45-0.66 m/s^2.
+ONLINE_ETA_BIAS = 4.0
+
+#: Cross-fade of the CPG's teaching signal at a command [s] (CpgModulator's default: half the
+#: shortest step of the grid; with 0 the output's velocity jumps, see CpgModulator).
+CPG_BLEND_DURATION = 0.2
+
+
+@dataclass(frozen=True)
+class SwitchedFourier:
+    """``before`` until ``t_switch`` [s], ``after`` from then on (a HeightSource)."""
+
+    before: FourierHeight
+    after: FourierHeight
+    t_switch: float
+
+    def predict(self, t_now: float, t: np.ndarray):
+        t = np.asarray(t, float)
+        a, b = self.before.predict(t_now, t), self.after.predict(t_now, t)
+        late = t >= self.t_switch - 1e-9  # a switch on a sample time takes that sample
+        return tuple(np.where(late, y, x) for x, y in zip(a, b, strict=True))
+
+
+@dataclass(frozen=True)
+class Faded:
+    """``source`` with its oscillation faded in over ``[on_start, on_end]`` about ``c_on`` [m] and
+    out over ``[off_start, off_end]`` about ``c_off`` [m] (times [s]); a HeightSource.
+
+    ``zd = e' (z - c) + e zd_src``, ``zdd = e'' (z - c) + 2 e' zd_src + e zdd_src``.
+    """
+
+    source: Any
+    on_start: float
+    on_end: float
+    off_start: float
+    off_end: float
+    c_on: float
+    c_off: float
+
+    def envelope(self, t):
+        """``(e, e', e'')`` [-], [1/s], [1/s^2] at times ``t`` [s]."""
+        dummy = FourierHeight.fixed(1.0)
+        return FadedHeight(dummy, self.on_start, self.on_end, self.off_start,
+                           self.off_end).envelope(t)
+
+    def predict(self, t_now: float, t: np.ndarray):
+        t = np.asarray(t, float)
+        z, zd, zdd = (np.asarray(v, float) for v in _three(self.source.predict(t_now, t), t))
+        e, de, dde = self.envelope(t)
+        c = np.where(t < 0.5 * (self.on_end + self.off_start), self.c_on, self.c_off)
+        osc = z - c
+        return c + e * osc, de * osc + e * zd, dde * osc + 2 * de * zd + e * zdd
+
+
+def _three(out, t):
+    out = tuple(out)
+    if len(out) == 3:
+        return out
+    z, zdd = out
+    return z, np.gradient(z, t, edge_order=2), zdd
+
+
+def faded(source: Any, c_on: float, c_off: float, first_step_time: float,
+          last_landing: float) -> Faded:
+    """Wrap ``source`` with the walk's fade-in before ``first_step_time`` and fade-out after
+    ``last_landing`` [s] (each :data:`HEIGHT_FADE_DURATION` long)."""
+    f = HEIGHT_FADE_DURATION
+    return Faded(source, first_step_time - f, first_step_time, last_landing, last_landing + f,
+                 c_on, c_off)
+
+
+@functools.lru_cache(maxsize=32)
+def _learned(signal: FourierHeight, params: HopfParams) -> LearnResult:
+    return learn(signal, params=params)
+
+
+def learned_cpg(signal: FourierHeight, params: HopfParams | None = None) -> LearnResult:
+    """The CPG taught ``signal`` from its default initial state (cached; deterministic).
+
+    The learned state's time is a whole number of strides ``2 L`` after the start, so it is
+    retimed to 0 by the caller without changing the phase (``CpgState.retimed``).
+    """
+    return _learned(signal, params or HopfParams())
+
+
+def cpg_source(before: FourierHeight, after: FourierHeight, t_command: float,
+               params: HopfParams | None = None, *, online_eta_bias: float | None = ONLINE_ETA_BIAS,
+               blend_duration: float = CPG_BLEND_DURATION) -> tuple[CpgHeightSource, LearnResult]:
+    """A fresh planner height source: the CPG taught ``before`` with ``params``, then run online
+    with ``eta_bias = online_eta_bias`` [1/s] (None: keep ``params``') and commanded ``after`` at
+    ``t_command`` [s]. Returns the source (stateful: one per plan) and the learning record."""
+    params = params or HopfParams()
+    res = learned_cpg(before, params)
+    if online_eta_bias is not None:
+        params = dataclasses.replace(params, eta_bias=online_eta_bias)
+    stride = 2.0 * before.period
+    shift = res.state.t - round(res.state.t / stride) * stride
+    if abs(shift) > 1e-6:  # pragma: no cover - learn() always runs whole strides from t = 0
+        raise RuntimeError(f"learned CPG time {res.state.t:g} s is not a whole number of strides")
+    state = res.state.retimed(0.0)  # a whole number of strides earlier: same phase
+    cpg = CpgModulator(state, before, params, blend_duration=blend_duration)
+    cpg.command(after, t_switch=t_command)
+    return CpgHeightSource(cpg), res

@@ -1,0 +1,53 @@
+"""The experiment in MuJoCo: document shape, the CPG's peak below the switches', determinism.
+
+Short walks (6 s, 2 trials, change at 2.5 s) keep it to a few seconds.
+"""
+
+import json
+
+import pytest
+
+from zmpwalk.transition import METHODS, TransitionSpec, run_transition
+
+SPEC = TransitionSpec("nao-v5", (0.06, 0.8), (0.10, 0.6), at=2.5, trials=2, duration=6.0, seed=3)
+
+
+@pytest.fixture(scope="module")
+def result():
+    return run_transition(SPEC)
+
+
+def test_document(result):
+    doc = result.doc
+    assert doc["trials"] == 2 and set(doc["methods"]) == set(METHODS)
+    json.dumps(doc, allow_nan=False)
+    for m, s in doc["methods"].items():
+        assert 0 <= s["falls"] <= 2 and s["sim_errors"] == 0, m
+        assert len(s["outcomes"]) == 2
+        for o in s["outcomes"]:
+            assert o["status"] == "ok" and o["sum_tau2"] > 0
+            assert abs(o["switch_time_s"] - 2.5) <= 0.1
+            assert o["step_boundary_s"] >= o["switch_time_s"]
+            assert (o["time_to_fall_s"] is None) == (not o["fallen"])
+    # trials differ; the methods of one trial share its perturbation
+    a, c = doc["methods"]["abrupt"]["outcomes"], doc["methods"]["cpg"]["outcomes"]
+    assert a[0]["friction"] != a[1]["friction"]
+    assert [o["switch_time_s"] for o in a] == [o["switch_time_s"] for o in c]
+    assert doc["cpg"]["learn_converged"]
+
+
+def test_cpg_peak_below_the_switches(result):
+    m = result.doc["methods"]
+    # measured: ~0.6 m/s^2 against ~290 (latched) and ~400 (abrupt); a factor 100 leaves room
+    assert m["cpg"]["peak_zdd"] < 2.0
+    for other in ("abrupt", "latched"):
+        assert m["cpg"]["peak_zdd"] * 100 < m[other]["peak_zdd"], other
+        assert m["cpg"]["max_dz_step_m"] * 10 < m[other]["max_dz_step_m"], other
+
+
+def test_deterministic_for_a_seed(result):
+    again = run_transition(SPEC, nthread=1)
+    a, b = dict(result.doc), dict(again.doc)
+    a.pop("wall_s")
+    b.pop("wall_s")
+    assert a == b
