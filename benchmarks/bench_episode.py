@@ -13,10 +13,11 @@ Prints JSON with
 * ``episodes_per_s``: for nthread 1 and 2, 8 episodes / wall time of ``run_episodes``.
 * ``split_s``: the time of ``prepare`` (plan + whole-body IK + servo inputs, the fixed-height rule
   cached) against ``simulate`` (rollout + measurement), and the measurement alone (``simulate``
-  minus the bare same-input rollout). ``first_prepare_s`` is the first, uncached batch: it includes
+  minus the bare same-input rollout, one thread). ``first_prepare_s`` is the first, uncached batch: it includes
   the fixed-height rule's bisection (plan + IK per probe).
 
-Every time is the best of ``--repeats`` runs (after one warm-up). Usage:
+Every time is the best of ``--repeats`` interleaved rounds (after one warm-up); the 1-minute load
+average is printed because other processes on the 2 cores skew the nthread=2 numbers. Usage:
 ``python benchmarks/bench_episode.py [--robot nao-v5] [--duration 10] [--repeats 2]``
 """
 
@@ -77,6 +78,7 @@ def main() -> None:
     args = ap.parse_args()
     specs = [EpisodeSpec(args.robot, L, T, duration=args.duration) for L, T in GRID]
     sm = load_sim_model(args.robot)
+    load_start = os.getloadavg()[0]  # other processes on the 2 cores skew the nthread=2 numbers
 
     t0 = time.perf_counter()
     prepared = [prepare(s) for s in specs]  # fills the fixed-height cache
@@ -87,16 +89,26 @@ def main() -> None:
     zero = np.zeros_like(u)
     datas = {n: [mujoco.MjData(sm.model) for _ in range(n)] for n in (1, 2)}
 
-    def bare(nthread: int, control: np.ndarray) -> float:
+    def bare(nthread: int, control: np.ndarray):
         d = datas[nthread] if nthread > 1 else datas[1][0]
-        return _best(lambda: rollout.rollout(sm.model, d, init, control), args.repeats)
+        return lambda: rollout.rollout(sm.model, d, init, control)
 
+    jobs = {"prepare": lambda: [prepare(s) for s in specs]}
+    for n in (1, 2):
+        jobs[f"episodes{n}"] = lambda n=n: run_episodes(specs, nthread=n)
+        jobs[f"bare_zero{n}"] = bare(n, zero)
+        jobs[f"bare_same{n}"] = bare(n, u)
+        jobs[f"simulate{n}"] = lambda n=n: simulate(prepared, nthread=n)
     run_episodes(specs, nthread=2)  # warm-up (thread pool, caches)
-    episodes = {n: _best(lambda n=n: run_episodes(specs, nthread=n), args.repeats) for n in (1, 2)}
-    bare_zero = {n: bare(n, zero) for n in (1, 2)}
-    bare_same = {n: bare(n, u) for n in (1, 2)}
-    prepare_s = _best(lambda: [prepare(s) for s in specs], args.repeats)
-    simulate_s = {n: _best(lambda n=n: simulate(prepared, nthread=n), args.repeats) for n in (1, 2)}
+    best = dict.fromkeys(jobs, float("inf"))
+    for _ in range(args.repeats):  # interleaved rounds: a load change hits every job alike
+        for key, fn in jobs.items():
+            best[key] = min(best[key], _best(fn, 1))
+    episodes = {n: best[f"episodes{n}"] for n in (1, 2)}
+    bare_zero = {n: best[f"bare_zero{n}"] for n in (1, 2)}
+    bare_same = {n: best[f"bare_same{n}"] for n in (1, 2)}
+    simulate_s = {n: best[f"simulate{n}"] for n in (1, 2)}
+    prepare_s = best["prepare"]
     loop_s = _python_loop(sm, init[0], n_batch, n_steps)
     results = run_episodes(specs, nthread=2)
 
@@ -109,6 +121,8 @@ def main() -> None:
         "total_physics_steps": total_steps,
         "sim_dt_s": sm.sim_dt,
         "cpu_count": os.cpu_count(),
+        "load_average_1min_at_start": load_start,
+        "load_average_1min_at_end": os.getloadavg()[0],
         "machine": platform.processor() or platform.machine(),
         "mujoco": mujoco.__version__,
         "overhead_ratio": episodes[2] / bare_zero[2],
@@ -128,7 +142,7 @@ def main() -> None:
             "prepare_plan_ik_servo": prepare_s,
             "simulate_nthread1": simulate_s[1],
             "simulate_nthread2": simulate_s[2],
-            "measure_nthread2": simulate_s[2] - bare_same[2],
+            "measure_nthread1": simulate_s[1] - bare_same[1],
         },
         "first_prepare_s": first_prepare,
         "episodes_fallen": sum(bool(r.terms.get("fallen")) for r in results),
