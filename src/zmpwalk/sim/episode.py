@@ -201,6 +201,7 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
     up_z = sm.sensor_data(sens, "torso_zaxis")[:, 2]
     torso = sm.sensor_data(sens, "torso_pos")
     fallen, t_fall = detect_fall(t_phys[walk], up_z[walk], torso[walk, 2], 0.6, FALL_HEIGHT)
+    t_fall = min(t_fall, p.spec.duration)
     distance = float(torso[-1, 0] - torso[p0, 0])
     s = p.plan.samples()
     commanded = float(0.5 * (s.left_pos[-1, 0] + s.right_pos[-1, 0])
@@ -209,7 +210,8 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
     idx = idx[idx < len(sens)]
     cop = _cop(sm, sens[idx])
     n = len(idx)
-    zmp_err = rms(cop - s.zmp[:n])
+    standing = s.t[:n] < t_fall if fallen else np.ones(n, bool)  # the CoP of a fallen robot is not a walk's
+    zmp_err = rms((cop - s.zmp[:n])[standing])
     q_act = qpos[idx][:, sm.act_qpos]
     q_tgt = p.servo.q_target[p.n_pre:p.n_pre + n]
     legs = sm.leg_act
@@ -224,7 +226,7 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
         "fallen": bool(fallen),
         "time_to_fall_s": float(t_fall),
         "zmp_rms_error_m": zmp_err,
-        "tracking_rms_rad": rms(q_tgt[:, legs] - q_act[:, legs]) / np.sqrt(len(legs)),
+        "tracking_rms_rad": float(rms(q_tgt[:, legs] - q_act[:, legs]) / np.sqrt(len(legs))),
         "peak_torque_ratio": float(np.max(np.abs(tau[walk]) / limits)),
         "speed_clipped_samples": int(p.servo.speed_clipped),
         "com_residual_m": p.targets.com_residual,

@@ -74,11 +74,14 @@ def write_mp4(path: str | Path, frames: np.ndarray, fps: float) -> Path:
         str(tmp), (w, h), fps=fps, codec="libx264", pix_fmt_out="yuv420p", macro_block_size=8,
         ffmpeg_log_level="error",
     )
-    writer.send(None)
     try:
-        for f in frames:
-            writer.send(np.ascontiguousarray(f))
+        writer.send(None)
+        try:
+            for f in frames:
+                writer.send(np.ascontiguousarray(f))
+        finally:
+            writer.close()
+        os.replace(tmp, path)
     finally:
-        writer.close()
-    os.replace(tmp, path)
+        tmp.unlink(missing_ok=True)
     return path
