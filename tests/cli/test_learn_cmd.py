@@ -26,7 +26,7 @@ def test_learn_writes_results_and_figures(tmp_path, capsys):
         assert key in s, key
     assert s["trials"] == 18 and doc["config"]["seed"] == 7 and len(s["convergence"]) == 3
     assert sorted(p.name for p in (out / "figures").iterdir()) == [
-        "convergence_L0.10_T0.4.png", "height_L0.10_T0.4.png"]
+        "convergence_L0.10_T0.4.png", "fixed_heights_L0.10_T0.4.png", "height_L0.10_T0.4.png"]
     assert (out / "checkpoint.pkl").exists()
 
 

@@ -33,7 +33,7 @@ def test_figures_exist_and_are_linked(quick_doc):
     doc, folder = quick_doc
     text = (folder / "report.md").read_text()
     names = ["heatmap_reduction.png", "convergence_all.png", "convergence_L0.10_T0.4.png",
-             "height_L0.10_T0.4.png", "height_L0.14_T0.6.png"]
+             "height_L0.10_T0.4.png", "height_L0.14_T0.6.png", "fixed_heights_L0.10_T0.4.png"]
     for n in names:
         assert _is_png(folder / "figures" / n), n
         assert f"(figures/{n})" in text

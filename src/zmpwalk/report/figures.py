@@ -4,6 +4,8 @@
   so far) against the fixed-height walks, like the paper's Figs. 4, 6 and 8;
 * :func:`plot_height`: learned z(t) against the fixed height at its offset C over two strides,
   like Figs. 5, 7 and 9;
+* :func:`plot_fixed_heights`: the cost of every fixed-height walk against C (the landscape the
+  baselines sample), with the learned walk;
 * :func:`plot_heatmap`: the reduction over the 4 x 3 grid, against the offset and the best fixed
   height.
 """
@@ -76,7 +78,10 @@ def plot_convergence(s: dict, path, ax=None) -> Path | None:
     ax.plot(it, [e["median"] if e["median"] < SHORT_FLOOR * scale else np.nan for e in log],
             color="tab:cyan", lw=1, label="iteration median")
     ax.plot(it, [e["best_so_far"] for e in log], "k-", lw=2, label="best so far")
-    ax.axhline(scale, color="tab:orange", ls="--", lw=1, label="fixed height (rule, start)")
+    started = s.get("scale_source") == "fixed-height start"
+    ax.axhline(scale, color="tab:orange", ls="--", lw=1,
+               label="fixed-height rule (the start)" if started
+               else "cost scale S (the start fell: cheapest fixed walk of round 1)")
     if s.get("sum_tau2_fixed_offset") and s.get("cost") == "tau2":
         ax.axhline(s["sum_tau2_fixed_offset"], color="tab:green", ls=":", lw=1.5,
                    label="fixed height at learned C")
@@ -171,11 +176,38 @@ def plot_convergence_grid(doc: dict, path) -> Path | None:
     return _save(fig, path)
 
 
+def plot_fixed_heights(s: dict, path) -> Path | None:
+    """sum_tau2 of every fixed-height walk against C, with the learned walk at its offset C."""
+    fx = [f for f in s.get("fixed_height_search") or [] if f.get("sum_tau2") is not None]
+    if "params" not in s or not fx:
+        return None
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(7, 3.8), constrained_layout=True)
+    walked = sorted((f["C"], f["sum_tau2"]) for f in fx if f.get("outcome") == "ok")
+    if walked:
+        ax.plot([1e3 * c for c, _ in walked], [j for _, j in walked], "o-", color="tab:purple",
+                label="fixed height, walked")
+    bad = [(f["C"], f["sum_tau2"], f.get("outcome")) for f in fx if f.get("outcome") != "ok"]
+    if bad:
+        ax.scatter([1e3 * c for c, _, _ in bad], [j for _, j, _ in bad], marker="x", c="tab:red",
+                   label="fixed height, fell or short (partial cost)")
+    ax.scatter([1e3 * s["params"]["C"]], [s["sum_tau2_learned"]], marker="*", s=150, c="b",
+               zorder=5, label="learned (at its offset C)")
+    ax.axvline(1e3 * s["rule_height_m"], color="tab:orange", ls=":", label="fixed-height rule")
+    ax.set_xlabel("CoM height C [mm]")
+    ax.set_ylabel("sum of squared torques [N^2 m^2]")
+    ax.set_title(f"fixed-height cost landscape, {_title(s)}", fontsize=9)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    return _save(fig, path)
+
+
 def write_scenario_figures(s: dict, folder) -> dict[str, Path]:
     """Convergence and height figures of one scenario in ``folder``; returns ``{kind: path}``."""
     folder = Path(folder)
     out = {}
-    for kind, fn in (("convergence", plot_convergence), ("height", plot_height)):
+    for kind, fn in (("convergence", plot_convergence), ("height", plot_height),
+                     ("fixed_heights", plot_fixed_heights)):
         p = fn(s, folder / f"{kind}_{stem(s)}.png")
         if p is not None:
             out[kind] = p
