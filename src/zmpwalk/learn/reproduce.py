@@ -126,7 +126,7 @@ def learn(scenario: Scenario, config: CmaConfig, out, executor=None, resume: boo
 
 def reproduce(robot: str, out, config: CmaConfig | None = None, executor=None,
               resume: bool = False, quick: bool = False, progress: bool | None = None,
-              report: bool = True) -> dict:
+              report: bool = True, video: bool = True) -> dict:
     """The paper's experiment for ``robot``: 12 scenarios (2 with ``quick``), results and report."""
     from dataclasses import replace
 
@@ -139,6 +139,15 @@ def reproduce(robot: str, out, config: CmaConfig | None = None, executor=None,
     runs, wall = run_scenarios(grid, config, out, executor, resume, progress, desc=robot)
     doc = document(robot, config, runs, wall, executor)
     doc["quick"] = bool(quick)
+    if report and video and not quick:  # rendering two 10 s walks takes ~1 min on llvmpipe
+        from zmpwalk.report.video import pick_scenario, write_comparison_video
+
+        pick = pick_scenario(doc["scenarios"])
+        if pick is not None:
+            scen, base = pick
+            write_comparison_video(scen, base, out / "comparison.mp4")
+            doc["video"] = {"file": "comparison.mp4", "step_length_m": scen["step_length_m"],
+                            "step_period_s": scen["step_period_s"], "baseline": base}
     atomic_write_json(out / "results.json", doc)
     if report:
         from zmpwalk.report.markdown import write_report

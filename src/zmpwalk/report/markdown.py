@@ -103,8 +103,10 @@ def write_report(doc: dict, folder) -> Path:
     lines += [
         "## Video",
         "",
-        "A side-by-side video of a learned walk and its fixed-height walk will be rendered with "
-        "`zmpwalk.sim.render` (not written by this command yet).",
+        *([f"[{doc['video']['file']}]({doc['video']['file']}): step {doc['video']['step_length_m']:.2f} m, "
+           f"period {doc['video']['step_period_s']:.1f} s, learned walk (left) beside the fixed height "
+           f"({doc['video']['baseline'].replace('_', ' ')}, right), side view, real time."]
+          if doc.get("video") else ["No video (not rendered with --quick, or no learned walk stayed up)."]),
         "",
         "## Method notes",
         "",
