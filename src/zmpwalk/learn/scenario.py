@@ -200,6 +200,12 @@ class ScenarioRun:
         learned, offset = self.final["learned"], self.final["offset"]
         c_best, cost_best, best = baselines.best_fixed(self.fixed)
         ref = self.fixed[0][2]
+        offset_fell = bool(offset.get("fallen", True)) or offset.get("status") != "ok"
+        best_fell = bool(best.get("fallen", True)) or best.get("status") != "ok"
+
+        def vs(a, b, fell):  # a fallen baseline is no walk to compare energies with
+            return None if fell else _reduction(a, b)
+
         out.update({
             "params": dict(zip(PARAM_NAMES, map(float, params), strict=True)),
             "learned_cost": cost,
@@ -208,22 +214,22 @@ class ScenarioRun:
             "sum_tau2_best_fixed": best.get("sum_tau2"),
             "sum_tau2_rule": ref.get("sum_tau2"),
             "best_fixed_height_m": c_best,
-            "reduction_vs_offset": _reduction(learned.get("sum_tau2"), offset.get("sum_tau2")),
-            "reduction_vs_best_fixed": _reduction(learned.get("sum_tau2"), best.get("sum_tau2")),
+            "reduction_vs_offset": vs(learned.get("sum_tau2"), offset.get("sum_tau2"), offset_fell),
+            "reduction_vs_best_fixed": vs(learned.get("sum_tau2"), best.get("sum_tau2"), best_fell),
             "reduction_vs_rule": _reduction(learned.get("sum_tau2"), ref.get("sum_tau2")),
             "joule_learned_J": learned.get("joule_energy_J"),
             "joule_fixed_offset_J": offset.get("joule_energy_J"),
             "joule_best_fixed_J": best.get("joule_energy_J"),
-            "joule_reduction_vs_offset": _reduction(learned.get("joule_energy_J"),
-                                                    offset.get("joule_energy_J")),
-            "joule_reduction_vs_best_fixed": _reduction(learned.get("joule_energy_J"),
-                                                        best.get("joule_energy_J")),
+            "joule_reduction_vs_offset": vs(learned.get("joule_energy_J"),
+                                            offset.get("joule_energy_J"), offset_fell),
+            "joule_reduction_vs_best_fixed": vs(learned.get("joule_energy_J"),
+                                                best.get("joule_energy_J"), best_fell),
             "fallen_learned": bool(learned.get("fallen", True)) or learned.get("status") != "ok",
             "learned_outcome": learned.get("outcome"),
             "time_to_fall_learned_s": learned.get("time_to_fall_s"),
             "distance_learned_m": learned.get("distance_m"),
-            "fallen_fixed_offset": bool(offset.get("fallen", True)) or offset.get("status") != "ok",
-            "fallen_best_fixed": bool(best.get("fallen", True)) or best.get("status") != "ok",
+            "fallen_fixed_offset": offset_fell,
+            "fallen_best_fixed": best_fell,
             "reevaluation": learned,
             "reevaluation_matches_learning": bool(
                 learned.get("sum_tau2") == rec.get("sum_tau2") and learned.get("status") == rec.get("status")),

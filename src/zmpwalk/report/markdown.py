@@ -28,6 +28,7 @@ def table(doc: dict) -> list[str]:
         "| Joule reduction vs offset | learned walk 10 s |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
+    # n/a: the baseline is out of reach at that fixed height, or it fell (no walk to compare with).
     for s in doc["scenarios"]:
         if s.get("status") != "ok":
             rows.append(f"| {s['step_length_m']:.2f} | {s['step_period_s']:.1f} | {s['status']}: "
@@ -38,7 +39,8 @@ def table(doc: dict) -> list[str]:
         rows.append(
             f"| {s['step_length_m']:.2f} | {s['step_period_s']:.1f} | {_mm(p['C'])} | "
             f"{', '.join(_mm(p[k]) for k in ('b1', 'b2', 'a1', 'a2'))} | "
-            f"{_num(s['sum_tau2_learned'])} | {_num(s['sum_tau2_fixed_offset'])} | "
+            f"{_num(s['sum_tau2_learned'])} | {_num(s['sum_tau2_fixed_offset'])}"
+            f"{' (fell)' if s.get('fallen_fixed_offset') and s['sum_tau2_fixed_offset'] is not None else ''} | "
             f"{_num(s['sum_tau2_best_fixed'])} ({_mm(s['best_fixed_height_m'])}) | "
             f"{_pct(s['reduction_vs_offset'])} | {_pct(s['reduction_vs_best_fixed'])} | "
             f"{_num(s['joule_learned_J'])} / {_num(s['joule_fixed_offset_J'])} | "
