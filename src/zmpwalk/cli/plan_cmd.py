@@ -3,10 +3,8 @@
 from __future__ import annotations
 
 import argparse
-import os
-import tempfile
-from pathlib import Path
 
+from zmpwalk.atomic import atomic_path
 from zmpwalk.cli.common import finite_float, float_list
 
 #: CSV columns, in order (s, m, m/s, m/s^2, world frame; support is a Support code).
@@ -37,14 +35,6 @@ def register(subparsers) -> None:
     p.set_defaults(func=run)
 
 
-def _atomic_target(path: str, suffix: str):
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=suffix)
-    os.close(fd)
-    return target, tmp
-
-
 def write_csv(plan, path: str) -> None:
     """Write the plan's samples to ``path`` atomically (temp file in the same folder, then rename)."""
     import numpy as np
@@ -53,13 +43,8 @@ def write_csv(plan, path: str) -> None:
     data = np.column_stack([
         s.t, s.zmp, s.com_pos, s.com_vel, s.com_acc, s.left_pos, s.right_pos, s.support,
     ])
-    target, tmp = _atomic_target(path, ".csv")
-    try:
+    with atomic_path(path, ".csv") as tmp:
         np.savetxt(tmp, data, delimiter=",", header=",".join(COLUMNS), comments="", fmt="%.9g")
-        os.replace(tmp, target)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -71,13 +56,8 @@ def run(args: argparse.Namespace) -> int:
     plan = plan_walk(gait, height, args.duration)
     write_csv(plan, args.out)
     if args.plot:
-        target, tmp = _atomic_target(args.plot, ".png")
-        try:
+        with atomic_path(args.plot, ".png") as tmp:
             plot_plan(plan, tmp)
-            os.replace(tmp, target)
-        finally:
-            if os.path.exists(tmp):
-                os.remove(tmp)
     n = plan.timeline.n_walking_steps
     print(f"planned {n} steps, {len(plan.samples().t)} samples -> {args.out}")
     return 0

@@ -8,30 +8,12 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import pickle
-import tempfile
-from pathlib import Path
 
+from zmpwalk.atomic import atomic_write_bytes
 from zmpwalk.errors import InvalidParameter
 
 FORMAT = 1  #: checkpoint format version
-
-
-def atomic_write_bytes(path, data: bytes) -> None:
-    """Write ``data`` to ``path`` atomically (creating its folder)."""
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, target)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
 
 
 def save_checkpoint(path, state) -> None:

@@ -12,12 +12,11 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from zmpwalk.atomic import atomic_path
 from zmpwalk.learn.grid import STEP_LENGTHS, STEP_PERIODS
 from zmpwalk.learn.objective import SHORT_FLOOR
 
@@ -32,18 +31,12 @@ def _plt():
 
 
 def _save(fig, path) -> Path:
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".png")
-    os.close(fd)
     try:
-        fig.savefig(tmp, dpi=110, format="png")
-        os.replace(tmp, target)
+        with atomic_path(path, ".png") as tmp:
+            fig.savefig(tmp, dpi=110, format="png")
     finally:
         _plt().close(fig)
-        if os.path.exists(tmp):
-            os.remove(tmp)
-    return target
+    return Path(path)
 
 
 def stem(s: dict) -> str:

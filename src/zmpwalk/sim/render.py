@@ -17,6 +17,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 import mujoco  # noqa: E402
 
+from zmpwalk.atomic import atomic_path  # noqa: E402
 from zmpwalk.errors import SimulationError  # noqa: E402
 
 
@@ -67,21 +68,16 @@ def write_mp4(path: str | Path, frames: np.ndarray, fps: float) -> Path:
     import imageio_ffmpeg
 
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.stem}.tmp{os.getpid()}.mp4")
     h, w = frames.shape[1:3]
-    writer = imageio_ffmpeg.write_frames(
-        str(tmp), (w, h), fps=fps, codec="libx264", pix_fmt_out="yuv420p", macro_block_size=8,
-        ffmpeg_log_level="error",
-    )
-    try:
+    with atomic_path(path, ".mp4") as tmp:
+        writer = imageio_ffmpeg.write_frames(
+            tmp, (w, h), fps=fps, codec="libx264", pix_fmt_out="yuv420p", macro_block_size=8,
+            ffmpeg_log_level="error",
+        )
         writer.send(None)
         try:
             for f in frames:
                 writer.send(np.ascontiguousarray(f))
         finally:
             writer.close()
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
     return path

@@ -18,9 +18,9 @@ MuJoCo; the PNG is written atomically (temporary file in the target folder, then
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
+from zmpwalk.atomic import atomic_path
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.robot import get_robot
 
@@ -146,19 +146,12 @@ def save_walk_plot(path: str | os.PathLike, result) -> Path:
     import matplotlib.pyplot as plt
 
     fig = plot_walk(result)
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".png")
-    os.close(fd)
     try:
-        fig.savefig(tmp, dpi=90, format="png")
-        os.chmod(tmp, 0o644)  # mkstemp makes 0600; a plot is for everyone to read
-        os.replace(tmp, target)
+        with atomic_path(path, ".png") as tmp:
+            fig.savefig(tmp, dpi=90, format="png")
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.remove(tmp)
-    return target
+    return Path(path)
 
 
 __all__ = ["leg_actuators", "plot_walk", "save_walk_plot"]
