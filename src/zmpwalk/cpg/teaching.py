@@ -1,20 +1,21 @@
 """Teaching signals for the CPG: the 5-term Fourier height, schedules of them, and sampling.
 
 A teaching signal is anything answering ``pos(t)`` (and ideally ``vel(t)``) for arrays of times,
-like ``zmpwalk.gait.FourierHeight``, or a plain callable ``f(t)``. This module does not import
-``zmpwalk.gait``: it duck-types, so the planner's height objects can be taught directly.
+like ``zmpwalk.gait.FourierHeight``, or a plain callable ``f(t)``: it duck-types, so the
+planner's height objects can be taught directly.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
 
 from zmpwalk.errors import InvalidParameter
+from zmpwalk.gait.height import FourierHeight
 from zmpwalk.validate import check_array_finite, check_finite, check_range
 
 FD_STEP = 1e-5
@@ -22,36 +23,13 @@ FD_STEP = 1e-5
 
 
 @dataclasses.dataclass(frozen=True)
-class FourierSignal:
-    """``z(t) = C + b1 cos(pi t/L) + a1 sin(pi t/L) + b2 cos(2 pi t/L) + a2 sin(2 pi t/L)``.
+class FourierSignal(FourierHeight):
+    """The planner's Fourier height (DESIGN 3.3) as a teaching signal, with its harmonics.
 
-    DESIGN 3.3, parameter order ``(C, b1, b2, a1, a2)``; ``L`` is the step period, so the
-    fundamental ``pi / L`` [rad/s] has the period of a stride (two steps).
-
-    Attributes:
-        C: offset [m]. b1, b2: cosine terms [m]. a1, a2: sine terms [m].
-        period: step period L [s].
+    ``z(t) = C + b1 cos(w t') + a1 sin(w t') + b2 cos(2 w t') + a2 sin(2 w t')``, ``w = pi / L``,
+    ``t' = t - t0``; order ``(C, b1, b2, a1, a2)``; ``pos``/``vel``/``acc`` are
+    :class:`zmpwalk.gait.FourierHeight`'s, so a signal and a planner height never disagree.
     """
-
-    C: float
-    b1: float
-    b2: float
-    a1: float
-    a2: float
-    period: float
-
-    def __post_init__(self) -> None:
-        for name in ("C", "b1", "b2", "a1", "a2"):
-            check_finite(name, getattr(self, name), "m")
-        check_range("period", self.period, 0.0, None, "s", lo_open=True)
-
-    @classmethod
-    def from_vector(cls, params: Sequence[float], period: float) -> FourierSignal:
-        """Build from ``(C, b1, b2, a1, a2)`` [m] and the step period [s]."""
-        v = [float(p) for p in params]
-        if len(v) != 5:
-            raise InvalidParameter(f"params has {len(v)} values; expected 5 (C, b1, b2, a1, a2)")
-        return cls(*v, period=period)
 
     @property
     def harmonics(self) -> np.ndarray:
@@ -62,30 +40,9 @@ class FourierSignal:
     @property
     def amplitude(self) -> float:
         """Half the peak-to-peak excursion about C [m] (from 2001 samples of one stride)."""
-        t = np.linspace(0.0, 2.0 * self.period, 2001)
+        t = self.t0 + np.linspace(0.0, 2.0 * self.period, 2001)
         z = self.pos(t)
         return 0.5 * float(z.max() - z.min())
-
-    def pos(self, t: Any) -> np.ndarray:
-        """Height [m] at times ``t`` [s]."""
-        w = math.pi / self.period
-        t = np.asarray(t, dtype=float)
-        return (self.C + self.b1 * np.cos(w * t) + self.a1 * np.sin(w * t)
-                + self.b2 * np.cos(2 * w * t) + self.a2 * np.sin(2 * w * t))
-
-    def vel(self, t: Any) -> np.ndarray:
-        """Analytic first derivative [m/s]."""
-        w = math.pi / self.period
-        t = np.asarray(t, dtype=float)
-        return w * (-self.b1 * np.sin(w * t) + self.a1 * np.cos(w * t)
-                    + 2 * (-self.b2 * np.sin(2 * w * t) + self.a2 * np.cos(2 * w * t)))
-
-    def acc(self, t: Any) -> np.ndarray:
-        """Analytic second derivative [m/s^2]."""
-        w = math.pi / self.period
-        t = np.asarray(t, dtype=float)
-        return -w * w * (self.b1 * np.cos(w * t) + self.a1 * np.sin(w * t)
-                         + 4 * (self.b2 * np.cos(2 * w * t) + self.a2 * np.sin(2 * w * t)))
 
 
 @dataclasses.dataclass(frozen=True)
