@@ -96,7 +96,7 @@ BASE = ["walk", "--robot", "nao-v5", "--step-length", "0.1", "--step-period", "0
          r"is infeasible \(the CoM would fall faster than gravity\); expected g \+ zdd > 0$"),
         ([*BASE, "--height", "nan,0,0,0,0"], r"argument --height: 'nan' is not finite$"),
         ([*BASE, "--height", "0.26"],
-         r"argument --height: '0\.26' is neither 'fixed' nor 5 comma-separated values "
+         r"argument --height: '0\.26' is neither 'fixed', 'learned' nor 5 comma-separated values "
          r"C,b1,b2,a1,a2$"),
         (["walk", "--robot", "nao-v5", "--step-length", "0.3", "--step-period", "0.4"],
          r"cannot plan nao-v5 at 0\.3 m / 0\.4 s: .*out of reach.*$"),
@@ -130,3 +130,94 @@ def test_help_says_how_to_pass_a_negative_height(capsys):
     with pytest.raises(SystemExit):
         main(["walk", "--help"])
     assert "--height=..." in " ".join(capsys.readouterr().out.split())
+
+
+# --- issue 7: --height learned and --schedule -------------------------------------------------
+
+V5_REGION = (r"the convex hull of the learned speeds \(0\.06 m, 0\.4 s\), \(0\.1 m, 0\.4 s\), "
+             r"\(0\.14 m, 0\.6 s\), \(0\.14 m, 0\.8 s\), \(0\.06 m, 0\.8 s\) \(step length "
+             r"0\.06\.\.0\.14 m, period 0\.4\.\.0\.8 s\)")
+SCHED = ["walk", "--robot", "nao-v5", "--schedule"]
+
+
+def test_walk_with_learned_height(capsys):
+    from zmpwalk.generalize import load_model
+
+    rc = main(["walk", "--robot", "nao-v5", "--step-length", "0.08", "--step-period", "0.7",
+               "--duration", "4", "--height", "learned", "--json"])
+    rep = _strict_json(capsys.readouterr().out)
+    assert rc == 0 and rep["status"] == "ok" and rep["height_rule"] == "learned"
+    model = load_model("nao-v5")
+    assert rep["height_model"] == model.spec
+    np.testing.assert_allclose(rep["height_m"], model.predict(0.08, 0.7, duration=4.0), atol=1e-12)
+
+
+def test_scheduled_walk_json_plot_video(tmp_path, monkeypatch, capsys):
+    import zmpwalk.sim.video as video
+
+    rendered = []
+
+    def fake_video(path, record, robot, *, size):  # rendering is tested by test_walk_json_plot_video
+        rendered.append((len(record.t), robot, size))
+        open(path, "wb").write(b"mp4")
+
+    monkeypatch.setattr(video, "write_episode_video", fake_video)
+    png, mp4 = tmp_path / "s.png", tmp_path / "s.mp4"
+    rc = main([*SCHED, "0:0.06,0.6; 2.5:0.08,0.6; 5:0.1,0.7", "--duration", "9", "--json",
+               "--plot", str(png), "--video", str(mp4), "--video-size", "160x120"])
+    rep = _strict_json(capsys.readouterr().out)
+    assert rc == 0 and rep["status"] == "ok" and rep["fallen"] is False
+    assert rep["schedule"] == "0:0.06,0.6; 2.5:0.08,0.6; 5:0.1,0.7"
+    assert rep["height_rule"] == "learned" and rep["guard_lowered_m"] >= 0.0
+    assert [c["t_s"] for c in rep["commands"]] == [0.0, 2.5, 5.0]
+    assert all(c["steps"] >= 2 for c in rep["commands"])
+    firsts = [c["first_step_s"] for c in rep["commands"]]
+    assert firsts[1] >= 2.5 and firsts[2] >= 5.0
+    # the segments split the episode's own sum_tau2 (tol: float summation order)
+    assert sum(s["sum_tau2"] for s in rep["segments"]) == pytest.approx(rep["sum_tau2"], rel=1e-9)
+    assert rep["files"] == {"plot": str(png), "video": str(mp4)}
+    assert png.stat().st_size > 50_000 and mp4.read_bytes() == b"mp4"
+    assert len(rendered) == 1 and rendered[0][1:] == ("nao-v5", (160, 120)) and rendered[0][0] > 1000
+
+
+@pytest.mark.parametrize(
+    "args,pattern",
+    [
+        (["walk", "--robot", "nao-v5", "--step-length", "0.14", "--step-period", "0.4",
+          "--height", "learned"],
+         r"speed \(0\.14 m, 0\.4 s\) is outside the region the nao-v5 learned heights support; "
+         r"expected a speed inside " + V5_REGION + "$"),
+        ([*SCHED, "0:0.06,0.6; 4:0.1"],
+         r"argument --schedule: schedule entry 2 '4:0\.1' is not T:L,P \(time \[s\]: step length "
+         r"\[m\], step period \[s\]\)$"),
+        ([*SCHED, "0:0.06,0.6; 4:0.1,0.6; 3:0.12,0.8"],
+         r"argument --schedule: schedule entry 3 '3:0\.12,0\.8' at 3 s does not come after entry "
+         r"2 at 4 s; expected strictly increasing times$"),
+        ([*SCHED, "2:0.06,0.6"],
+         r"argument --schedule: schedule entry 1 '2:0\.06,0\.6' starts at 2 s; expected the first "
+         r"command at 0 s$"),
+        ([*SCHED, "0:0.06,0.6; 4:0.14,0.4"],
+         r"speed \(0\.14 m, 0\.4 s\) is outside the region the nao-v5 learned heights support; "
+         r"expected a speed inside " + V5_REGION + "$"),
+        ([*SCHED, "0:0.06,0.6; 4:0.1,0.6; 4.5:0.12,0.8"],
+         r"the command at 4 s \(0\.1 m, 0\.6 s\) gets 1 step before the command at 4\.5 s; "
+         r"expected at least 2 \(space the commands further apart or walk longer\)$"),
+        ([*SCHED, "0:0.06,0.6", "--step-length", "0.1"],
+         r"--schedule replaces --step-length and --step-period; expected one or the other$"),
+        ([*SCHED, "0:0.06,0.6", "--height", "0.25,0,0,0,0"],
+         r"--schedule takes --height learned or fixed; expected no Fourier coefficients "
+         r"\(each speed has its own\)$"),
+        (["walk", "--robot", "nao-v5", "--step-period", "0.4"],
+         r"the following arguments are required: --step-length \(or --schedule\)$"),
+    ],
+    ids=["learned-outside", "schedule-syntax", "schedule-order", "schedule-start",
+         "schedule-outside", "schedule-too-close", "schedule-and-speed", "schedule-coefficients",
+         "no-speed"],
+)
+def test_learned_and_schedule_errors_exit_2(tmp_path, monkeypatch, capsys, args, pattern):
+    monkeypatch.chdir(tmp_path)
+    rc = main([*args, "--plot", "w.png"])
+    out, err = capsys.readouterr()
+    assert rc == 2 and out == ""
+    assert err.count("\n") == 1 and re.match(r"zmpwalk: error: " + pattern, err.rstrip("\n")), err
+    assert list(tmp_path.iterdir()) == []
