@@ -70,3 +70,13 @@ def test_generalize_robot_writes_tables_and_section(tmp_path, monkeypatch):
     assert json.loads((tmp_path / "out" / "generalize.json").read_text())["robot"] == "nao-v5"
     assert lines[0] == "## Generalisation to any speed (issue 7)"
     assert any(line.startswith("| linear (kept) |") for line in lines)
+
+
+def test_quick_runs_skip_the_step(tmp_path):
+    doc = fake_doc()
+    doc["scenarios"] = [s for s in doc["scenarios"] if (s["step_length_m"], s["step_period_s"])
+                        in ((0.10, 0.4), (0.14, 0.6))]
+    gdoc, lines = rp.generalize_robot(doc, tmp_path)
+    assert gdoc["skipped"] == "2 walkable learned speeds; the generalisation step needs at least 4"
+    assert lines[2] == "Skipped: 2 walkable learned speeds; the generalisation step needs at least 4."
+    assert list(tmp_path.iterdir()) == []

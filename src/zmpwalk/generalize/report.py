@@ -16,6 +16,9 @@ from zmpwalk.generalize.heldout import CMA_TOLERANCE, HELDOUT_SPEEDS, compare, r
 from zmpwalk.generalize.table import from_results, write_table
 from zmpwalk.learn.checkpoint import atomic_write_json
 
+#: Fewest walkable learned speeds the step runs on (leave-one-out fits the linear model to 3).
+MIN_SPEEDS = 4
+
 
 def package_data_dir() -> Path:
     """The ``zmpwalk/data`` folder of this installation (the source tree when editable)."""
@@ -102,14 +105,27 @@ def generalize_robot(doc: dict, out, *, config=None, executor=None, data_dir=Non
     given, e.g. :func:`package_data_dir`), runs the leave-one-out and the held-out CMA-ES
     (checkpoints in ``out/heldout/``, resumable), writes ``out/generalize.json``.
 
+    With fewer than :data:`MIN_SPEEDS` walkable learned speeds (e.g. ``reproduce --quick``)
+    nothing is run or written: the document says ``skipped`` and why, the section one line.
+
     Returns:
         ``(document, markdown lines of the report section)``.
     """
+    from zmpwalk.errors import InvalidParameter
     from zmpwalk.learn import CmaConfig
 
     out = Path(out)
     config = config or CmaConfig()
-    table = from_results(doc, results_path)
+    try:
+        table = from_results(doc, results_path)
+        n = len(table)
+    except InvalidParameter:
+        n = 0
+    if n < MIN_SPEEDS:
+        why = (f"{n} walkable learned speed{'s' if n != 1 else ''}; the generalisation step "
+               f"needs at least {MIN_SPEEDS}")
+        return ({"robot": doc.get("robot"), "skipped": why},
+                ["## Generalisation to any speed (issue 7)", "", f"Skipped: {why}.", ""])
     loo = loo_energy(table, nthread=nthread)
     extra = {"loo": {"best": loo.best, "summary": loo.summary, "offsets_m": list(CV_OFFSETS)}}
     for folder in [out, *([data_dir] if data_dir is not None else [])]:
