@@ -51,8 +51,8 @@ def test_generalize_robot_writes_tables_and_section(tmp_path, monkeypatch):
     monkeypatch.setattr(rp, "loo_energy", lambda table, nthread=2: loo)
     seen = {}
 
-    def fake_cma(robot, speeds, out, config, executor):
-        seen["speeds"], seen["out"] = list(speeds), out
+    def fake_cma(robot, speeds, out, config, executor, resume):
+        seen["speeds"], seen["out"], seen["resume"] = list(speeds), out, resume
         return [{"step_length_m": L, "step_period_s": T} for L, T in speeds]
 
     monkeypatch.setattr(rp, "run_cma", fake_cma)
@@ -62,6 +62,7 @@ def test_generalize_robot_writes_tables_and_section(tmp_path, monkeypatch):
     doc, lines = rp.generalize_robot(fake_doc(), tmp_path / "out", data_dir=data,
                                      speeds=((0.08, 0.5), (0.14, 0.4)), results_path="r.json")
     assert seen["speeds"] == [(0.08, 0.5)] and seen["out"] == tmp_path / "out" / "heldout"
+    assert seen["resume"] is False
     assert doc["heldout"]["skipped_outside_region"] == [(0.14, 0.4)]
     for folder in (tmp_path / "out", data):
         meta = json.loads((folder / "learned_nao-v5.meta.json").read_text())

@@ -29,7 +29,7 @@ HELDOUT_SPEEDS = ((0.08, 0.5), (0.07, 0.65), (0.09, 0.75), (0.12, 0.7), (0.12, 0
 CMA_TOLERANCE = 1.10
 
 
-def run_cma(robot: str, speeds, out, config=None, executor=None, resume: bool = True) -> list[dict]:
+def run_cma(robot: str, speeds, out, config=None, executor=None, resume: bool = False) -> list[dict]:
     """CMA-ES at each speed, in lockstep; returns the scenario records (``results.json`` shape).
 
     Checkpoints go to ``out/checkpoints/<robot>_L<L>_T<T>.pkl`` (``resume`` reuses them).

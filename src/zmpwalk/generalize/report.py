@@ -98,12 +98,13 @@ def heldout_table(robot: str, rows: list[dict], config: dict) -> list[str]:
 
 def generalize_robot(doc: dict, out, *, config=None, executor=None, data_dir=None,
                      speeds=HELDOUT_SPEEDS, results_path: str | None = None,
-                     nthread: int = 2) -> tuple[dict, list[str]]:
+                     nthread: int = 2, resume: bool = False) -> tuple[dict, list[str]]:
     """The generalisation step for one robot's ``results.json`` document ``doc``.
 
     Writes ``out/learned_<robot>.json`` and ``.meta.json`` (and into ``data_dir`` too when
     given, e.g. :func:`package_data_dir`), runs the leave-one-out and the held-out CMA-ES
-    (checkpoints in ``out/heldout/``, resumable), writes ``out/generalize.json``.
+    (checkpoints in ``out/heldout/checkpoints/``; ``resume`` continues or reuses them), writes
+    ``out/generalize.json``.
 
     With fewer than :data:`MIN_SPEEDS` walkable learned speeds (e.g. ``reproduce --quick``)
     nothing is run or written: the document says ``skipped`` and why, the section one line.
@@ -132,7 +133,7 @@ def generalize_robot(doc: dict, out, *, config=None, executor=None, data_dir=Non
         write_table(table, folder, loo.best, extra)
     model = fit_height_model(table, loo.best)
     inside = [s for s in speeds if model.region.contains(*s)]
-    cma = run_cma(table.robot, inside, out / "heldout", config, executor)
+    cma = run_cma(table.robot, inside, out / "heldout", config, executor, resume=resume)
     rows = compare(model, cma, nthread=nthread)
     gdoc = {"robot": table.robot, "loo": loo.as_dict(), "heldout": {
         "config": config.as_dict(), "rows": rows, "summary": summarize(rows),
