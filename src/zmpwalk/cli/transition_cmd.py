@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 
 from zmpwalk.cli.common import finite_float
 
@@ -86,16 +85,11 @@ def run(args: argparse.Namespace) -> int:
                           duration=args.duration, seed=args.seed, table=table)
     result = run_transition(spec, nthread=args.threads)
     if args.plot:
-        from zmpwalk.cli.plan_cmd import _atomic_target
+        from zmpwalk.atomic import atomic_path
         from zmpwalk.transition.figure import plot_transition
 
-        target, tmp = _atomic_target(args.plot, ".png")
-        try:
+        with atomic_path(args.plot, ".png") as tmp:
             plot_transition(result, tmp)
-            os.replace(tmp, target)
-        finally:
-            if os.path.exists(tmp):
-                os.remove(tmp)
     doc = result.doc
     if args.json:
         print(json.dumps(doc, indent=2, allow_nan=False))

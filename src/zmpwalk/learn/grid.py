@@ -41,8 +41,11 @@ class Scenario:
 
     @property
     def key(self) -> str:
-        """File-name stem, e.g. ``nao-v5_L0.10_T0.4``."""
-        return f"{self.robot}_L{self.step_length:.2f}_T{self.step_period:.1f}"
+        """File-name stem, e.g. ``nao-v5_L0.10_T0.4`` (``T0.65`` off the grid: never rounded)."""
+        L, T = self.step_length, self.step_period
+        L = f"{L:.2f}" if round(L, 2) == L else f"{L:g}"
+        T = f"{T:.1f}" if round(T, 1) == T else f"{T:g}"
+        return f"{self.robot}_L{L}_T{T}"
 
     def trial(self, height) -> tuple:
         """The evaluator trial for ``height`` ``(C, b1, b2, a1, a2)`` [m] (or None)."""
