@@ -66,6 +66,9 @@ def register(subparsers) -> None:
                    help="output folder (default out/reproduce)")
     r.add_argument("--quick", action="store_true",
                    help="small-budget demo: 2 scenarios x 2 iterations per robot")
+    r.add_argument("--ship-tables", action="store_true",
+                   help="also write the learned tables into the package data (zmpwalk/data), "
+                   "where walk --height learned and transition read them")
     _common(r)
     r.set_defaults(func=run_reproduce)
 
@@ -118,9 +121,11 @@ def run_reproduce(args: argparse.Namespace) -> int:
     try:
         for robot in robots:
             doc = reproduce(robot, args.out, config, executor, resume=args.resume, quick=args.quick,
-                            progress=_progress(args))
+                            progress=_progress(args), ship_tables=args.ship_tables)
             sm = doc["summary"]
-            failed += sm["scenarios"] - sm["scenarios_ok"] + sm["learned_fallen"]
+            # A scenario out of the model's reach is a measurement; a learned gait that falls on
+            # its re-walk is a failure of the experiment.
+            failed += sm["learned_fallen"]
             print(f"{robot}: {sm['scenarios_ok']}/{sm['scenarios']} scenarios, mean reduction "
                   f"{_pct(sm['mean_reduction_vs_offset'])} vs offset (paper +25.0 %), "
                   f"{_pct(sm['mean_reduction_vs_best_fixed'])} vs best fixed, Joule "

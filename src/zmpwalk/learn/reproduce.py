@@ -126,7 +126,8 @@ def learn(scenario: Scenario, config: CmaConfig, out, executor=None, resume: boo
 
 def reproduce(robot: str, out, config: CmaConfig | None = None, executor=None,
               resume: bool = False, quick: bool = False, progress: bool | None = None,
-              report: bool = True, video: bool = True) -> dict:
+              report: bool = True, video: bool = True, generalize: bool = True,
+              ship_tables: bool = False) -> dict:
     """The paper's experiment for ``robot``: 12 scenarios (2 with ``quick``), results and report."""
     from dataclasses import replace
 
@@ -149,8 +150,15 @@ def reproduce(robot: str, out, config: CmaConfig | None = None, executor=None,
             doc["video"] = {"file": "comparison.mp4", "step_length_m": scen["step_length_m"],
                             "step_period_s": scen["step_period_s"], "baseline": base}
     atomic_write_json(out / "results.json", doc)
+    extra: list[str] = []
+    if generalize:  # issue 7: learned table, leave-one-out model choice, held-out speeds
+        from zmpwalk.generalize.report import generalize_robot, package_data_dir
+
+        _, extra = generalize_robot(doc, out, config=config, executor=executor,
+                                    data_dir=package_data_dir() if ship_tables else None,
+                                    results_path=str(out / "results.json"), resume=resume)
     if report:
         from zmpwalk.report.markdown import write_report
 
-        write_report(doc, out)
+        write_report(doc, out, extra_lines=extra)
     return doc

@@ -49,8 +49,11 @@ def table(doc: dict) -> list[str]:
     return rows
 
 
-def write_report(doc: dict, folder) -> Path:
-    """Write ``folder/report.md`` and its figures in ``folder/figures``; returns the report path."""
+def write_report(doc: dict, folder, extra_lines: list[str] | None = None) -> Path:
+    """Write ``folder/report.md`` and its figures in ``folder/figures``; returns the report path.
+
+    ``extra_lines`` (markdown) go before the video section, e.g. the generalisation section.
+    """
     folder = Path(folder)
     figdir = folder / "figures"
     sm = doc["summary"]
@@ -102,6 +105,7 @@ def write_report(doc: dict, folder) -> Path:
         lines.append("")
         lines += [f"![{k}]({p.relative_to(folder)})" for k, p in figs.items()]
         lines.append("")
+    lines += list(extra_lines or [])
     lines += [
         "## Video",
         "",
