@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from zmpwalk.learn.bounds import AMPLITUDE_MAX, C_ABOVE, C_BELOW
 from zmpwalk.learn.checkpoint import atomic_write_bytes
 from zmpwalk.learn.grid import PAPER_FIGURES
 from zmpwalk.report import figures as F
@@ -116,8 +117,9 @@ def write_report(doc: dict, folder, extra_lines: list[str] | None = None) -> Pat
         "",
         "## Method notes",
         "",
-        "- Search box (normalised to [0, 1]^5): C in [rule - 4 cm, rule + 1 cm], |b1|, |b2|, |a1|, "
-        "|a2| <= 15 mm; start = the fixed-height rule walk (zero amplitudes).",
+        f"- Search box (normalised to [0, 1]^5): C from the lowest fixed height in reach (at most "
+        f"{C_BELOW * 100:g} cm below the fixed-height rule) to {C_ABOVE * 1000:g} mm above it, |b1|, |b2|, "
+        f"|a1|, |a2| <= {AMPLITUDE_MAX * 1000:g} mm; start = the fixed-height rule walk (zero amplitudes).",
         *[f"- Penalty `{k}`: {v}" for k, v in doc["penalties"].items()],
         "- Baselines: (a) the paper's fixed height at the learned offset C; (b) the best fixed height "
         "over the same C range (two parallel rounds; the rule and learned C count too).",
