@@ -29,3 +29,14 @@ def float_list(n: int):
         return tuple(finite_float(p) for p in parts)
 
     return parse
+
+
+def positive_int(text: str) -> int:
+    """argparse type: an integer >= 1 (the message quotes the text as given)."""
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"{text!r} is out of range; expected an integer >= 1")
+    return v

@@ -5,23 +5,12 @@ from __future__ import annotations
 import argparse
 import sys
 
-from zmpwalk.cli.common import finite_float
-
-ROBOT_CHOICES = ("nao-v5", "nao-rcss3d")
-
-
-def _positive_int(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"{text!r} is out of range; expected an integer >= 1")
-    return v
+from zmpwalk.cli.common import finite_float, positive_int
+from zmpwalk.robot.registry import ROBOT_NAMES as ROBOT_CHOICES
 
 
 def _common(p) -> None:
-    p.add_argument("--workers", type=_positive_int, default=None, metavar="N",
+    p.add_argument("--workers", type=positive_int, default=None, metavar="N",
                    help="local worker processes (default: the usable CPUs; 1 = in this process)")
     p.add_argument("--scheduler", default=None, metavar="URL",
                    help="evaluate on a Dask distributed cluster at tcp://HOST:PORT instead")
@@ -48,9 +37,9 @@ def register(subparsers) -> None:
     p.add_argument("--step-period", type=finite_float, required=True, metavar="S",
                    help="duration of one step [s], 0.2..2.0")
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
-    p.add_argument("--iterations", type=_positive_int, default=30, metavar="N",
+    p.add_argument("--iterations", type=positive_int, default=30, metavar="N",
                    help="CMA-ES iterations (default 30)")
-    p.add_argument("--popsize", type=_positive_int, default=8, metavar="N",
+    p.add_argument("--popsize", type=positive_int, default=8, metavar="N",
                    help="candidates per iteration (default 8)")
     _common(p)
     p.set_defaults(func=run_learn)

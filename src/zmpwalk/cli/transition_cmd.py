@@ -6,7 +6,7 @@ import argparse
 import json
 import math
 
-from zmpwalk.cli.common import finite_float
+from zmpwalk.cli.common import finite_float, positive_int
 
 #: Robots accepted by --robot (kept here so that --help needs no heavy import).
 ROBOTS = ("nao-v5", "nao-rcss3d")
@@ -28,17 +28,6 @@ def speed(text: str) -> tuple[float, float]:
             raise argparse.ArgumentTypeError(
                 f"{name} {v:g} {unit} in {text!r} is out of range; expected {lo:g}..{hi:g} {unit}")
     return L, T
-
-
-def positive_int(text: str) -> int:
-    """argparse type: an integer >= 1."""
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"{v} is out of range; expected an integer >= 1")
-    return v
 
 
 def register(subparsers) -> None:
