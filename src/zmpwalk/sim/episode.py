@@ -195,14 +195,14 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
     qvel = np.vstack([np.zeros((1, m.nv)), state[:-1, 1 + nq:1 + nq + m.nv]])
     tau = sens[:, sm.torque_slice]
     walk = slice(p0, None)
-    energy = energy_terms(tau[walk], qvel[walk][:, sm.act_dof], sm.r_over_kt2, sm.sim_dt,
-                          sm.ctrl_dt, sm.robot.total_mass, 1.0)
     t_phys = np.arange(len(sens)) * sm.sim_dt - p0 * sm.sim_dt
     up_z = sm.sensor_data(sens, "torso_zaxis")[:, 2]
     torso = sm.sensor_data(sens, "torso_pos")
     fallen, t_fall = detect_fall(t_phys[walk], up_z[walk], torso[walk, 2], 0.6, FALL_HEIGHT)
     t_fall = min(t_fall, p.spec.duration)
     distance = float(torso[-1, 0] - torso[p0, 0])
+    energy = energy_terms(tau[walk], qvel[walk][:, sm.act_dof], sm.r_over_kt2, sm.sim_dt,
+                          sm.ctrl_dt, sm.robot.total_mass, distance)
     s = p.plan.samples()
     commanded = float(0.5 * (s.left_pos[-1, 0] + s.right_pos[-1, 0])
                       - 0.5 * (s.left_pos[0, 0] + s.right_pos[0, 0]))
@@ -219,8 +219,6 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
                        for j in sm.robot.constants.ACTUATOR_JOINTS.values()])
     terms = {
         **energy.as_dict(),
-        "cot": energy.joule_energy_J / (sm.robot.total_mass * 9.81 * distance)
-        if distance > 1e-3 else float("inf"),
         "distance_m": distance,
         "commanded_distance_m": commanded,
         "fallen": bool(fallen),

@@ -22,6 +22,7 @@ import numpy as np
 from zmpwalk.errors import InvalidParameter
 
 GRAVITY = 9.81  # [m/s^2]
+MIN_PROGRESS = 1e-3  #: forward travel below which the cost of transport is inf [m]
 
 
 @dataclass(frozen=True)
@@ -67,7 +68,7 @@ def energy_terms(
     sum_tau2 = float(tau2.sum() * (sim_dt / ctrl_dt))
     joule = float((tau2 @ k).sum() * sim_dt)
     work = float(np.abs(tau * qd).sum() * sim_dt)
-    cot = joule / (mass * GRAVITY * distance) if distance > 1e-6 else float("inf")
+    cot = joule / (mass * GRAVITY * distance) if distance > MIN_PROGRESS else float("inf")
     return EnergyTerms(sum_tau2=sum_tau2, joule_energy_J=joule, mech_work_J=work, cot=float(cot))
 
 
