@@ -20,6 +20,15 @@ from __future__ import annotations
 import math
 
 from zmpwalk.robot.joint_table import JointSpec
+from zmpwalk.robot.sensor_names import (  # noqa: F401 (re-exported names)
+    ACCEL_SENSOR,
+    GYRO_SENSOR,
+    IMU_QUAT_SENSOR,
+    TOUCH_SENSORS,
+    TOUCH_SITES,
+    ZONES,
+    torque_sensors,
+)
 
 NAME = "nao-rcss3d"
 MJCF_FILE = "nao_rcss3d.xml"
@@ -108,15 +117,7 @@ FOOT_HEIGHT = 0.045  #: ankle-roll axis above the sole [m] (facts 5.3)
 #: foot box in the foot frame [m]: front, back, inner, outer edge (0.16 x 0.08 box, 0.03 ahead).
 SOLE_FRONT, SOLE_BACK, SOLE_INNER, SOLE_OUTER = 0.110, 0.050, 0.040, 0.040
 
-GYRO_SENSOR = "imu_gyro"
-ACCEL_SENSOR = "imu_accel"
-IMU_QUAT_SENSOR = "imu_quat"
-TORQUE_SENSORS: dict[str, str] = {a: f"{a}_torque" for a in ACTUATOR_NAMES}
-ZONES = ("fl", "fr", "rl", "rr")
-TOUCH_SENSORS: dict[str, tuple[str, ...]] = {
-    side: tuple(f"{s}_touch_{z}" for z in ZONES) for side, s in (("left", "l"), ("right", "r"))
-}
-TOUCH_SITES = TOUCH_SENSORS
+TORQUE_SENSORS: dict[str, str] = torque_sensors(ACTUATOR_NAMES)
 
 PHYSICS_TIMESTEP = 0.002  #: [s]
 FOOT_FRICTION = 1.0  #: sliding friction (rcssserver3d: ODE default mu = infinity, facts 5.1)

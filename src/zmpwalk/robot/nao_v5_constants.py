@@ -30,6 +30,15 @@ Modelling choices (assumptions; the facts list damping, armature and servo gains
 from __future__ import annotations
 
 from zmpwalk.robot.joint_table import JointSpec
+from zmpwalk.robot.sensor_names import (  # noqa: F401 (re-exported names)
+    ACCEL_SENSOR,
+    GYRO_SENSOR,
+    IMU_QUAT_SENSOR,
+    TOUCH_SENSORS,
+    TOUCH_SITES,
+    ZONES,
+    torque_sensors,
+)
 
 NAME = "nao-v5"
 MJCF_FILE = "nao_v5.xml"
@@ -149,16 +158,7 @@ FOOT_HEIGHT = 0.04519  #: ankle-roll axis above the sole [m] (docs / B-Human; th
 #: sole outline in the left foot frame [m]: front, back, inner, outer edge (facts 1.2, S11).
 SOLE_FRONT, SOLE_BACK, SOLE_INNER, SOLE_OUTER = 0.110, 0.050, 0.03878, 0.05002
 
-GYRO_SENSOR = "imu_gyro"
-ACCEL_SENSOR = "imu_accel"
-IMU_QUAT_SENSOR = "imu_quat"
-TORQUE_SENSORS: dict[str, str] = {a: f"{a}_torque" for a in ACTUATOR_NAMES}
-#: touch zones per foot (front-left, front-right, rear-left, rear-right quadrant of the sole).
-ZONES = ("fl", "fr", "rl", "rr")
-TOUCH_SENSORS: dict[str, tuple[str, ...]] = {
-    side: tuple(f"{s}_touch_{z}" for z in ZONES) for side, s in (("left", "l"), ("right", "r"))
-}
-TOUCH_SITES = TOUCH_SENSORS
+TORQUE_SENSORS: dict[str, str] = torque_sensors(ACTUATOR_NAMES)
 
 PHYSICS_TIMESTEP = 0.002  #: [s]
 FOOT_FRICTION = 0.8  #: sliding friction of the soles and the floor (B-Human uses 0.7)
