@@ -10,6 +10,7 @@ import pytest
 from _robot_mj import INERTIALS_CSV, ROBOTS, full_inertia, model
 
 from zmpwalk.robot import get_robot
+from zmpwalk.robot.sensor_names import ACCEL_SENSOR, GYRO_SENSOR, TOUCH_SENSORS
 
 
 def _csv_rows():
@@ -165,8 +166,8 @@ def test_contacts_floor_only_and_sensors_sites_exist(name):
     sole = m.geom(c.SOLE_GEOMS["left"]).id
     assert m.geom_contype[sole] == 1 and m.geom_friction[sole][0] == c.FOOT_FRICTION
     names = {m.sensor(i).name for i in range(m.nsensor)}
-    wanted = {c.GYRO_SENSOR, c.ACCEL_SENSOR, *c.TORQUE_SENSORS.values()}
-    wanted |= {n for s in ("left", "right") for n in c.TOUCH_SENSORS[s]}
+    wanted = {GYRO_SENSOR, ACCEL_SENSOR, *c.TORQUE_SENSORS.values()}
+    wanted |= {n for s in ("left", "right") for n in TOUCH_SENSORS[s]}
     assert wanted <= names
     for site in (c.TORSO_SITE, c.IMU_SITE, *c.FOOT_SITES.values(), *c.SOLE_SITES.values()):
         m.site(site)  # raises KeyError if missing

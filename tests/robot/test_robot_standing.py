@@ -8,6 +8,7 @@ import pytest
 from _robot_mj import ROBOTS, model
 
 from zmpwalk.robot import get_robot
+from zmpwalk.robot.sensor_names import ACCEL_SENSOR, GYRO_SENSOR, TOUCH_SENSORS
 
 
 def _contact_cop(m, d, geom):
@@ -39,13 +40,13 @@ def test_stands_10_s_from_keyframe(name):
     # sensors: joint torques = actuator forces; IMU still; accelerometer reads +g
     torques = np.array([d.sensor(c.TORQUE_SENSORS[a]).data[0] for a in c.ACTUATOR_NAMES])
     np.testing.assert_allclose(torques, d.actuator_force, atol=1e-12)
-    assert np.abs(d.sensor(c.GYRO_SENSOR).data).max() < 1e-3
-    np.testing.assert_allclose(d.sensor(c.ACCEL_SENSOR).data, [0, 0, 9.81], atol=1e-2)
+    assert np.abs(d.sensor(GYRO_SENSOR).data).max() < 1e-3
+    np.testing.assert_allclose(d.sensor(ACCEL_SENSOR).data, [0, 0, 9.81], atol=1e-2)
     # touch zones carry the whole weight, and give each foot's centre of pressure
     weight = robot.total_mass * 9.81
     total = 0.0
     for side in ("left", "right"):
-        f = np.array([d.sensor(n).data[0] for n in c.TOUCH_SENSORS[side]])
+        f = np.array([d.sensor(n).data[0] for n in TOUCH_SENSORS[side]])
         total += f.sum()
         assert np.all(f > 0.1 * weight / 8)
         foot = d.site(c.FOOT_SITES[side])

@@ -20,15 +20,7 @@ from __future__ import annotations
 import math
 
 from zmpwalk.robot.joint_table import JointSpec
-from zmpwalk.robot.sensor_names import (  # noqa: F401 (re-exported names)
-    ACCEL_SENSOR,
-    GYRO_SENSOR,
-    IMU_QUAT_SENSOR,
-    TOUCH_SENSORS,
-    TOUCH_SITES,
-    ZONES,
-    torque_sensors,
-)
+from zmpwalk.robot.sensor_names import torque_sensors
 
 NAME = "nao-rcss3d"
 MJCF_FILE = "nao_rcss3d.xml"

@@ -30,15 +30,7 @@ Modelling choices (assumptions; the facts list damping, armature and servo gains
 from __future__ import annotations
 
 from zmpwalk.robot.joint_table import JointSpec
-from zmpwalk.robot.sensor_names import (  # noqa: F401 (re-exported names)
-    ACCEL_SENSOR,
-    GYRO_SENSOR,
-    IMU_QUAT_SENSOR,
-    TOUCH_SENSORS,
-    TOUCH_SITES,
-    ZONES,
-    torque_sensors,
-)
+from zmpwalk.robot.sensor_names import torque_sensors
 
 NAME = "nao-v5"
 MJCF_FILE = "nao_v5.xml"

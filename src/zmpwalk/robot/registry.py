@@ -17,6 +17,7 @@ import numpy as np
 from zmpwalk.robot import nao_rcss3d_constants, nao_v5_constants
 from zmpwalk.robot.leg_model import LegGeometry, leg_geometry
 from zmpwalk.robot.mjcf_tree import KinematicTree, load_tree
+from zmpwalk.robot.sensor_names import ZONES
 from zmpwalk.validate import check_choice
 
 ROBOT_NAMES: tuple[str, ...] = ("nao-v5", "nao-rcss3d")
@@ -81,7 +82,7 @@ class Robot:
         y0, y1 = (-c.SOLE_INNER, c.SOLE_OUTER) if side == "left" else (-c.SOLE_OUTER, c.SOLE_INNER)
         xs = {"f": c.SOLE_FRONT, "r": -c.SOLE_BACK}
         ys = {"l": y1, "r": y0}
-        return np.array([[xs[z[0]], ys[z[1]], 0.0] for z in c.ZONES])
+        return np.array([[xs[z[0]], ys[z[1]], 0.0] for z in ZONES])
 
     def ctrl_from_q(self, q: np.ndarray) -> np.ndarray:
         """Actuator targets (N, U) [rad] from joint angles (N, J) (each actuator's joint)."""

@@ -27,6 +27,7 @@ from zmpwalk.gait import WalkPlan, build_timeline, plan_walk
 from zmpwalk.gait.params import STEP_LENGTH_RANGE, STEP_PERIOD_RANGE
 from zmpwalk.gait.segments import smoothstep5
 from zmpwalk.robot import ROBOT_NAMES
+from zmpwalk.robot.sensor_names import TOUCH_SENSORS
 from zmpwalk.sim.measure import centre_of_pressure_batch, detect_fall, energy_terms, rms
 from zmpwalk.sim.model import SimModel, load_sim_model
 from zmpwalk.sim.servo import ServoInput, servo_input
@@ -241,7 +242,6 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
 
 def _cop(sm: SimModel, sens: np.ndarray) -> np.ndarray:
     """Measured CoP (N, 2) of both feet from the touch zones and the foot-frame poses."""
-    c = sm.robot.constants
     points, forces = [], []
     for side in ("left", "right"):
         p = sm.sensor_data(sens, f"{side}_foot_pos")
@@ -251,7 +251,7 @@ def _cop(sm: SimModel, sens: np.ndarray) -> np.ndarray:
         R = np.stack([x, y, z], axis=-1)  # columns: foot axes in world
         local = sm.robot.touch_points(side)
         points.append(p[:, None, :] + np.einsum("nij,kj->nki", R, local))
-        forces.append(np.column_stack([sm.sensor_data(sens, n)[:, 0] for n in c.TOUCH_SENSORS[side]]))
+        forces.append(np.column_stack([sm.sensor_data(sens, n)[:, 0] for n in TOUCH_SENSORS[side]]))
     return centre_of_pressure_batch(np.concatenate(points, 1)[..., :2], np.concatenate(forces, 1),
                                     COP_MIN_FORCE)
 
