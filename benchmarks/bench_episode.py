@@ -33,8 +33,9 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
-from zmpwalk.sim.episode import EpisodeSpec, prepare, run_episodes, simulate
+from zmpwalk.sim.episode import prepare, run_episodes, simulate
 from zmpwalk.sim.model import load_sim_model
+from zmpwalk.walking import WalkSpec
 
 GRID = [(L, T) for L in (0.06, 0.10) for T in (0.4, 0.5, 0.6, 0.8)]  # 8 walks
 
@@ -76,7 +77,7 @@ def main() -> None:
     ap.add_argument("--duration", type=float, default=10.0, help="planned walk [s]")
     ap.add_argument("--repeats", type=int, default=2)
     args = ap.parse_args()
-    specs = [EpisodeSpec(args.robot, L, T, duration=args.duration) for L, T in GRID]
+    specs = [WalkSpec(args.robot, L, T, duration=args.duration) for L, T in GRID]
     sm = load_sim_model(args.robot)
     load_start = os.getloadavg()[0]  # other processes on the 2 cores skew the nthread=2 numbers
 

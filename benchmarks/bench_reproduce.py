@@ -22,7 +22,7 @@ from pathlib import Path
 from zmpwalk.learn import CmaConfig, make_executor
 from zmpwalk.learn.bounds import space_for
 from zmpwalk.learn.grid import STEP_LENGTHS, STEP_PERIODS, quick_grid
-from zmpwalk.learn.reproduce import run_scenarios
+from zmpwalk.learn.runs import run_scenarios
 
 GOAL_S = 180.0
 

@@ -7,11 +7,14 @@ the temporary file is removed on failure. Files get mode 0644 (``mkstemp`` makes
 
 from __future__ import annotations
 
+import json
 import os
 import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
+
+from zmpwalk.jsonsafe import json_safe
 
 FILE_MODE = 0o644
 
@@ -47,3 +50,9 @@ def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> Path:
 def atomic_write_text(path: str | os.PathLike, text: str) -> Path:
     """Write ``text`` (UTF-8) to ``path`` atomically."""
     return atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def atomic_write_json(path: str | os.PathLike, obj) -> Path:
+    """Write ``obj`` as indented, strict JSON (:func:`zmpwalk.jsonsafe.json_safe`) atomically."""
+    text = json.dumps(json_safe(obj), indent=2, allow_nan=False)
+    return atomic_write_bytes(path, (text + "\n").encode())

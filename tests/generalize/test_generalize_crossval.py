@@ -8,6 +8,7 @@ import zmpwalk.generalize.crossval as cv
 import zmpwalk.generalize.height_model as hm
 import zmpwalk.sim.episode as episode
 from zmpwalk.generalize import from_results
+from zmpwalk.walking import WalkSpec
 
 
 @pytest.fixture
@@ -36,11 +37,11 @@ class FakeResult:
 def test_walk_jittered_means_nominal_and_falls(monkeypatch, rule):
     monkeypatch.setattr(episode, "run_episodes",
                         lambda specs, nthread=1: [FakeResult(s) for s in specs])
-    specs = [episode.EpisodeSpec("nao-v5", 0.1, 0.6, (0.26, 0, 0, 0, 0)),
-             episode.EpisodeSpec("nao-v5", 0.1, 0.6, (0.3, 0, 0, 0, 0)),
-             episode.EpisodeSpec("nao-v5", 0.1, 0.6, None),
-             episode.EpisodeSpec("nao-v5", 0.1, 0.6, (0.28, 0, 0, 0, 0)),
-             episode.EpisodeSpec("nao-v5", 0.1, 0.6, (0.2801, 0, 0, 0, 0))]
+    specs = [WalkSpec("nao-v5", 0.1, 0.6, (0.26, 0, 0, 0, 0)),
+             WalkSpec("nao-v5", 0.1, 0.6, (0.3, 0, 0, 0, 0)),
+             WalkSpec("nao-v5", 0.1, 0.6, None),
+             WalkSpec("nao-v5", 0.1, 0.6, (0.28, 0, 0, 0, 0)),
+             WalkSpec("nao-v5", 0.1, 0.6, (0.2801, 0, 0, 0, 0))]
     a, b, c, d, e = cv.walk_jittered(specs, (-1e-4, 0.0, 1e-4))
     assert a["sum_tau2"] == pytest.approx(1e4 * 2.0) and a["sum_tau2_nominal"] == pytest.approx(2e4)
     assert a["falls"] == 0 and not a["fallen"] and not a["fallen_nominal"]

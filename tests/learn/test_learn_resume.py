@@ -11,9 +11,10 @@ from pathlib import Path
 import pytest
 from learn_helpers import comparable, new_run
 
+from zmpwalk.atomic import atomic_write_json
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.learn import CmaConfig
-from zmpwalk.learn.checkpoint import atomic_write_json, load_checkpoint, save_checkpoint
+from zmpwalk.learn.checkpoint import load_checkpoint, save_checkpoint
 from zmpwalk.learn.driver import drive, open_run
 from zmpwalk.learn.evaluators import FAKE, SLOW_FAKE
 from zmpwalk.learn.executors import SerialExecutor

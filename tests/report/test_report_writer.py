@@ -2,9 +2,10 @@
 
 import pytest
 
-from zmpwalk.learn import CmaConfig, reproduce
+from zmpwalk.learn import CmaConfig
 from zmpwalk.learn.evaluators import FAKE
 from zmpwalk.learn.executors import SerialExecutor
+from zmpwalk.pipeline import reproduce
 from zmpwalk.report import figures
 
 

@@ -8,23 +8,24 @@ import pytest
 
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.gait import polygon_margin, support_polygon
-from zmpwalk.sim.episode import EpisodeSpec, run_episode, run_episodes
+from zmpwalk.sim.episode import run_episode, run_episodes
 from zmpwalk.sim.model import load_sim_model
+from zmpwalk.walking import WalkSpec
 
 
 @pytest.fixture(scope="module")
 def walk():
     """A recorded 10 s walk of the RoboCup 3D NAO at 0.06 m / 0.8 s (fixed-height rule)."""
-    return run_episode(EpisodeSpec("nao-rcss3d", 0.06, 0.8))
+    return run_episode(WalkSpec("nao-rcss3d", 0.06, 0.8))
 
 
 def test_spec_validation_messages():
     with pytest.raises(InvalidParameter, match=r"^robot = 'nao' is not a valid choice; expected one of 'nao-v5', 'nao-rcss3d'$"):
-        EpisodeSpec("nao", 0.1, 0.4)
+        WalkSpec("nao", 0.1, 0.4)
     with pytest.raises(InvalidParameter, match=r"^step_period = nan s is not finite$"):
-        EpisodeSpec("nao-v5", 0.1, float("nan"))
+        WalkSpec("nao-v5", 0.1, float("nan"))
     with pytest.raises(InvalidParameter, match=r"^height has 3 values; expected 5 \(C, b1, b2, a1, a2\) \[m\]$"):
-        EpisodeSpec("nao-v5", 0.1, 0.4, height=(0.25, 0.0, 0.0))
+        WalkSpec("nao-v5", 0.1, 0.4, height=(0.25, 0.0, 0.0))
 
 
 def test_walks_the_commanded_distance(walk):
@@ -76,7 +77,7 @@ def test_energy_terms_add_up(walk):
 
 @pytest.mark.parametrize("robot", ["nao-rcss3d", "nao-v5"])
 def test_torques_match_inverse_dynamics(robot, walk):
-    rec = walk.record if robot == "nao-rcss3d" else run_episode(EpisodeSpec(robot, 0.06, 0.8, duration=4.0)).record
+    rec = walk.record if robot == "nao-rcss3d" else run_episode(WalkSpec(robot, 0.06, 0.8, duration=4.0)).record
     sm = load_sim_model(robot)
     m = copy.copy(sm.model)
     m.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_INVDISCRETE)  # match the implicit step
@@ -96,8 +97,8 @@ def test_torques_match_inverse_dynamics(robot, walk):
 
 
 def test_deterministic_and_thread_independent():
-    specs = [EpisodeSpec("nao-v5", 0.06, 0.6, duration=4.0),
-             EpisodeSpec("nao-v5", 0.06, 0.6, height=(0.262, 0.0, -0.003, 0.0, 0.002), duration=4.0)]
+    specs = [WalkSpec("nao-v5", 0.06, 0.6, duration=4.0),
+             WalkSpec("nao-v5", 0.06, 0.6, height=(0.262, 0.0, -0.003, 0.0, 0.002), duration=4.0)]
     a = run_episodes(specs, nthread=1)
     b = run_episodes(specs, nthread=2)
     c = run_episodes(specs, nthread=2)
@@ -106,9 +107,9 @@ def test_deterministic_and_thread_independent():
 
 
 def test_failures_become_statuses():
-    res = run_episodes([EpisodeSpec("nao-v5", 0.18, 0.4),
-                        EpisodeSpec("nao-v5", 0.06, 0.6, height=(0.35, 0, 0, 0, 0), duration=4.0),
-                        EpisodeSpec("nao-v5", 0.06, 0.6, height=(0.25, 0, 0.2, 0, 0), duration=4.0)])
+    res = run_episodes([WalkSpec("nao-v5", 0.18, 0.4),
+                        WalkSpec("nao-v5", 0.06, 0.6, height=(0.35, 0, 0, 0, 0), duration=4.0),
+                        WalkSpec("nao-v5", 0.06, 0.6, height=(0.25, 0, 0.2, 0, 0), duration=4.0)])
     assert res[0].status == "infeasible" and res[0].message.startswith("no fixed height between")
     assert res[1].status == "unreachable" and "out of reach by" in res[1].message
     assert res[2].status == "infeasible" and "g + zdd" in res[2].message

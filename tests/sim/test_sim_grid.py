@@ -9,14 +9,15 @@ more than the knee speed limit, so the rate-limited servo lags and the robot fal
 
 import pytest
 
-from zmpwalk.sim.episode import EpisodeSpec, run_episodes
+from zmpwalk.sim.episode import run_episodes
+from zmpwalk.walking import WalkSpec
 
 GRID = [(L, T) for L in (0.06, 0.10, 0.14, 0.18) for T in (0.4, 0.6, 0.8)]
 
 
 @pytest.fixture(scope="module")
 def grid():
-    specs = [EpisodeSpec(r, L, T) for r in ("nao-v5", "nao-rcss3d") for L, T in GRID]
+    specs = [WalkSpec(r, L, T) for r in ("nao-v5", "nao-rcss3d") for L, T in GRID]
     return run_episodes(specs, nthread=2)
 
 

@@ -5,8 +5,9 @@ import numpy as np
 import pytest
 
 from zmpwalk.errors import InvalidParameter
-from zmpwalk.sim.episode import EpisodeSpec, run_episode
+from zmpwalk.sim.episode import run_episode
 from zmpwalk.sim.video import check_video_size, video_timing, write_episode_video
+from zmpwalk.walking import WalkSpec
 
 
 def test_timing_keeps_real_time():
@@ -25,7 +26,7 @@ def test_bad_sizes_are_rejected(size):
 
 
 def test_mp4_decodes_with_expected_frames(tmp_path):
-    res = run_episode(EpisodeSpec("nao-v5", 0.06, 0.4, duration=3.0))
+    res = run_episode(WalkSpec("nao-v5", 0.06, 0.4, duration=3.0))
     path = tmp_path / "out" / "walk.mp4"
     timing = write_episode_video(path, res.record, "nao-v5", size=(160, 120))
     assert timing.n_frames == int(np.ceil(len(res.record.qpos_phys) / timing.stride))

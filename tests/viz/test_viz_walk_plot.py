@@ -7,13 +7,14 @@ import pytest
 from matplotlib.patches import Rectangle
 
 from zmpwalk.errors import InvalidParameter
-from zmpwalk.sim.episode import EpisodeResult, EpisodeSpec, run_episode
+from zmpwalk.sim.episode import EpisodeResult, run_episode
 from zmpwalk.viz.walk_plot import leg_actuators, plot_walk, save_walk_plot
+from zmpwalk.walking import WalkSpec
 
 
 @pytest.fixture(scope="module")
 def walk():
-    return run_episode(EpisodeSpec("nao-v5", 0.06, 0.4, duration=3.0))
+    return run_episode(WalkSpec("nao-v5", 0.06, 0.4, duration=3.0))
 
 
 def test_leg_actuators_of_both_robots():
@@ -53,7 +54,7 @@ def test_png_written_atomically(walk, tmp_path):
 
 
 def test_failed_episode_cannot_be_plotted():
-    bad = EpisodeResult(EpisodeSpec("nao-v5", 0.1, 0.4), "infeasible", "no")
+    bad = EpisodeResult(WalkSpec("nao-v5", 0.1, 0.4), "infeasible", "no")
     with pytest.raises(InvalidParameter, match=r"^cannot plot an episode with status 'infeasible' "
                        r"and no record; expected status 'ok' run with record=True$"):
         plot_walk(bad)

@@ -74,13 +74,14 @@ def _progress(args) -> bool:
 
 
 def run_learn(args: argparse.Namespace) -> int:
-    from zmpwalk.learn import CmaConfig, Scenario, learn
+    from zmpwalk.learn import CmaConfig, Scenario
+    from zmpwalk.pipeline import learn_scenario
 
     scenario = Scenario(args.robot, args.step_length, args.step_period)
     config = CmaConfig(popsize=args.popsize, iterations=args.iterations, seed=args.seed, cost=args.cost)
     executor = _executor(args)
     try:
-        doc = learn(scenario, config, args.out, executor, resume=args.resume, progress=_progress(args))
+        doc = learn_scenario(scenario, config, args.out, executor, resume=args.resume, progress=_progress(args))
     finally:
         executor.close()
     s = doc["scenarios"][0]
@@ -101,7 +102,8 @@ def _pct(v) -> str:
 
 
 def run_reproduce(args: argparse.Namespace) -> int:
-    from zmpwalk.learn import CmaConfig, reproduce
+    from zmpwalk.learn import CmaConfig
+    from zmpwalk.pipeline import reproduce
 
     robots = ROBOT_CHOICES if args.robot == "all" else (args.robot,)
     config = CmaConfig(seed=args.seed, cost=args.cost)

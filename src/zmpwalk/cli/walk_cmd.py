@@ -132,6 +132,8 @@ def json_safe(value):
 
 def walk_report(spec, result, files: dict[str, str]) -> dict:
     """The ``--json`` object of one episode (see the module docstring)."""
+    from zmpwalk.walking import height_terms
+
     return json_safe({
         "status": result.status,
         "message": result.message,
@@ -140,7 +142,7 @@ def walk_report(spec, result, files: dict[str, str]) -> dict:
         "step_period_s": spec.step_period,
         "duration_s": spec.duration,
         "height_rule": "fixed" if spec.height is None else "given",
-        "height_m": spec.height_vector().tolist(),
+        "height_m": height_terms(spec).tolist(),
         **result.terms,
         "files": files,
     })
@@ -169,9 +171,9 @@ def _table(report: dict) -> str:
 def _learned_height(args):
     from zmpwalk.errors import Infeasible, Unreachable, ZmpWalkError
     from zmpwalk.generalize import load_model
-    from zmpwalk.sim.episode import EpisodeSpec
+    from zmpwalk.walking import WalkSpec
 
-    EpisodeSpec(args.robot, args.step_length, args.step_period, duration=args.duration)  # ranges
+    WalkSpec(args.robot, args.step_length, args.step_period, duration=args.duration)  # ranges
     model = load_model(args.robot)
     try:
         vec = model.predict(args.step_length, args.step_period, duration=args.duration)
@@ -257,7 +259,8 @@ def _run_schedule(args: argparse.Namespace, heights) -> int:
 
 def run(args: argparse.Namespace) -> int:
     from zmpwalk.errors import Infeasible, InvalidParameter, Unreachable, ZmpWalkError
-    from zmpwalk.sim.episode import EpisodeSpec, run_episode
+    from zmpwalk.sim.episode import run_episode
+    from zmpwalk.walking import WalkSpec
 
     if args.schedule is not None:
         if args.step_length is not None or args.step_period is not None:
@@ -272,7 +275,7 @@ def run(args: argparse.Namespace) -> int:
     height, model_spec = (None if args.height is _UNSET else args.height), None
     if height == "learned":
         height, model_spec = _learned_height(args)
-    spec = EpisodeSpec(robot=args.robot, step_length=args.step_length,
+    spec = WalkSpec(robot=args.robot, step_length=args.step_length,
                        step_period=args.step_period, height=height, duration=args.duration)
     if args.video:
         from zmpwalk.sim.video import check_video_size

@@ -17,6 +17,8 @@ from zmpwalk.errors import Infeasible, InvalidParameter
 from zmpwalk.validate import check_finite, check_range
 
 HeightPrediction = tuple[np.ndarray, np.ndarray, np.ndarray]
+#: Names of the Fourier terms, in the order of :meth:`FourierHeight.as_vector` [m].
+FOURIER_TERMS = ("C", "b1", "b2", "a1", "a2")
 
 
 @runtime_checkable

@@ -28,6 +28,7 @@ import numpy as np
 from zmpwalk.errors import Unreachable
 from zmpwalk.generalize.height_model import MODEL_SPECS, fit_height_model, reach_guard
 from zmpwalk.generalize.table import LearnedTable
+from zmpwalk.walking import WalkSpec
 
 #: A simpler spec (earlier in MODEL_SPECS) is kept unless a later one's median energy ratio to the
 #: learned gaits is lower by more than this [-] (leave-one-out differences below 0.5 % are
@@ -152,16 +153,15 @@ def loo_energy(table: LearnedTable, specs=MODEL_SPECS, *, nthread: int = 2,
     The learned gait and the fixed-height rule are walked the same way at each speed in the
     same batch, so every ratio compares like with like.
     """
-    from zmpwalk.sim.episode import EpisodeSpec
 
     both = loo_predictions(table, specs, guard=guard, duration=duration)
     preds = {k: v[0] for k, v in both.items()}
     speeds = [(float(L), float(T)) for L, T in table.speeds]
-    eps = [EpisodeSpec(table.robot, L, T, None, duration) for L, T in speeds]
-    eps += [EpisodeSpec(table.robot, L, T, tuple(p), duration)
+    eps = [WalkSpec(table.robot, L, T, None, duration) for L, T in speeds]
+    eps += [WalkSpec(table.robot, L, T, tuple(p), duration)
             for (L, T), p in zip(speeds, table.params, strict=True)]
     for spec in specs:
-        eps += [EpisodeSpec(table.robot, L, T, tuple(p), duration)
+        eps += [WalkSpec(table.robot, L, T, tuple(p), duration)
                 for (L, T), p in zip(speeds, preds[spec], strict=True)]
     res = walk_jittered(eps, offsets, nthread=nthread)
     n = len(speeds)

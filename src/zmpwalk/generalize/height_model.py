@@ -30,7 +30,9 @@ from zmpwalk.errors import Infeasible, Unreachable
 from zmpwalk.generalize.models import MODEL_KINDS, SpeedModel, fit_model
 from zmpwalk.generalize.region import OutsideSupport, SupportRegion
 from zmpwalk.generalize.table import LearnedTable, load_shipped, package_meta
+from zmpwalk.robot import get_robot
 from zmpwalk.validate import check_choice
+from zmpwalk.walking import fixed_height, in_reach
 
 #: Model specs compared by leave-one-out: a kind of :data:`MODEL_KINDS`, ``-abs`` = absolute C.
 MODEL_SPECS = ("constant", "linear", "linear-abs", "bilinear", "quadratic", "gp")
@@ -48,25 +50,13 @@ GUARD_MARGIN = 0.0005
 def plannable(robot: str, step_length: float, step_period: float, height,
               duration: float = RULE_DURATION) -> bool:
     """Whether the constant-speed walk with Fourier terms ``height`` [m] plans and every
-    sample's whole-body IK is in reach (the checks of an episode, without the simulation).
+    sample's whole-body IK is in reach (the checks of an episode, without the simulation:
+    :func:`zmpwalk.walking.in_reach`).
 
     Raises:
         InvalidParameter: the walk itself is malformed (e.g. too short for one step).
     """
-    from zmpwalk.gait import build_timeline, plan_walk
-    from zmpwalk.robot import get_robot
-    from zmpwalk.walking import joint_targets, robot_gait, walk_height
-
-    r = get_robot(robot)
-    gait = robot_gait(r, step_length, step_period)
-    seq = gait.steps_for(duration)
-    last = build_timeline(seq, duration).footsteps[-1].t_land
-    h = walk_height(np.asarray(height, float), step_period, gait.first_step_time, last)
-    try:
-        joint_targets(r, plan_walk(seq, h, duration))
-    except (Infeasible, Unreachable):
-        return False
-    return True
+    return in_reach(get_robot(robot), step_length, step_period, height, duration)
 
 
 def reach_guard(robot: str, step_length: float, step_period: float, height,
@@ -93,8 +83,6 @@ def reach_guard(robot: str, step_length: float, step_period: float, height,
 
 def rule_height(robot: str, step_length: float, step_period: float) -> float:
     """C of the fixed-height rule [m] at a speed (raises OutsideSupport when it has none)."""
-    from zmpwalk.walking import fixed_height
-
     try:
         return fixed_height(robot, step_length, step_period, RULE_DURATION)
     except (Infeasible, Unreachable) as exc:

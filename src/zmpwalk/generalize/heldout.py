@@ -6,7 +6,7 @@ At each off-grid speed inside the region, four 10 s walks are compared:
 * ``predicted``: the height model's ``(C, b1, b2, a1, a2)`` (reach-guarded);
 * ``rule``: the fixed-height rule (what ``zmpwalk walk --height fixed`` walks, and CMA-ES's start);
 * ``fixed_at_C``: fixed height at the predicted offset C (the paper's baseline definition);
-* ``cma``: CMA-ES run at that speed (:func:`zmpwalk.learn.reproduce.run_scenarios`, the budget
+* ``cma``: CMA-ES run at that speed (:func:`zmpwalk.learn.runs.run_scenarios`, the budget
   of ``config``), its learned gait and its best fixed height over the search box.
 
 The issue's test: ``predicted`` spends less than the fixed-height walk and at most 10 % more than
@@ -19,9 +19,14 @@ from pathlib import Path
 
 import numpy as np
 
+from zmpwalk.gait.height import FOURIER_TERMS as PARAM_NAMES
 from zmpwalk.generalize.crossval import CV_OFFSETS, walk_jittered
 from zmpwalk.generalize.height_model import HeightModel, reach_guard
-from zmpwalk.learn.bounds import PARAM_NAMES
+from zmpwalk.learn.cmaes import CmaConfig
+from zmpwalk.learn.executors import SerialExecutor
+from zmpwalk.learn.grid import Scenario
+from zmpwalk.learn.runs import run_scenarios
+from zmpwalk.walking import WalkSpec
 
 #: Off-grid speeds (step length [m], step period [s]) inside both robots' regions.
 HELDOUT_SPEEDS = ((0.08, 0.5), (0.07, 0.65), (0.09, 0.75), (0.12, 0.7), (0.12, 0.8))
@@ -34,20 +39,11 @@ def run_cma(robot: str, speeds, out, config=None, executor=None, resume: bool = 
 
     Checkpoints go to ``out/checkpoints/<robot>_L<L>_T<T>.pkl`` (``resume`` reuses them).
     """
-    from zmpwalk.learn import CmaConfig, Scenario
-    from zmpwalk.learn.reproduce import run_scenarios
-
     scen = [Scenario(robot, L, T) for L, T in speeds]
     names = [f"checkpoints/{robot}_L{L:.3g}_T{T:.3g}.pkl" for L, T in speeds]
-    runs, _ = run_scenarios(scen, config or CmaConfig(), Path(out), executor or _serial(),
+    runs, _ = run_scenarios(scen, config or CmaConfig(), Path(out), executor or SerialExecutor(),
                             resume, progress=False, desc=f"held-out {robot}", checkpoint_names=names)
     return [r.result() for r in runs]
-
-
-def _serial():
-    from zmpwalk.learn import SerialExecutor
-
-    return SerialExecutor()
 
 
 def _ratio(a, b):
@@ -62,7 +58,6 @@ def compare(model: HeightModel, cma: list[dict], *, nthread: int = 2, duration: 
     cost CMA-ES reached, from its record); ``mean_sum_tau2_<walk>`` the mean over C + ``offsets``
     (CMA-ES's learned gait walked again the same way), see :data:`CV_OFFSETS`.
     """
-    from zmpwalk.sim.episode import EpisodeSpec
 
     robot = model.robot
     names = ("predicted", "rule", "fixed_at_C", "cma")
@@ -78,10 +73,10 @@ def compare(model: HeightModel, cma: list[dict], *, nthread: int = 2, duration: 
                      "cma_status": rec.get("status"), "cma_message": rec.get("message", ""),
                      "cma_params": list(learned) if ok else None,
                      "cma_trials": rec.get("trials")})
-        eps += [EpisodeSpec(robot, L, T, tuple(pred), duration),
-                EpisodeSpec(robot, L, T, None, duration),
-                EpisodeSpec(robot, L, T, (float(pred[0]), 0.0, 0.0, 0.0, 0.0), duration),
-                EpisodeSpec(robot, L, T, learned if ok else tuple(pred), duration)]
+        eps += [WalkSpec(robot, L, T, tuple(pred), duration),
+                WalkSpec(robot, L, T, None, duration),
+                WalkSpec(robot, L, T, (float(pred[0]), 0.0, 0.0, 0.0, 0.0), duration),
+                WalkSpec(robot, L, T, learned if ok else tuple(pred), duration)]
     res = walk_jittered(eps, offsets, nthread=nthread)
     for k, (row, rec) in enumerate(zip(rows, cma, strict=True)):
         for name, r in zip(names, res[4 * k:4 * k + 4], strict=True):

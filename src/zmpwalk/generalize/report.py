@@ -10,11 +10,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from zmpwalk.atomic import atomic_write_json
+from zmpwalk.errors import InvalidParameter
 from zmpwalk.generalize.crossval import CV_OFFSETS, LooResult, loo_energy
 from zmpwalk.generalize.height_model import fit_height_model
 from zmpwalk.generalize.heldout import CMA_TOLERANCE, HELDOUT_SPEEDS, compare, run_cma, summarize
 from zmpwalk.generalize.table import from_results, write_table
-from zmpwalk.learn.checkpoint import atomic_write_json
+from zmpwalk.learn.cmaes import CmaConfig
 
 #: Fewest walkable learned speeds the step runs on (leave-one-out fits the linear model to 3).
 MIN_SPEEDS = 4
@@ -112,9 +114,6 @@ def generalize_robot(doc: dict, out, *, config=None, executor=None, data_dir=Non
     Returns:
         ``(document, markdown lines of the report section)``.
     """
-    from zmpwalk.errors import InvalidParameter
-    from zmpwalk.learn import CmaConfig
-
     out = Path(out)
     config = config or CmaConfig()
     try:

@@ -4,7 +4,7 @@ package data, and written back as package data.
 Package data, per robot (``zmpwalk/data``):
 
 * ``learned_<robot>.json``: ``{"table": {"L,T": [C, b1, b2, a1, a2]}}`` [m], the format
-  :func:`zmpwalk.transition.load_table` reads (it accepts exactly that one key, so provenance
+  :func:`zmpwalk.generalize.table_format.load_table` reads (it accepts exactly that one key, so provenance
   cannot live in this file);
 * ``learned_<robot>.meta.json``: where the table came from (``source``: the results file, its
   CMA-ES budget and seed, wall time, when it was written and at which commit of zmpwalk; the
@@ -25,11 +25,11 @@ from pathlib import Path
 
 import numpy as np
 
+from zmpwalk.atomic import atomic_write_json
 from zmpwalk.errors import InvalidParameter
-from zmpwalk.learn.bounds import PARAM_NAMES
-from zmpwalk.learn.checkpoint import atomic_write_json
+from zmpwalk.gait.height import FOURIER_TERMS as PARAM_NAMES
+from zmpwalk.generalize.table_format import parse_table
 from zmpwalk.robot import ROBOT_NAMES
-from zmpwalk.transition.heights import parse_table
 from zmpwalk.validate import check_choice
 
 #: Per-speed numbers kept from ``results.json`` (None where the run has none).

@@ -9,10 +9,15 @@ Pieces, each usable alone:
 * :mod:`~zmpwalk.learn.scenario`: :class:`ScenarioRun`, one scenario's experiment (start, CMA-ES,
   baselines, re-evaluation) as batches; :mod:`~zmpwalk.learn.driver` steps runs in lockstep with
   atomic checkpoints;
-* :mod:`~zmpwalk.learn.reproduce`: :func:`learn` (one scenario) and :func:`reproduce` (the grid).
+* :mod:`~zmpwalk.learn.runs`: :func:`run_scenarios` opens and drives runs, :func:`document` is
+  their ``results.json``.
 
->>> from zmpwalk.learn import CmaConfig, Scenario, learn, make_executor
->>> # learn(Scenario("nao-v5", 0.10, 0.4), CmaConfig(seed=1), "out/learn", make_executor(2))
+The experiment built from these (one scenario with figures, the paper's grid with report, video
+and generalisation) is :mod:`zmpwalk.pipeline`, above this package.
+
+>>> from zmpwalk.learn import CmaConfig, Scenario, make_executor
+>>> from zmpwalk.pipeline import learn_scenario
+>>> # learn_scenario(Scenario("nao-v5", 0.10, 0.4), CmaConfig(seed=1), "out/learn", make_executor(2))
 """
 
 from zmpwalk.learn.bounds import PARAM_NAMES, ParamSpace, space_for
@@ -20,7 +25,7 @@ from zmpwalk.learn.cmaes import CmaConfig, CmaSearch
 from zmpwalk.learn.executors import DaskExecutor, ProcessExecutor, SerialExecutor, make_executor
 from zmpwalk.learn.grid import Scenario, paper_grid, quick_grid
 from zmpwalk.learn.objective import TrialCost, trial_cost
-from zmpwalk.learn.reproduce import learn, reproduce
+from zmpwalk.learn.runs import document, run_scenarios
 from zmpwalk.learn.scenario import ScenarioRun
 
 __all__ = [
@@ -34,11 +39,11 @@ __all__ = [
     "ScenarioRun",
     "SerialExecutor",
     "TrialCost",
-    "learn",
+    "document",
     "make_executor",
     "paper_grid",
     "quick_grid",
-    "reproduce",
+    "run_scenarios",
     "space_for",
     "trial_cost",
 ]

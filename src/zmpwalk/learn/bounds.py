@@ -41,9 +41,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from zmpwalk.errors import InvalidParameter
+from zmpwalk.gait.height import FOURIER_TERMS
+from zmpwalk.robot import get_robot
 from zmpwalk.validate import check_array_finite, check_range
+from zmpwalk.walking import fixed_height, in_reach
 
-PARAM_NAMES = ("C", "b1", "b2", "a1", "a2")  #: order of the parameter vector
+PARAM_NAMES = FOURIER_TERMS  #: order of the parameter vector (the Fourier terms of the height)
 C_BELOW = 0.04  #: largest reach of C below the fixed-height rule [m]
 REACH_STEP = 0.002  #: step of the downward reach scan of :func:`space_for` [m]
 C_ABOVE = 0.005  #: default reach of C above the fixed-height rule [m]
@@ -132,20 +135,10 @@ class ParamSpace:
 
 def fixed_height_in_reach(robot: str, step_length: float, step_period: float, height: float,
                           duration: float = 10.0) -> bool:
-    """Whether the walk at the fixed ``height`` [m] plans and solves the whole-body IK."""
-    from zmpwalk.errors import ZmpWalkError
-    from zmpwalk.gait import FourierHeight, plan_walk
-    from zmpwalk.robot import get_robot
-    from zmpwalk.walking import joint_targets, robot_gait
-
-    r = get_robot(robot)
-    try:
-        plan = plan_walk(robot_gait(r, step_length, step_period),
-                         FourierHeight.fixed(height, step_period), duration)
-        joint_targets(r, plan)
-    except ZmpWalkError:
-        return False
-    return True
+    """Whether the walk at the fixed ``height`` [m] plans and solves the whole-body IK
+    (:func:`zmpwalk.walking.in_reach`)."""
+    return in_reach(get_robot(robot), step_length, step_period, (height, 0.0, 0.0, 0.0, 0.0),
+                    duration)
 
 
 def space_for(robot: str, step_length: float, step_period: float, duration: float = 10.0,
@@ -158,8 +151,6 @@ def space_for(robot: str, step_length: float, step_period: float, duration: floa
     Raises:
         Infeasible: the walk has no fixed-height rule (no fixed height keeps it in reach).
     """
-    from zmpwalk.walking import fixed_height
-
     rule = float(fixed_height(robot, float(step_length), float(step_period), float(duration)))
     if "below" not in overrides:
         below = REACH_STEP

@@ -1,4 +1,4 @@
-"""Atomic files: pickled checkpoints and JSON results (temp file in the same folder, fsync, rename).
+"""Checkpoints: pickled run states written atomically (temp file in the same folder, fsync, rename).
 
 A reader sees either the previous complete file or the new complete one, never a torn write, so a
 run killed at any instant (SIGKILL included) resumes from its last finished iteration.
@@ -6,8 +6,6 @@ run killed at any instant (SIGKILL included) resumes from its last finished iter
 
 from __future__ import annotations
 
-import json
-import math
 import pickle
 
 from zmpwalk.atomic import atomic_write_bytes
@@ -35,22 +33,3 @@ def load_checkpoint(path):
     if not isinstance(blob, dict) or blob.get("format") != FORMAT:
         raise InvalidParameter(f"checkpoint {str(path)!r} is not a zmpwalk checkpoint of format {FORMAT}")
     return blob["state"]
-
-
-def _json_safe(obj):
-    """Replace non-finite floats by None (strict JSON has no NaN/inf)."""
-    if isinstance(obj, float):
-        return obj if math.isfinite(obj) else None
-    if isinstance(obj, dict):
-        return {str(k): _json_safe(v) for k, v in obj.items()}
-    if isinstance(obj, list | tuple):
-        return [_json_safe(v) for v in obj]
-    if hasattr(obj, "tolist"):
-        return _json_safe(obj.tolist())
-    return obj
-
-
-def atomic_write_json(path, obj) -> None:
-    """Write ``obj`` as indented, strict JSON to ``path`` atomically."""
-    text = json.dumps(_json_safe(obj), indent=2, allow_nan=False)
-    atomic_write_bytes(path, (text + "\n").encode())

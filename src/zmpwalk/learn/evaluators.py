@@ -8,7 +8,7 @@ cheaply to worker processes and Dask workers.
 
 Evaluators are named ``"module:function"`` so that a worker imports them itself:
 
-* :data:`MUJOCO` (the default): builds :class:`~zmpwalk.sim.episode.EpisodeSpec` objects and calls
+* :data:`MUJOCO` (the default): builds :class:`~zmpwalk.walking.WalkSpec` objects and calls
   :func:`~zmpwalk.sim.episode.run_episodes` once per batch (one thread per worker).
 * :data:`FAKE`: a cheap, deterministic synthetic landscape with the same outcomes (falls, IK
   failures, short walks); for tests and for trying the machinery without MuJoCo.
@@ -24,6 +24,7 @@ import time
 from collections.abc import Callable, Sequence
 
 from zmpwalk.errors import InvalidParameter, ZmpWalkError
+from zmpwalk.walking import WalkSpec
 
 Trial = tuple  # (robot, step_length, step_period, height | None, duration)
 MUJOCO = "zmpwalk.learn.evaluators:mujoco_batch"
@@ -56,11 +57,11 @@ def run_batch(name: str, trials: Sequence[Trial]) -> list[dict]:
 
 def mujoco_batch(trials: Sequence[Trial]) -> list[dict]:
     """MuJoCo episodes for ``trials`` (one :func:`run_episodes` call, ``nthread=1``)."""
-    from zmpwalk.sim.episode import EpisodeSpec, run_episodes
+    from zmpwalk.sim.episode import run_episodes
 
     specs = [
-        EpisodeSpec(robot=r, step_length=sl, step_period=sp,
-                    height=None if h is None else tuple(float(v) for v in h), duration=d)
+        WalkSpec(robot=r, step_length=sl, step_period=sp,
+                 height=None if h is None else tuple(float(v) for v in h), duration=d)
         for r, sl, sp, h, d in trials
     ]
     return [

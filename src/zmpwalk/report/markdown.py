@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from zmpwalk.atomic import atomic_write_bytes
 from zmpwalk.learn.bounds import AMPLITUDE_MAX, C_ABOVE, C_BELOW
-from zmpwalk.learn.checkpoint import atomic_write_bytes
 from zmpwalk.learn.grid import PAPER_FIGURES
 from zmpwalk.report import figures as F
 

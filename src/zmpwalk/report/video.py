@@ -14,9 +14,10 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, ImageDraw
 
-from zmpwalk.sim.episode import EpisodeSpec, run_episode
+from zmpwalk.sim.episode import run_episode
 from zmpwalk.sim.render import write_mp4
 from zmpwalk.sim.video import render_episode
+from zmpwalk.walking import WalkSpec
 
 #: Size of each half of the video [px].
 HALF_SIZE = (320, 240)
@@ -53,7 +54,7 @@ def write_comparison_video(scenario: dict, baseline: str, path: str | Path) -> P
     C = p["C"] if baseline == "fixed_offset" else scenario["best_fixed_height_m"]
     halves = []
     for label, height in (("learned", learned), (f"fixed {C * 1000:.1f} mm", (C, 0, 0, 0, 0))):
-        res = run_episode(EpisodeSpec(robot, L, T, height=height, duration=scenario["duration_s"]))
+        res = run_episode(WalkSpec(robot, L, T, height=height, duration=scenario["duration_s"]))
         frames, timing = render_episode(res.record, robot, size=HALF_SIZE)
         tau2 = res.terms.get("sum_tau2", float("nan"))
         halves.append(_caption(frames, f"{label}: sum tau^2 = {tau2:.4g}"))

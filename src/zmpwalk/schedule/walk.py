@@ -34,6 +34,7 @@ from zmpwalk.gait import FourierHeight, StepSequence, WalkPlan, build_timeline, 
 from zmpwalk.robot import get_robot
 from zmpwalk.schedule.parse import Command
 from zmpwalk.validate import check_choice, check_range
+from zmpwalk.walking import WalkSpec
 
 #: Steps every command must get before the next one or the end of the walk [-].
 MIN_STEPS = 2
@@ -195,10 +196,10 @@ def run_schedule(robot: str, commands, duration: float, heights: str = "learned"
     Raises:
         the errors of :func:`plan_schedule`, and Unreachable / Infeasible from the IK.
     """
-    from zmpwalk.sim.episode import EpisodeSpec, prepare_plan, simulate
+    from zmpwalk.sim.episode import prepare_plan, simulate
 
     sp = plan_schedule(robot, commands, duration, heights, model)
     last = sp.commands[-1]
-    spec = EpisodeSpec(robot, last.step_length, last.step_period, tuple(sp.heights[-1]),
-                       sp.duration)
+    spec = WalkSpec(robot, last.step_length, last.step_period, tuple(sp.heights[-1]),
+                    sp.duration)
     return sp, simulate([prepare_plan(spec, sp.plan)], record=record)[0]

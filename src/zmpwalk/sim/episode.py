@@ -1,10 +1,16 @@
-"""Open-loop walking episodes in MuJoCo: planner -> whole-body IK -> servo inputs -> rollout.
+"""Open-loop walking episodes in MuJoCo: joint targets -> servo inputs -> rollout -> measurements.
 
-An episode (:class:`EpisodeSpec`) starts from the standing keyframe, moves the joint targets to
-the walk's initial posture in :data:`PRELUDE_DURATION` (quintic blend), then follows the planned
+An episode (a :class:`zmpwalk.walking.WalkSpec`; :data:`EpisodeSpec` is its old name) starts
+from the standing keyframe, moves the joint targets to the walk's initial posture in :data:`PRELUDE_DURATION` (quintic blend), then follows the planned
 walk for ``duration`` seconds: it stands, shifts the ZMP, walks, stops with the feet together and
 stands. The joint trajectory is open-loop, so it is computed up front and MuJoCo is stepped by
 ``mujoco.rollout`` without Python in the loop, several episodes per call and thread-parallel.
+
+Layers (issue 14): the walk's description and its plan + joint targets are pure NumPy in
+:mod:`zmpwalk.walking` (:class:`~zmpwalk.walking.WalkSpec`, :func:`~zmpwalk.walking.prepare_walk`,
+which also resolves the fixed-height rule); this module only adds the servo inputs
+(:func:`prepare_targets`), simulates (:func:`simulate`) and measures. :func:`prepare` and
+:func:`prepare_plan` are the two ways in: a spec, or a custom plan (e.g. a changing speed).
 
 Every measurement covers the planned walk (the prelude excluded): see :mod:`zmpwalk.sim.measure`
 for the energy terms. ``distance_m`` is the torso's forward travel; ``commanded_distance_m`` the
@@ -23,16 +29,13 @@ import numpy as np
 from mujoco import rollout
 
 from zmpwalk.errors import Infeasible, InvalidParameter, SimulationError, Unreachable, ZmpWalkError
-from zmpwalk.gait import WalkPlan, build_timeline, plan_walk
-from zmpwalk.gait.params import STEP_LENGTH_RANGE, STEP_PERIOD_RANGE
+from zmpwalk.gait import WalkPlan
 from zmpwalk.gait.segments import smoothstep5
-from zmpwalk.robot import ROBOT_NAMES
 from zmpwalk.robot.sensor_names import TOUCH_SENSORS
 from zmpwalk.sim.measure import centre_of_pressure_batch, detect_fall, energy_terms, rms
 from zmpwalk.sim.model import SimModel, load_sim_model
 from zmpwalk.sim.servo import ServoInput, servo_input
-from zmpwalk.validate import check_choice, check_finite, check_range
-from zmpwalk.walking import JointTargets, fixed_height, joint_targets, robot_gait, walk_height
+from zmpwalk.walking import JointTargets, WalkSpec, joint_targets, prepare_walk
 
 #: Blend from the keyframe to the walk's first posture [s] (not measured).
 PRELUDE_DURATION = 0.5
@@ -43,46 +46,9 @@ COP_MIN_FORCE = 5.0
 STATUSES = ("ok", "infeasible", "unreachable", "simulation_error")
 
 
-@dataclass(frozen=True)
-class EpisodeSpec:
-    """One walk to simulate.
-
-    Attributes:
-        robot: ``"nao-v5"`` or ``"nao-rcss3d"``.
-        step_length: forward distance between successive footholds [m].
-        step_period: one step [s].
-        height: Fourier terms ``(C, b1, b2, a1, a2)`` [m] of the CoM height, or None for the
-            robot's fixed-height rule (:func:`zmpwalk.walking.fixed_height`).
-        duration: planned walk [s] (the prelude comes on top).
-    """
-
-    robot: str
-    step_length: float
-    step_period: float
-    height: tuple[float, float, float, float, float] | None = None
-    duration: float = 10.0
-
-    def __post_init__(self) -> None:
-        check_choice("robot", self.robot, ROBOT_NAMES)
-        s = object.__setattr__
-        s(self, "step_length", check_range("step_length", self.step_length, *STEP_LENGTH_RANGE, "m"))
-        s(self, "step_period", check_range("step_period", self.step_period, *STEP_PERIOD_RANGE, "s"))
-        s(self, "duration", check_range("duration", self.duration, 2.0, 120.0, "s"))
-        if self.height is not None:
-            h = tuple(np.asarray(self.height, float).ravel().tolist())
-            if len(h) != 5:
-                raise InvalidParameter(
-                    f"height has {len(h)} values; expected 5 (C, b1, b2, a1, a2) [m]")
-            for name, v in zip(("C", "b1", "b2", "a1", "a2"), h, strict=True):
-                check_finite(name, v, "m")
-            s(self, "height", h)
-
-    def height_vector(self) -> np.ndarray:
-        """``(C, b1, b2, a1, a2)`` [m], the fixed-height rule's when ``height`` is None."""
-        if self.height is not None:
-            return np.array(self.height)
-        C = fixed_height(self.robot, self.step_length, self.step_period, self.duration)
-        return np.array([C, 0.0, 0.0, 0.0, 0.0])
+#: The description of a walk moved to :class:`zmpwalk.walking.WalkSpec` (issue 14); this alias keeps
+#: the old name working.
+EpisodeSpec = WalkSpec
 
 
 @dataclass(frozen=True)
@@ -117,7 +83,7 @@ class EpisodeRecord:
 class EpisodeResult:
     """Outcome of one episode: ``status`` in :data:`STATUSES`, a message, the named terms."""
 
-    spec: EpisodeSpec
+    spec: WalkSpec
     status: str
     message: str = ""
     terms: dict = field(default_factory=dict)
@@ -129,13 +95,13 @@ class PreparedEpisode:
     """Everything an episode needs before the physics: plan, IK targets, servo inputs.
 
     Attributes:
-        spec: the episode's description (for a custom plan, any :class:`EpisodeSpec` naming the
+        spec: the episode's description (for a custom plan, any :class:`WalkSpec` naming the
             robot and duration; it is carried into the result).
         sm: the compiled model. plan: the planned walk. targets: IK targets.
         servo: physics-rate inputs, prelude included. n_pre: prelude length [control samples].
     """
 
-    spec: EpisodeSpec
+    spec: WalkSpec
     sm: SimModel
     plan: WalkPlan
     targets: JointTargets
@@ -156,14 +122,9 @@ def _initial_state(robot: str) -> np.ndarray:
     return s
 
 
-def prepare_plan(spec: EpisodeSpec, plan: WalkPlan) -> PreparedEpisode:
-    """Targets and servo inputs for any planned walk (e.g. one whose speed changes).
-
-    Raises:
-        Unreachable, Infeasible: from the whole-body IK.
-    """
+def prepare_targets(spec: WalkSpec, plan: WalkPlan, targets: JointTargets) -> PreparedEpisode:
+    """Servo inputs (prelude from the keyframe included) for ``targets`` of ``plan``."""
     sm = load_sim_model(spec.robot)
-    targets = joint_targets(sm.robot, plan)
     n_pre = int(round(PRELUDE_DURATION / sm.ctrl_dt))
     e = smoothstep5(np.linspace(0.0, 1.0, n_pre, endpoint=False))[0][:, None]
     prelude = (1.0 - e) * sm.key_ctrl + e * targets.ctrl[0]
@@ -172,15 +133,20 @@ def prepare_plan(spec: EpisodeSpec, plan: WalkPlan) -> PreparedEpisode:
     return PreparedEpisode(spec, sm, plan, targets, servo, n_pre)
 
 
-def prepare(spec: EpisodeSpec) -> PreparedEpisode:
-    """Plan, IK and servo inputs of a constant-speed episode (raises Infeasible / Unreachable)."""
-    robot = load_sim_model(spec.robot).robot
-    gait = robot_gait(robot, spec.step_length, spec.step_period)
-    seq = gait.steps_for(spec.duration)
-    timeline = build_timeline(seq, spec.duration)
-    height = walk_height(spec.height_vector(), spec.step_period, gait.first_step_time,
-                         timeline.footsteps[-1].t_land)
-    return prepare_plan(spec, plan_walk(seq, height, spec.duration))
+def prepare_plan(spec: WalkSpec, plan: WalkPlan) -> PreparedEpisode:
+    """Targets and servo inputs for any planned walk (e.g. one whose speed changes).
+
+    Raises:
+        Unreachable, Infeasible: from the whole-body IK.
+    """
+    return prepare_targets(spec, plan, joint_targets(load_sim_model(spec.robot).robot, plan))
+
+
+def prepare(spec: WalkSpec) -> PreparedEpisode:
+    """Plan, IK (:func:`zmpwalk.walking.prepare_walk`) and servo inputs of a constant-speed episode
+    (raises Infeasible / Unreachable)."""
+    walk = prepare_walk(spec)
+    return prepare_targets(spec, walk.plan, walk.targets)
 
 
 def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bool) -> EpisodeResult:
@@ -256,7 +222,7 @@ def _cop(sm: SimModel, sens: np.ndarray) -> np.ndarray:
                                     COP_MIN_FORCE)
 
 
-def _failed(spec: EpisodeSpec, exc: ZmpWalkError) -> EpisodeResult:
+def _failed(spec: WalkSpec, exc: ZmpWalkError) -> EpisodeResult:
     kind = ("unreachable" if isinstance(exc, Unreachable)
             else "infeasible" if isinstance(exc, Infeasible | InvalidParameter)
             else "simulation_error")
@@ -291,7 +257,7 @@ def simulate(prepared: Sequence[PreparedEpisode], *, nthread: int = 1, record: b
     return [_measure(p, state[b], sens[b], record) for b, p in enumerate(prepared)]
 
 
-def run_episodes(specs: Sequence[EpisodeSpec], *, nthread: int = 1,
+def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1,
                  record: bool = False) -> list[EpisodeResult]:
     """Simulate episodes (deterministic; per-episode failures become a status, never raise).
 
@@ -314,6 +280,6 @@ def run_episodes(specs: Sequence[EpisodeSpec], *, nthread: int = 1,
     return results  # type: ignore[return-value]
 
 
-def run_episode(spec: EpisodeSpec, *, record: bool = True) -> EpisodeResult:
+def run_episode(spec: WalkSpec, *, record: bool = True) -> EpisodeResult:
     """One episode; raises the planning/IK error instead of returning a failed status."""
     return simulate([prepare(spec)], record=record)[0]

@@ -30,7 +30,7 @@ from zmpwalk.errors import InvalidParameter, ZmpWalkError
 from zmpwalk.gait import FourierHeight, StepSequence, WalkPlan, build_timeline, plan_walk
 from zmpwalk.gait.params import StepCommand
 from zmpwalk.robot import ROBOT_NAMES, get_robot
-from zmpwalk.sim.episode import EpisodeSpec, prepare_plan, simulate
+from zmpwalk.sim.episode import prepare_plan, simulate
 from zmpwalk.sim.model import load_sim_model
 from zmpwalk.transition import perturb
 from zmpwalk.transition.heights import HeightTable, speed_height
@@ -44,6 +44,7 @@ from zmpwalk.transition.sources import (
     learned_cpg,
 )
 from zmpwalk.validate import check_choice, check_range
+from zmpwalk.walking import WalkSpec
 
 METHODS = ("abrupt", "latched", "cpg")
 #: Steps of the new speed the change must leave before the walk stops [-].
@@ -221,7 +222,7 @@ def run_transition(spec: TransitionSpec, *, nthread: int = 2,
     (v1, src1), (v2, src2) = _heights(spec)
     draws = perturb.draw(spec.trials, spec.seed)
     sm = load_sim_model(spec.robot)
-    espec = EpisodeSpec(spec.robot, *spec.after, duration=spec.duration)
+    espec = WalkSpec(spec.robot, *spec.after, duration=spec.duration)
     plans: dict[str, list[TrialPlan]] = {m: [] for m in methods}
     prepared, models, keys = [], [], []
     for m in methods:

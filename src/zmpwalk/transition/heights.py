@@ -20,83 +20,21 @@ grows) and in shape (the period of the oscillation).
 
 from __future__ import annotations
 
-import json
-import math
-from importlib import resources
-from pathlib import Path
-
 import numpy as np
 
-from zmpwalk.errors import InvalidParameter
+from zmpwalk.generalize.table_format import HeightTable, load_table, parse_table
+from zmpwalk.walking import fixed_height
+
+__all__ = ["DEFAULT_B2", "HeightTable", "default_height", "load_table", "parse_table",
+           "speed_height"]
 
 #: Default step-harmonic cosine term [m] (see the module docstring).
 DEFAULT_B2 = -0.003
-
-HeightTable = dict[tuple[float, float], tuple[float, float, float, float, float]]
-
-
-def _key(text: str) -> tuple[float, float]:
-    parts = str(text).split(",")
-    try:
-        L, T = (float(p) for p in parts)
-    except ValueError:
-        raise InvalidParameter(
-            f"table key {text!r} is not 'L,T'; expected step length [m] and period [s]") from None
-    if not (math.isfinite(L) and math.isfinite(T)):
-        raise InvalidParameter(f"table key {text!r} is not finite")
-    return round(L, 6), round(T, 6)
-
-
-def parse_table(doc: object, origin: str = "table") -> HeightTable:
-    """A table from its JSON document (``{"L,T": [C, b1, b2, a1, a2], ...}``).
-
-    Raises:
-        InvalidParameter: not a mapping, a bad key, or a value that is not 5 finite numbers.
-    """
-    if isinstance(doc, dict) and set(doc) == {"table"}:
-        doc = doc["table"]
-    if not isinstance(doc, dict):
-        raise InvalidParameter(f"{origin} is a {type(doc).__name__}; expected a JSON object "
-                               '{"L,T": [C, b1, b2, a1, a2]}')
-    table: HeightTable = {}
-    for k, v in doc.items():
-        try:
-            vec = np.asarray(v, dtype=float).ravel()
-        except (TypeError, ValueError):
-            vec = np.array([])
-        if vec.shape != (5,) or not np.isfinite(vec).all():
-            raise InvalidParameter(
-                f"{origin}[{k!r}] = {v!r}; expected 5 finite numbers [C, b1, b2, a1, a2] [m]")
-        table[_key(k)] = tuple(float(x) for x in vec)  # type: ignore[assignment]
-    return table
-
-
-def load_table(path: str | Path | None, robot: str) -> tuple[HeightTable, str | None]:
-    """The learned table of ``path``, else the packaged ``learned_<robot>.json``, else empty.
-
-    Returns ``(table, where it came from or None)``.
-
-    Raises:
-        InvalidParameter: ``path`` is unreadable or not valid JSON of the documented shape.
-    """
-    if path is not None:
-        try:
-            doc = json.loads(Path(path).read_text())
-        except (OSError, ValueError) as exc:
-            raise InvalidParameter(f"--table {path}: {exc}") from None
-        return parse_table(doc, str(path)), str(path)
-    res = resources.files("zmpwalk").joinpath("data", f"learned_{robot}.json")
-    if res.is_file():
-        return parse_table(json.loads(res.read_text()), f"learned_{robot}.json"), \
-            f"zmpwalk/data/learned_{robot}.json"
-    return {}, None
 
 
 def default_height(robot: str, step_length: float, step_period: float) -> np.ndarray:
     """``(C, 0, DEFAULT_B2, 0, 0)`` [m] with C of the fixed-height rule (raises Infeasible when
     no fixed height keeps that speed in reach)."""
-    from zmpwalk.walking import fixed_height
-
     C = fixed_height(robot, step_length, step_period)
     return np.array([C, 0.0, DEFAULT_B2, 0.0, 0.0])
 

@@ -23,6 +23,7 @@ from pathlib import Path
 from zmpwalk.atomic import atomic_path
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.robot import get_robot
+from zmpwalk.walking import height_terms
 
 ZMP, COP, COM, TORSO, TORSO_PLAN = "black", "tab:orange", "tab:green", "tab:purple", "tab:purple"
 FOOT = {"left": "tab:blue", "right": "tab:red"}
@@ -60,7 +61,7 @@ def _footprints(ax, plan, robot_name: str) -> None:
 
 def _title(result) -> str:
     s, t = result.spec, result.terms
-    h = ", ".join(f"{v:.4f}" for v in s.height_vector())
+    h = ", ".join(f"{v:.4f}" for v in height_terms(s))
     fall = f"fell at {t['time_to_fall_s']:.2f} s" if t["fallen"] else "no fall"
     return (f"{s.robot}: step {s.step_length:g} m / {s.step_period:g} s, {s.duration:g} s, "
             f"height (C, b1, b2, a1, a2) = ({h}) m\n"

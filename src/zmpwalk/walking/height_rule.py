@@ -18,9 +18,8 @@ import functools
 import numpy as np
 
 from zmpwalk.errors import Infeasible, Unreachable
-from zmpwalk.gait import FourierHeight, plan_walk
 from zmpwalk.robot import Robot, get_robot, walking_com_height
-from zmpwalk.walking.gait_setup import robot_gait
+from zmpwalk.walking.chain import plan_and_targets
 
 #: Minimum knee flexion over the walk of the fixed-height rule [rad] (~17 deg).
 FIXED_HEIGHT_KNEE_MARGIN = 0.3
@@ -39,14 +38,12 @@ def min_knee_flexion(robot: Robot, q: np.ndarray) -> float:
 
 def _knee_margin_at(robot: Robot, step_length: float, step_period: float, height: float,
                     duration: float) -> float:
-    from zmpwalk.walking.targets import joint_targets
-
-    gait = robot_gait(robot, step_length, step_period)
-    plan = plan_walk(gait, FourierHeight.fixed(height, step_period), duration)
     try:
-        return min_knee_flexion(robot, joint_targets(robot, plan).q)
+        walk = plan_and_targets(robot, step_length, step_period, (height, 0.0, 0.0, 0.0, 0.0),
+                                duration)
     except (Unreachable, Infeasible):
         return -1.0
+    return min_knee_flexion(robot, walk.targets.q)
 
 
 @functools.lru_cache(maxsize=256)

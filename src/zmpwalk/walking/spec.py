@@ -1,0 +1,59 @@
+"""The description of one straight walk: robot, speed, height terms, duration (no computation).
+
+:class:`WalkSpec` is what every layer passes around to name a walk: the CLI builds it from flags,
+``learn`` and ``generalize`` build batches of them, :mod:`zmpwalk.sim` simulates them. It only
+validates its fields; turning it into a plan and joint targets is :func:`zmpwalk.walking.prepare_walk`
+(and ``height=None``, "the robot's fixed-height rule", is resolved by
+:func:`zmpwalk.walking.height_terms`). It was ``zmpwalk.sim.episode.EpisodeSpec`` before issue 14;
+that name remains an alias of this class.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from zmpwalk.errors import InvalidParameter
+from zmpwalk.gait.height import FOURIER_TERMS
+from zmpwalk.gait.params import STEP_LENGTH_RANGE, STEP_PERIOD_RANGE
+from zmpwalk.robot.registry import ROBOT_NAMES
+from zmpwalk.validate import check_choice, check_finite, check_range
+
+#: Accepted walk durations [s] (the planned walk; the simulator's prelude comes on top).
+DURATION_RANGE = (2.0, 120.0)
+
+
+@dataclass(frozen=True)
+class WalkSpec:
+    """One constant-speed walk from standing to standing.
+
+    Attributes:
+        robot: a name of :data:`zmpwalk.robot.ROBOT_NAMES` (``"nao-v5"``, ``"nao-rcss3d"``).
+        step_length: forward distance between successive footholds [m].
+        step_period: one step [s].
+        height: Fourier terms ``(C, b1, b2, a1, a2)`` [m] of the CoM height, or None for the
+            robot's fixed-height rule (:func:`zmpwalk.walking.fixed_height`).
+        duration: planned walk [s], in :data:`DURATION_RANGE`.
+    """
+
+    robot: str
+    step_length: float
+    step_period: float
+    height: tuple[float, float, float, float, float] | None = None
+    duration: float = 10.0
+
+    def __post_init__(self) -> None:
+        check_choice("robot", self.robot, ROBOT_NAMES)
+        s = object.__setattr__
+        s(self, "step_length", check_range("step_length", self.step_length, *STEP_LENGTH_RANGE, "m"))
+        s(self, "step_period", check_range("step_period", self.step_period, *STEP_PERIOD_RANGE, "s"))
+        s(self, "duration", check_range("duration", self.duration, *DURATION_RANGE, "s"))
+        if self.height is not None:
+            h = tuple(np.asarray(self.height, float).ravel().tolist())
+            if len(h) != len(FOURIER_TERMS):
+                raise InvalidParameter(
+                    f"height has {len(h)} values; expected 5 (C, b1, b2, a1, a2) [m]")
+            for name, v in zip(FOURIER_TERMS, h, strict=True):
+                check_finite(name, v, "m")
+            s(self, "height", h)
