@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from zmpwalk.errors import InvalidParameter
+from zmpwalk.gait.hull import convex_hull_indices, polygon_margin
 from zmpwalk.generalize.models import grid_units
 
 #: Distance outside the hull still counted inside [grid units] (1e-6 of 4 cm / 0.2 s).
@@ -31,26 +32,6 @@ class OutsideSupport(InvalidParameter):
     def __init__(self, message: str, speed: tuple[float, float]) -> None:
         super().__init__(message)
         self.speed = speed
-
-
-def _hull(P: np.ndarray) -> np.ndarray:
-    """Indices of the convex hull of 2-D points ``P``, counter-clockwise (monotone chain)."""
-    order = sorted(range(len(P)), key=lambda i: (P[i, 0], P[i, 1]))
-
-    def cross(o, a, b):
-        return (P[a, 0] - P[o, 0]) * (P[b, 1] - P[o, 1]) - (P[a, 1] - P[o, 1]) * (P[b, 0] - P[o, 0])
-
-    lower: list[int] = []
-    for i in order:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], i) <= 1e-12:
-            lower.pop()
-        lower.append(i)
-    upper: list[int] = []
-    for i in reversed(order):
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], i) <= 1e-12:
-            upper.pop()
-        upper.append(i)
-    return np.array(lower[:-1] + upper[:-1], int)
 
 
 def _fmt_speed(L: float, T: float) -> str:
@@ -79,7 +60,7 @@ class SupportRegion:
             raise InvalidParameter(f"no learned speeds{' for ' + robot if robot else ''}; "
                                    "expected at least one")
         U = grid_units(S)
-        idx = _hull(U) if len(np.unique(U, axis=0)) >= 3 else np.arange(len(S))
+        idx = convex_hull_indices(U, 1e-12) if len(np.unique(U, axis=0)) >= 3 else np.arange(len(S))
         return cls(S, S[idx], robot)
 
     def describe(self) -> str:
@@ -96,10 +77,7 @@ class SupportRegion:
         V = grid_units(self.vertices)
         if len(V) < 3:
             return float(np.min(np.linalg.norm(V - u, axis=1)))
-        edges = np.roll(V, -1, axis=0) - V
-        normals = np.column_stack([edges[:, 1], -edges[:, 0]])  # outward for counter-clockwise
-        normals /= np.linalg.norm(normals, axis=1, keepdims=True)
-        return float(np.max(np.einsum("vd,vd->v", u - V, normals)))
+        return -polygon_margin(V, u)
 
     def contains(self, step_length: float, step_period: float) -> bool:
         """Whether the speed is inside the hull (within :data:`HULL_TOLERANCE`)."""
