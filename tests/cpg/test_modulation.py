@@ -91,11 +91,11 @@ def test_predict_matches_execution_and_leaves_the_state_alone(learned):
     before = cpg.state
     t_now = cpg.t
     t = t_now + np.arange(-1.6, 3.2, DT)  # two steps back, several ahead
-    z, zdd = cpg.predict(t_now, t)
+    z, _, zdd = cpg.predict(t_now, t)
     assert cpg.state is before
     for k in range(8):  # execute step by step (0.4 s), as the walking loop will
         cpg.advance_to(t_now + 0.4 * (k + 1))
-    z2, zdd2 = cpg.predict(cpg.t, t)  # everything is now executed history
+    z2, _, zdd2 = cpg.predict(cpg.t, t)  # everything is now executed history
     np.testing.assert_allclose(z2, z, atol=1e-9)  # same RK4 steps, only chunked differently
     np.testing.assert_allclose(zdd2, zdd, atol=1e-6)
     # zdd is the analytic CPG acceleration, consistent with the z samples (5 ms FD, O(dt^2)).
@@ -106,13 +106,13 @@ def test_predict_uses_the_planned_command_and_validates_times(learned):
     cpg = CpgModulator(learned, SLOW, blend_duration=0.0)
     t_now = cpg.t
     t = t_now + np.arange(0.0, 3.0, DT)
-    z_slow, _ = cpg.predict(t_now, t)
+    z_slow = cpg.predict(t_now, t)[0]
     cpg.command(FAST, t_now + 1.0)
-    z_cmd, _ = cpg.predict(t_now, t)
+    z_cmd = cpg.predict(t_now, t)[0]
     np.testing.assert_array_equal(z_cmd[t < t_now + 1.0], z_slow[t < t_now + 1.0])
     assert np.abs(z_cmd - z_slow).max() > 1e-3  # the new gait shows within the window
-    z0, zdd0 = cpg.predict(t_now, np.array([t_now - 1.0]))  # before the start: hold, zdd = 0
-    assert z0[0] == pytest.approx(cpg.output()[0]) and zdd0[0] == 0.0
+    z0, zd0, zdd0 = cpg.predict(t_now, np.array([t_now - 1.0]))  # before the start: hold, zdd = 0
+    assert z0[0] == pytest.approx(cpg.output()[0]) and zd0[0] == zdd0[0] == 0.0
     cpg.advance_to(t_now + 0.5)
     with pytest.raises(InvalidParameter, match=r"^t_now = .* s is before the CPG state time"):
         cpg.predict(t_now, t)
@@ -121,7 +121,7 @@ def test_predict_uses_the_planned_command_and_validates_times(learned):
 
 
 def test_height_source_adapter_fits_the_planner_protocol(learned):
-    from zmpwalk.gait import FourierHeight, HeightSource  # tests only; cpg never imports gait
+    from zmpwalk.gait import FourierHeight, HeightSource
 
     teacher = FourierHeight(*SLOW.__dict__.values())  # the planner's own height as teacher
     src = CpgHeightSource(CpgModulator(learned, teacher))

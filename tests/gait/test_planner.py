@@ -189,7 +189,7 @@ def test_replace_keeps_validation():
 
 
 class TwoArraySource:
-    """A source answering only (z, zdd), as the CPG modulator does."""
+    """A source answering only (z, zdd): not the HeightSource protocol (one shape since issue 14)."""
 
     def __init__(self, h):
         self.h = h
@@ -198,11 +198,8 @@ class TwoArraySource:
         return self.h.pos(t), self.h.acc(t)
 
 
-def test_two_array_height_source_is_accepted():
+def test_a_source_must_answer_z_zd_zdd():
     gp = GaitParams(step_length=0.1, step_period=0.4)
     h = FourierHeight(0.26, 0, 0.005, 0, 0, 0.4)
-    a = plan_walk(gp, h, 10.0).samples()
-    b = plan_walk(gp, TwoArraySource(h), 10.0).samples()
-    np.testing.assert_array_equal(a.com_pos, b.com_pos)
-    # zd by central differences of z: error ~ dt^2 / 6 * z''' = 4e-6 * 0.005 * (2 w)^3 ~ 1e-4 m/s
-    np.testing.assert_allclose(b.com_vel[:, 2], a.com_vel[:, 2], atol=5e-4)
+    with pytest.raises(InvalidParameter, match=r"returned 2 arrays; expected \(z, zd, zdd\)"):
+        plan_walk(gp, TwoArraySource(h), 10.0)

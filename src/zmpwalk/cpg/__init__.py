@@ -8,12 +8,12 @@ Quick use::
     res = learn(a)                       # res.state is the programmed CPG
     cpg = CpgModulator(res.state, a)
     cpg.command(FourierSignal(0.26, -0.003, 0.005, 0.002, -0.006, period=0.4), t_switch=4.0)
-    z, zdd = cpg.predict(cpg.t, cpg.t + np.arange(0, 3, 0.005))   # the planner's window
+    z, zd, zdd = cpg.predict(cpg.t, cpg.t + np.arange(0, 3, 0.005))   # the planner's window
     cpg.advance_to(cpg.t + 0.4)                                     # execute one step
 """
 
 from zmpwalk.cpg.learning import LearnResult, learn
-from zmpwalk.cpg.modulation import CpgHeightSource, CpgModulator, HeightSource
+from zmpwalk.cpg.modulation import CpgHeightSource, CpgModulator
 from zmpwalk.cpg.network import (
     CpgDiverged,
     CpgState,
@@ -32,7 +32,6 @@ __all__ = [
     "CpgModulator",
     "CpgState",
     "FourierSignal",
-    "HeightSource",
     "HopfParams",
     "LearnResult",
     "TeachingSchedule",

@@ -1,17 +1,17 @@
 """Online modulation: a stateful CPG stepped with the current teaching signal, and the
-planner's height source.
+planner's height source (:class:`CpgHeightSource`, a :class:`zmpwalk.gait.HeightSource`).
 
 When the speed command changes, only the teaching signal changes; the output ``z = Q`` follows
 through the network's dynamics, so it stays continuous (no jump of z; its derivatives stay
 bounded, see ``tests/cpg/test_modulation.py``). The planner re-solves at each step start and asks
-``predict(t_now, t) -> (z, zdd)``: times up to the current state time come from the recorded
+``predict(t_now, t) -> (z, zd, zdd)``: times up to the current state time come from the recorded
 executed output, later ones from integrating a *copy* of the network with the teaching schedule
 known at ``t_now``. The real state moves only through :meth:`CpgModulator.advance_to`.
 """
 
 from __future__ import annotations
 
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 
@@ -22,13 +22,6 @@ from zmpwalk.errors import InvalidParameter
 from zmpwalk.validate import check_finite, check_range
 
 _T_TOL = 1e-9
-
-
-class HeightSource(Protocol):
-    """What the planner needs: heights [m] and vertical accelerations [m/s^2] at times ``t``
-    [s] (any shape), as known at ``t_now`` [s]."""
-
-    def predict(self, t_now: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...
 
 
 class CpgModulator:
@@ -95,14 +88,9 @@ class CpgModulator:
             self._hist.append(rows[1:])
             self._prune()
 
-    def predict(self, t_now: float, t: Any) -> tuple[np.ndarray, np.ndarray]:
-        """Heights [u] and vertical accelerations [u/s^2] at ``t`` [s] as known at ``t_now``
-        [s]; see :meth:`predict_full`."""
-        z, _, zdd = self.predict_full(t_now, t)
-        return z, zdd
-
-    def predict_full(self, t_now: float, t: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``(z, zd, zdd)`` at ``t`` [s] as known at ``t_now`` [s] (zd linear between samples).
+    def predict(self, t_now: float, t: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(z, zd, zdd)`` [u, u/s, u/s^2] at ``t`` [s] (any shape) as known at ``t_now`` [s]
+        (zd linear between samples).
 
         Times ``<=`` the real state's time come from the executed record (cubic Hermite in z,
         linear in zdd between 1 ms samples); times before the CPG started hold its first
@@ -171,7 +159,7 @@ class CpgHeightSource:
         """Advance to ``t_now`` [s] if it is later than the CPG time, then predict ``t`` [s]."""
         if t_now > self.cpg.t:
             self.cpg.advance_to(t_now)
-        return self.cpg.predict_full(t_now, t)
+        return self.cpg.predict(t_now, t)
 
 
 def _interp(tq: np.ndarray, hist: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -26,10 +26,11 @@ class HeightSource(Protocol):
     """Protocol of a vertical-CoM source.
 
     ``predict(t_now, t)`` returns ``(z, zd, zdd)``: CoM height above the ground [m], its rate [m/s]
-    and acceleration [m/s^2], each shaped like ``t``; a source may return just ``(z, zdd)``, and the
-    planner then takes ``zd`` as the central difference of ``z`` (it only feeds the reported
-    vertical CoM velocity; the pendulum solve uses ``z`` and ``zdd``). ``t`` is increasing, starts at ``t_now`` and
-    may run past the end of the walk. The planner calls it once per re-solve with ``t_now``
+    and acceleration [m/s^2], each shaped like ``t`` (the pendulum solve uses ``z`` and ``zdd``;
+    ``zd`` feeds the reported vertical CoM velocity). The sources: :class:`FourierHeight`,
+    :class:`~zmpwalk.gait.envelope.FadedHeight`, :class:`zmpwalk.cpg.CpgHeightSource` and the
+    speed-change sources of :mod:`zmpwalk.transition.sources`. ``t`` is increasing, starts at
+    ``t_now`` and may run past the end of the walk. The planner calls it once per re-solve with ``t_now``
     increasing; it never asks for ``t < t_now`` (the past part of a window uses the heights already
     executed). It must be deterministic for given calls.
     """

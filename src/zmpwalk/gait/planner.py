@@ -132,17 +132,8 @@ def plan_walk(
 
 
 def _predict(height: HeightSource, t_now: float, t: np.ndarray):
-    """``(z, zd, zdd)`` from a source returning either those three or just ``(z, zdd)``.
-
-    For a two-array source the rate ``zd`` (used only for the reported CoM velocity) is the
-    central difference of the predicted ``z`` (second-order one-sided at the ends).
-    """
+    """``(z, zd, zdd)`` of the source (the :class:`HeightSource` protocol), as float arrays."""
     out = tuple(np.asarray(v, float) for v in height.predict(t_now, t))
-    if len(out) == 3:
-        return out
-    if len(out) == 2:
-        z, zdd = out
-        return z, np.gradient(z, t, edge_order=2), zdd
-    raise InvalidParameter(
-        f"height.predict returned {len(out)} arrays; expected (z, zdd) or (z, zd, zdd)"
-    )
+    if len(out) != 3:
+        raise InvalidParameter(f"height.predict returned {len(out)} arrays; expected (z, zd, zdd)")
+    return out

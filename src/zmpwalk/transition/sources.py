@@ -83,19 +83,11 @@ class Faded:
 
     def predict(self, t_now: float, t: np.ndarray):
         t = np.asarray(t, float)
-        z, zd, zdd = (np.asarray(v, float) for v in _three(self.source.predict(t_now, t), t))
+        z, zd, zdd = (np.asarray(v, float) for v in self.source.predict(t_now, t))
         e, de, dde = self.envelope(t)
         c = np.where(t < 0.5 * (self.on_end + self.off_start), self.c_on, self.c_off)
         osc = z - c
         return c + e * osc, de * osc + e * zd, dde * osc + 2 * de * zd + e * zdd
-
-
-def _three(out, t):
-    out = tuple(out)
-    if len(out) == 3:
-        return out
-    z, zdd = out
-    return z, np.gradient(z, t, edge_order=2), zdd
 
 
 def faded(source: Any, c_on: float, c_off: float, first_step_time: float,
