@@ -8,7 +8,7 @@ import pytest
 from _robot_mj import ROBOTS, model
 
 from zmpwalk.errors import InvalidParameter
-from zmpwalk.robot import get_robot, keyframe, standing_com_height, walking_com_height
+from zmpwalk.robot import get_robot, keyframe, standing_com_height, static_com_height
 from zmpwalk.robot.height import height_for_knee, zero_pose_com_height
 
 
@@ -34,25 +34,25 @@ def test_keyframe_is_upright_with_bent_knees(name):
 
 
 @pytest.mark.parametrize("name", ROBOTS)
-def test_walking_height_rule_puts_the_knee_at_the_margin(name):
+def test_static_height_puts_the_knee_at_the_margin(name):
     robot = get_robot(name)
     steps = np.array([0.0, 0.06, 0.10, 0.14, 0.18])
-    z = walking_com_height(robot, steps, knee_margin=0.5)
+    z = static_com_height(robot, steps, knee_margin=0.5)
     assert np.all(np.diff(z) < 0)  # longer steps -> lower CoM
     assert z[0] < zero_pose_com_height(robot)
     _, res = height_for_knee(robot, steps, 0.5)
     knees = res.q[:, [robot.tree.joint("LKneePitch"), robot.tree.joint("RKneePitch")]]
     np.testing.assert_allclose(knees.min(axis=1), 0.5, atol=1e-6)
-    assert walking_com_height(robot, 0.10, knee_margin=0.6) < z[2]  # more margin -> lower
+    assert static_com_height(robot, 0.10, knee_margin=0.6) < z[2]  # more margin -> lower
 
 
-def test_walking_height_errors():
+def test_static_height_errors():
     robot = get_robot("nao-v5")
     with pytest.raises(InvalidParameter) as info:
-        walking_com_height(robot, 0.10, knee_margin=0.0)
+        static_com_height(robot, 0.10, knee_margin=0.0)
     assert str(info.value) == "knee_margin = 0 rad is out of range; expected 0 < knee_margin <= 2"
     with pytest.raises(InvalidParameter) as info:
-        walking_com_height(robot, -0.1)
+        static_com_height(robot, -0.1, 0.5)
     assert str(info.value) == "step_length = -0.1 m is out of range; expected 0 <= step_length <= 0.3"
     with pytest.raises(InvalidParameter) as info:
         keyframe(robot, "sitting")

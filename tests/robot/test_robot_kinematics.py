@@ -61,8 +61,8 @@ def test_rotation_angle_is_exact():
 def test_robot_package_never_imports_mujoco():
     code = (
         "import sys, numpy as np\n"
-        "from zmpwalk.robot import get_robot, place_com, walking_com_height\n"
-        "r = get_robot('nao-v5'); walking_com_height(r, 0.1)\n"
+        "from zmpwalk.robot import get_robot, place_com, static_com_height\n"
+        "r = get_robot('nao-v5'); static_com_height(r, 0.1, 0.5)\n"
         "import zmpwalk.cli.robot_cmd as c; c.robot_info('nao-rcss3d')\n"
         "assert 'mujoco' not in sys.modules, 'mujoco imported'\n"
     )

@@ -8,7 +8,7 @@ import pytest
 from _robot_mj import ROBOTS, model, set_pose
 
 from zmpwalk.errors import Infeasible, InvalidParameter
-from zmpwalk.robot import get_robot, place_com, rot_z, solve_legs, walking_com_height
+from zmpwalk.robot import get_robot, place_com, rot_z, solve_legs, static_com_height
 from zmpwalk.robot.ik import solve_leg
 from zmpwalk.robot.kinematics import forward_kinematics, rotation_angle, site_pose
 
@@ -16,12 +16,12 @@ from zmpwalk.robot.kinematics import forward_kinematics, rotation_angle, site_po
 def walking_poses(robot, rng, n):
     """Random walking poses for a 0.10 m step: feet up to 5 cm ahead of or behind the CoM, the swing
     foot lifted up to 2 cm, feet turned outward up to 0.2 rad, CoM within +-2 cm of the feet
-    midline laterally, up to 2 cm below the rule's walking height."""
+    midline laterally, up to 2 cm below the static double-support height at 0.5 rad."""
     hy = robot.legs["left"].hip[1]
     x = rng.uniform(-0.05, 0.05, n)
     pl = np.c_[x + rng.uniform(-0.05, 0.05, n), hy + rng.uniform(0, 0.01, n), rng.uniform(0, 0.02, n)]
     pr = np.c_[x + rng.uniform(-0.05, 0.05, n), -hy - rng.uniform(0, 0.01, n), np.zeros(n)]
-    z = walking_com_height(robot, 0.10)
+    z = static_com_height(robot, 0.10, 0.5)
     com = np.c_[x, rng.uniform(-0.02, 0.02, n), z + rng.uniform(-0.02, 0.0, n)]
     return com, pl, rot_z(rng.uniform(0, 0.2, n)), pr, rot_z(-rng.uniform(0, 0.2, n))
 

@@ -5,7 +5,10 @@ from __future__ import annotations
 import argparse
 import json
 
-ROBOTS = ("nao-v5", "nao-rcss3d")
+from zmpwalk.robot.registry import ROBOT_NAMES
+
+#: Step lengths [m] at which ``info`` reports the static double-support height.
+STEPS = (0.06, 0.10, 0.14, 0.18)
 
 
 def register(subparsers) -> None:
@@ -13,14 +16,15 @@ def register(subparsers) -> None:
     sub = parser.add_subparsers(dest="robot_command", metavar="ACTION", parser_class=type(parser))
     sub.required = True
     info = sub.add_parser("info", help="name, model file, mass, actuators, joints, standing CoM height")
-    info.add_argument("--robot", choices=ROBOTS, default="nao-v5", help="model name (default nao-v5)")
+    info.add_argument("--robot", choices=ROBOT_NAMES, default="nao-v5", help="model name (default nao-v5)")
     info.add_argument("--json", action="store_true", help="print one JSON object instead of text")
     info.set_defaults(func=run_info)
 
 
 def robot_info(name: str) -> dict:
     """The ``robot info`` record of robot ``name`` (lengths [m], masses [kg], angles [rad])."""
-    from zmpwalk.robot import get_robot, standing_com_height, walking_com_height
+    from zmpwalk.robot import get_robot, standing_com_height, static_com_height
+    from zmpwalk.walking.height_rule import SCAN_START_KNEE
 
     robot = get_robot(name)
     c = robot.constants
@@ -34,9 +38,9 @@ def robot_info(name: str) -> dict:
         "actuator_names": list(robot.actuator_names),
         "shared_hip_yaw_pitch": robot.shared_hip_yaw_pitch,
         "standing_com_height_m": round(standing_com_height(robot), 6),
-        "walking_com_height_m": {
+        "static_com_height_m": {
             f"{s:.2f}": round(float(z), 6)
-            for s, z in zip((0.06, 0.10, 0.14, 0.18), walking_com_height(robot, [0.06, 0.10, 0.14, 0.18]), strict=True)
+            for s, z in zip(STEPS, static_com_height(robot, STEPS, SCAN_START_KNEE), strict=True)
         },
         "timestep_s": c.PHYSICS_TIMESTEP,
         "keyframe": c.KEYFRAME,

@@ -7,12 +7,7 @@ Pure NumPy: nothing in this package imports MuJoCo. Entry point: :func:`get_robo
 'nao_v5.xml'
 """
 
-from zmpwalk.robot.height import (
-    WALK_KNEE_MARGIN,
-    keyframe,
-    standing_com_height,
-    walking_com_height,
-)
+from zmpwalk.robot.height import keyframe, standing_com_height, static_com_height
 from zmpwalk.robot.ik import JointLimitError, LegSolution, solve_leg
 from zmpwalk.robot.kinematics import forward_kinematics, rot_z, whole_body_com
 from zmpwalk.robot.registry import ROBOT_NAMES, Robot, get_robot
@@ -20,7 +15,6 @@ from zmpwalk.robot.whole_body import ComPlacement, LegsSolution, place_com, solv
 
 __all__ = [
     "ROBOT_NAMES",
-    "WALK_KNEE_MARGIN",
     "ComPlacement",
     "JointLimitError",
     "LegSolution",
@@ -34,6 +28,6 @@ __all__ = [
     "solve_leg",
     "solve_legs",
     "standing_com_height",
-    "walking_com_height",
+    "static_com_height",
     "whole_body_com",
 ]

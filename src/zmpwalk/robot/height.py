@@ -1,12 +1,18 @@
-"""CoM heights: the standing keyframe's, and the fixed walking height rule (pure NumPy).
+"""CoM heights of static postures: the standing keyframe's, and a static double-support bound.
 
-Walking height rule (:func:`walking_com_height`): the highest whole-body CoM height above the sole
-plane such that, in double support with the feet ``step_length`` apart (foot-frame origins at
-``x = +-step_length / 2``, under the hips in y), torso upright, head and arms in the constants'
-``UPPER_BODY_POSE`` and the CoM over the midpoint of the two foot-frame origins, **both knees stay
-flexed by at least** ``knee_margin`` [rad]. The margin keeps the legs away from full extension
-(the IK singularity, where the knee torque for a given CoM height change blows up) and leaves room
-for the vertical CoM motion; the default :data:`WALK_KNEE_MARGIN` = 0.5 rad (29 deg).
+Static double-support height (:func:`static_com_height`): the highest whole-body CoM height above
+the sole plane such that, in double support with the feet ``step_length`` apart (foot-frame
+origins at ``x = +-step_length / 2``, under the hips in y), torso upright, head and arms in the
+constants' ``UPPER_BODY_POSE`` and the CoM over the midpoint of the two foot-frame origins, **both
+knees stay flexed by at least** ``knee_margin`` [rad].
+
+This is a property of one static posture, not a walking height. The walks use the fixed-height
+rule :func:`zmpwalk.walking.fixed_height` (the highest constant height at which the whole
+*planned walk* keeps the knees flexed by 0.3 rad; the lateral sway and the trailing leg stretch a
+leg more than this static posture does). That rule starts its downward scan 1 cm above this
+static height at 0.5 rad (:data:`zmpwalk.walking.height_rule.SCAN_START_KNEE`). (Before issue 14
+this function was ``walking_com_height``, with a default "walking" margin of 0.5 rad that no walk
+used.)
 
 Solved by a fixed-point iteration: place the CoM, measure the most stretched leg's hip to ankle
 distance, and raise or lower the CoM by the vertical change that gives the distance of the margin
@@ -23,8 +29,6 @@ from zmpwalk.errors import InvalidParameter
 from zmpwalk.robot.kinematics import forward_kinematics, site_pose, whole_body_com
 from zmpwalk.robot.registry import SIDES, Robot
 from zmpwalk.validate import check_array_finite, check_range
-
-WALK_KNEE_MARGIN = 0.5  #: default minimum knee flexion of the walking height rule [rad]
 
 
 def keyframe(robot: Robot, name: str | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -101,8 +105,8 @@ def height_for_knee(robot: Robot, step_length, knee: float, com_x: float = 0.0, 
     return z, res
 
 
-def walking_com_height(robot: Robot, step_length=0.0, knee_margin: float = WALK_KNEE_MARGIN):
-    """Fixed walking CoM height [m] above the sole plane (the rule of the module docstring).
+def static_com_height(robot: Robot, step_length, knee_margin: float):
+    """Static double-support CoM height [m] above the sole plane (see the module docstring).
 
     Args:
         robot: the model.

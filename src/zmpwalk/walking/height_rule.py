@@ -18,13 +18,18 @@ import functools
 import numpy as np
 
 from zmpwalk.errors import Infeasible, Unreachable
-from zmpwalk.robot import Robot, get_robot, walking_com_height
+from zmpwalk.robot import Robot, get_robot, static_com_height
 from zmpwalk.walking.chain import plan_and_targets
 
 #: Minimum knee flexion over the walk of the fixed-height rule [rad] (~17 deg).
 FIXED_HEIGHT_KNEE_MARGIN = 0.3
 #: Bisection stops when the bracket is this narrow [m].
 HEIGHT_TOLERANCE = 2e-4
+#: The scan starts SCAN_START_ABOVE [m] above the static double-support height with the knees at
+#: SCAN_START_KNEE [rad] (:func:`zmpwalk.robot.static_com_height`), above any height the walk keeps in
+#: reach at the rule's 0.3 rad.
+SCAN_START_KNEE = 0.5
+SCAN_START_ABOVE = 0.01
 #: Downward scan step and depth of the search [m].
 SCAN_STEP = 0.0025
 SCAN_DEPTH = 0.08
@@ -50,7 +55,7 @@ def _knee_margin_at(robot: Robot, step_length: float, step_period: float, height
 def _fixed_height(name: str, step_length: float, step_period: float, duration: float,
                   margin: float) -> float:
     robot = get_robot(name)
-    hi = float(walking_com_height(robot, step_length)) + 0.01
+    hi = float(static_com_height(robot, step_length, SCAN_START_KNEE)) + SCAN_START_ABOVE
     top = hi
     lo = hi - SCAN_STEP
     # Scan down in SCAN_STEP steps (too low a crouch violates the ankle limits, so the margin is
