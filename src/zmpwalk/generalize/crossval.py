@@ -28,6 +28,7 @@ import numpy as np
 from zmpwalk.errors import Unreachable
 from zmpwalk.generalize.height_model import MODEL_SPECS, fit_height_model, reach_guard
 from zmpwalk.generalize.table import LearnedTable
+from zmpwalk.stats import mean_or_none, median_or_none, ratio_or_none
 from zmpwalk.walking import WalkSpec
 
 #: A simpler spec (earlier in MODEL_SPECS) is kept unless a later one's median energy ratio to the
@@ -106,20 +107,6 @@ def walk_jittered(specs, offsets=CV_OFFSETS, *, nthread: int = 2) -> list[dict]:
     return out
 
 
-def _ratio(a, b) -> float | None:
-    return None if a is None or b is None or not b > 0 else float(a) / float(b)
-
-
-def _mean(v) -> float | None:
-    v = [x for x in v if x is not None]
-    return float(np.mean(v)) if v else None
-
-
-def _median(v) -> float | None:
-    v = [x for x in v if x is not None]
-    return float(np.median(v)) if v else None
-
-
 @dataclass(frozen=True)
 class LooResult:
     """Leave-one-out of one robot.
@@ -184,17 +171,17 @@ def loo_energy(table: LearnedTable, specs=MODEL_SPECS, *, nthread: int = 2,
                 "learned_sum_tau2_nominal": learned[i]["sum_tau2_nominal"],
                 "learned_fallen": learned[i]["fallen"],
                 "rule_sum_tau2": rule[i]["sum_tau2"], "rule_fallen": rule[i]["fallen"],
-                "ratio_learned": _ratio(w["sum_tau2"], learned[i]["sum_tau2"]) if ok else None,
-                "ratio_rule": (_ratio(w["sum_tau2"], rule[i]["sum_tau2"])
+                "ratio_learned": ratio_or_none(w["sum_tau2"], learned[i]["sum_tau2"]) if ok else None,
+                "ratio_rule": (ratio_or_none(w["sum_tau2"], rule[i]["sum_tau2"])
                                if ok and not rule[i]["fallen"] else None),
             })
         rl = [r["ratio_learned"] for r in spec_rows]
         summary[spec] = {
             "falls": sum(bool(r["fallen"]) for r in spec_rows),
-            "mean_ratio_learned": _mean(rl),
-            "median_ratio_learned": _median(rl),
+            "mean_ratio_learned": mean_or_none(rl),
+            "median_ratio_learned": median_or_none(rl),
             "max_ratio_learned": max((x for x in rl if x is not None), default=None),
-            "mean_ratio_rule": _mean(r["ratio_rule"] for r in spec_rows),
+            "mean_ratio_rule": mean_or_none(r["ratio_rule"] for r in spec_rows),
             "cheaper_than_rule": sum(r["ratio_rule"] is not None and r["ratio_rule"] < 1
                                      for r in spec_rows),
             "rule_walked": sum(not r["rule_fallen"] for r in spec_rows),
@@ -225,5 +212,5 @@ def pooled_best(results: list[LooResult]) -> str:
     for spec in results[0].summary:
         rows = [r for res in results for r in res.rows if r["spec"] == spec]
         scores[spec] = (sum(bool(r["fallen"]) for r in rows),
-                        _median(r["ratio_learned"] for r in rows))
+                        median_or_none(r["ratio_learned"] for r in rows))
     return select(scores)

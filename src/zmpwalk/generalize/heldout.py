@@ -17,8 +17,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
-
 from zmpwalk.gait.height import FOURIER_TERMS as PARAM_NAMES
 from zmpwalk.generalize.crossval import CV_OFFSETS, walk_jittered
 from zmpwalk.generalize.height_model import HeightModel, reach_guard
@@ -26,6 +24,7 @@ from zmpwalk.learn.cmaes import CmaConfig
 from zmpwalk.learn.executors import SerialExecutor
 from zmpwalk.learn.grid import Scenario
 from zmpwalk.learn.runs import run_scenarios
+from zmpwalk.stats import mean_or_none, ratio_or_none
 from zmpwalk.walking import WalkSpec
 
 #: Off-grid speeds (step length [m], step period [s]) inside both robots' regions.
@@ -44,10 +43,6 @@ def run_cma(robot: str, speeds, out, config=None, executor=None, resume: bool = 
     runs, _ = run_scenarios(scen, config or CmaConfig(), Path(out), executor or SerialExecutor(),
                             resume, progress=False, desc=f"held-out {robot}", checkpoint_names=names)
     return [r.result() for r in runs]
-
-
-def _ratio(a, b):
-    return None if a is None or b is None or not b > 0 else float(a) / float(b)
 
 
 def compare(model: HeightModel, cma: list[dict], *, nthread: int = 2, duration: float = 10.0,
@@ -92,11 +87,11 @@ def compare(model: HeightModel, cma: list[dict], *, nthread: int = 2, duration: 
         row["sum_tau2_cma_best_fixed"] = rec.get("sum_tau2_best_fixed")
         walked = not row["fallen_predicted"]
         for base in ("rule", "fixed_at_C", "cma"):
-            row[f"ratio_{base}"] = (_ratio(row["sum_tau2_predicted"], row[f"sum_tau2_{base}"])
+            row[f"ratio_{base}"] = (ratio_or_none(row["sum_tau2_predicted"], row[f"sum_tau2_{base}"])
                                     if walked and not row[f"fallen_{base}"] else None)
-            row[f"mean_ratio_{base}"] = _ratio(row["mean_sum_tau2_predicted"],
+            row[f"mean_ratio_{base}"] = ratio_or_none(row["mean_sum_tau2_predicted"],
                                                row[f"mean_sum_tau2_{base}"])
-        row["ratio_cma_best_fixed"] = (_ratio(row["sum_tau2_predicted"],
+        row["ratio_cma_best_fixed"] = (ratio_or_none(row["sum_tau2_predicted"],
                                               row["sum_tau2_cma_best_fixed"]) if walked else None)
         fixed = [row[f"sum_tau2_{n}"] for n in ("rule", "fixed_at_C")
                  if not row[f"fallen_{n}"] and row[f"sum_tau2_{n}"] is not None]
@@ -111,8 +106,7 @@ def compare(model: HeightModel, cma: list[dict], *, nthread: int = 2, duration: 
 def summarize(rows: list[dict]) -> dict:
     """Counts of the issue's two tests and the mean ratios."""
     def mean(key):
-        v = [r[key] for r in rows if r[key] is not None]
-        return float(np.mean(v)) if v else None
+        return mean_or_none(r[key] for r in rows)
 
     return {"speeds": len(rows),
             "predicted_fell": sum(r["fallen_predicted"] for r in rows),

@@ -16,8 +16,6 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-import numpy as np
-
 from zmpwalk.errors import ZmpWalkError
 from zmpwalk.learn.bounds import space_for
 from zmpwalk.learn.cmaes import CmaConfig
@@ -31,6 +29,7 @@ from zmpwalk.learn.objective import (
     SOFT_KNEE,
 )
 from zmpwalk.learn.scenario import ScenarioRun
+from zmpwalk.stats import mean_or_none
 
 PENALTIES = {
     "unit": "S = energy term of the fixed-height start (rule height, zero amplitudes)",
@@ -43,21 +42,16 @@ PENALTIES = {
 }
 
 
-def _mean(values) -> float | None:
-    v = [float(x) for x in values if x is not None]
-    return float(np.mean(v)) if v else None
-
-
 def summary(scenarios: list[dict]) -> dict:
     """Means over the finished scenarios, beside the paper's headline."""
     ok = [s for s in scenarios if s.get("status") == "ok"]
     return {
         "scenarios_ok": len(ok), "scenarios": len(scenarios),
-        "mean_reduction_vs_offset": _mean(s.get("reduction_vs_offset") for s in ok),
-        "mean_reduction_vs_best_fixed": _mean(s.get("reduction_vs_best_fixed") for s in ok),
-        "mean_reduction_vs_rule": _mean(s.get("reduction_vs_rule") for s in ok),
-        "mean_joule_reduction_vs_offset": _mean(s.get("joule_reduction_vs_offset") for s in ok),
-        "mean_joule_reduction_vs_best_fixed": _mean(s.get("joule_reduction_vs_best_fixed") for s in ok),
+        "mean_reduction_vs_offset": mean_or_none(s.get("reduction_vs_offset") for s in ok),
+        "mean_reduction_vs_best_fixed": mean_or_none(s.get("reduction_vs_best_fixed") for s in ok),
+        "mean_reduction_vs_rule": mean_or_none(s.get("reduction_vs_rule") for s in ok),
+        "mean_joule_reduction_vs_offset": mean_or_none(s.get("joule_reduction_vs_offset") for s in ok),
+        "mean_joule_reduction_vs_best_fixed": mean_or_none(s.get("joule_reduction_vs_best_fixed") for s in ok),
         "learned_fallen": sum(bool(s.get("fallen_learned")) for s in ok),
         "paper_mean_reduction_vs_offset": PAPER_MEAN_REDUCTION,
     }

@@ -32,6 +32,7 @@ from zmpwalk.gait.params import StepCommand
 from zmpwalk.robot import ROBOT_NAMES, get_robot
 from zmpwalk.sim.episode import prepare_plan, simulate
 from zmpwalk.sim.model import load_sim_model
+from zmpwalk.stats import mean_or_none
 from zmpwalk.transition import perturb
 from zmpwalk.transition.heights import HeightTable, speed_height
 from zmpwalk.transition.metrics import switch_metrics
@@ -177,11 +178,6 @@ class TransitionResult:
     plans: dict[str, list[TrialPlan]]
 
 
-def _mean(values) -> float | None:
-    v = [x for x in values if x is not None]
-    return float(np.mean(v)) if v else None
-
-
 def _summary(outcomes: list[dict]) -> dict:
     walked = [o for o in outcomes if o["status"] == "ok" and not o["fallen"]]
     fell = [o for o in outcomes if o["fallen"]]
@@ -189,14 +185,14 @@ def _summary(outcomes: list[dict]) -> dict:
         "falls": len(fell),
         "sim_errors": sum(o["status"] != "ok" for o in outcomes),
         "peak_zdd": max(o["peak_zdd"] for o in outcomes),
-        "peak_zdd_mean": _mean(o["peak_zdd"] for o in outcomes),
+        "peak_zdd_mean": mean_or_none(o["peak_zdd"] for o in outcomes),
         "peak_zdd_analytic": max(o["peak_zdd_analytic"] for o in outcomes),
         "max_dz_step_m": max(o["max_dz_step"] for o in outcomes),
         "max_dzd_step_m_s": max(o["max_dzd_step"] for o in outcomes),
-        "mean_sum_tau2": _mean(o["sum_tau2"] for o in outcomes),
-        "mean_sum_tau2_walked": _mean(o["sum_tau2"] for o in walked),
-        "mean_joule_energy_J": _mean(o["joule_energy_J"] for o in outcomes),
-        "mean_time_to_fall_s": _mean(o["time_to_fall_s"] for o in fell),
+        "mean_sum_tau2": mean_or_none(o["sum_tau2"] for o in outcomes),
+        "mean_sum_tau2_walked": mean_or_none(o["sum_tau2"] for o in walked),
+        "mean_joule_energy_J": mean_or_none(o["joule_energy_J"] for o in outcomes),
+        "mean_time_to_fall_s": mean_or_none(o["time_to_fall_s"] for o in fell),
         "outcomes": outcomes,
     }
 
