@@ -21,11 +21,12 @@ each row says how far it lowered C: NaN when no lowering helped).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from zmpwalk.errors import Unreachable
+from zmpwalk.generalize import height_model
 from zmpwalk.generalize.height_model import MODEL_SPECS, fit_height_model, reach_guard
 from zmpwalk.generalize.table import LearnedTable
 from zmpwalk.stats import mean_or_none, median_or_none, ratio_or_none
@@ -73,19 +74,16 @@ def walk_jittered(specs, offsets=CV_OFFSETS, *, nthread: int = 2) -> list[dict]:
     ``unplannable`` (offsets the planner or IK refused, e.g. a joint limit 0.2 mm away),
     ``walks``, ``fallen`` (a fall, or the nominal walk unplannable) and the first refusal's
     ``message``."""
-    import dataclasses
-
-    from zmpwalk.generalize.height_model import rule_height
-    from zmpwalk.sim.episode import run_episodes
+    from zmpwalk.sim.episode import run_episodes  # imports mujoco
 
     expanded = []
     for sp in specs:
         base = (np.array(sp.height, float) if sp.height is not None else
-                np.array([rule_height(sp.robot, sp.step_length, sp.step_period), 0, 0, 0, 0]))
+                np.array([height_model.rule_height(sp.robot, sp.step_length, sp.step_period), 0, 0, 0, 0]))
         for dc in offsets:
             v = base.copy()
             v[0] += dc
-            expanded.append(dataclasses.replace(sp, height=tuple(v)))
+            expanded.append(replace(sp, height=tuple(v)))
     res = run_episodes(expanded, nthread=nthread)
     out, m = [], len(offsets)
     for k in range(len(specs)):

@@ -24,9 +24,7 @@ MIN_SPEEDS = 4
 
 def package_data_dir() -> Path:
     """The ``zmpwalk/data`` folder of this installation (the source tree when editable)."""
-    import zmpwalk
-
-    return Path(zmpwalk.__file__).parent / "data"
+    return Path(__file__).parent.parent / "data"
 
 
 def _f(v, fmt="{:.3f}") -> str:

@@ -18,6 +18,7 @@ walked the 10 s re-evaluation without falling.
 from __future__ import annotations
 
 import json
+import subprocess
 import time
 from dataclasses import dataclass, field
 from importlib import resources
@@ -162,8 +163,6 @@ def load_shipped(robot: str, folder: str | Path | None = None) -> LearnedTable:
 
 def _git_commit() -> str | None:
     """The commit of the source checkout zmpwalk runs from (None outside a git checkout)."""
-    import subprocess
-
     try:
         out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=Path(__file__).parent,
                              capture_output=True, text=True, timeout=5)

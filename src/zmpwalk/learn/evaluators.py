@@ -24,7 +24,7 @@ import time
 from collections.abc import Callable, Sequence
 
 from zmpwalk.errors import InvalidParameter, ZmpWalkError
-from zmpwalk.walking import WalkSpec
+from zmpwalk.walking import WalkSpec, fixed_height
 
 Trial = tuple  # (robot, step_length, step_period, height | None, duration)
 MUJOCO = "zmpwalk.learn.evaluators:mujoco_batch"
@@ -84,8 +84,6 @@ def _plain(terms) -> dict:
 
 
 def _rule(robot: str, step_length: float, step_period: float, duration: float) -> float:
-    from zmpwalk.walking import fixed_height  # cached per process
-
     return float(fixed_height(robot, step_length, step_period, duration))
 
 

@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from zmpwalk.atomic import atomic_path
+from zmpwalk.gait import FourierHeight
 from zmpwalk.learn.grid import STEP_LENGTHS, STEP_PERIODS
 from zmpwalk.learn.objective import SHORT_FLOOR
 
@@ -92,8 +93,6 @@ def plot_height(s: dict, path, strides: float = 2.0) -> Path | None:
     """Learned z(t) and the fixed heights (offset C, rule, best fixed) over ``strides`` strides."""
     if "params" not in s:
         return None
-    from zmpwalk.gait import FourierHeight
-
     plt = _plt()
     p = s["params"]
     T = s["step_period_s"]

@@ -31,10 +31,12 @@ import numpy as np
 
 from zmpwalk.errors import InvalidParameter, Unreachable
 from zmpwalk.gait import FourierHeight, StepSequence, WalkPlan, build_timeline, plan_walk
+from zmpwalk.generalize import load_model
+from zmpwalk.generalize.height_model import GUARD_DEPTH, GUARD_STEP
 from zmpwalk.robot import get_robot
 from zmpwalk.schedule.parse import Command
 from zmpwalk.validate import check_choice, check_range
-from zmpwalk.walking import WalkSpec
+from zmpwalk.walking import WalkSpec, fixed_height, joint_targets, robot_gait
 
 #: Steps every command must get before the next one or the end of the walk [-].
 MIN_STEPS = 2
@@ -74,13 +76,9 @@ def command_heights(robot: str, commands, heights: str = "learned", model=None,
     """
     check_choice("heights", heights, HEIGHTS)
     if heights == "fixed":
-        from zmpwalk.walking import fixed_height
-
         return np.array([[fixed_height(robot, c.step_length, c.step_period), 0, 0, 0, 0]
                          for c in commands], float), None
     if model is None:
-        from zmpwalk.generalize import load_model
-
         model = load_model(robot)
     return np.array([model.predict(c.step_length, c.step_period, duration=duration)
                      for c in commands]), model.spec
@@ -108,8 +106,7 @@ def plan_schedule(robot: str, commands, duration: float, heights: str = "learned
         Unreachable: out of reach even with every C lowered by ``GUARD_DEPTH`` (or at all,
             with ``guard=False``: then the IK runs later, in ``prepare_plan``).
     """
-    from zmpwalk.transition import cpg_source, faded
-    from zmpwalk.walking import robot_gait
+    from zmpwalk.transition import cpg_source, faded  # the package imports mujoco
 
     commands = tuple(commands)
     if not commands:
@@ -149,9 +146,6 @@ def plan_schedule(robot: str, commands, duration: float, heights: str = "learned
     lowered = 0.0
     plan = planned(vecs)
     if guard:
-        from zmpwalk.generalize.height_model import GUARD_DEPTH, GUARD_STEP
-        from zmpwalk.walking import joint_targets
-
         robot_model = get_robot(robot)
         for k in range(int(round(GUARD_DEPTH / GUARD_STEP)) + 1):
             v = vecs.copy()
@@ -196,7 +190,7 @@ def run_schedule(robot: str, commands, duration: float, heights: str = "learned"
     Raises:
         the errors of :func:`plan_schedule`, and Unreachable / Infeasible from the IK.
     """
-    from zmpwalk.sim.episode import prepare_plan, simulate
+    from zmpwalk.sim.episode import prepare_plan, simulate  # imports mujoco
 
     sp = plan_schedule(robot, commands, duration, heights, model)
     last = sp.commands[-1]

@@ -45,7 +45,7 @@ from zmpwalk.transition.sources import (
     learned_cpg,
 )
 from zmpwalk.validate import check_choice, check_range
-from zmpwalk.walking import WalkSpec
+from zmpwalk.walking import WalkSpec, robot_gait
 
 METHODS = ("abrupt", "latched", "cpg")
 #: Steps of the new speed the change must leave before the walk stops [-].
@@ -93,8 +93,6 @@ class TransitionSpec:
 def change_range(spec: TransitionSpec) -> tuple[float, float]:
     """Command times ``(lo, hi]`` [s] that leave a step of the first speed before the change and
     :data:`MIN_NEW_STEPS` of the second after it (the switch jitter not included)."""
-    from zmpwalk.walking import robot_gait
-
     g = robot_gait(get_robot(spec.robot), *spec.before)
     (_, T1), (_, T2) = spec.before, spec.after
     ss2 = (1.0 - g.double_support_ratio) * T2
@@ -141,8 +139,6 @@ def _heights(spec: TransitionSpec) -> tuple[tuple[np.ndarray, str], tuple[np.nda
 def plan_trial(spec: TransitionSpec, method: str, trial: int = 0,
                p: perturb.Perturbation = perturb.NOMINAL) -> TrialPlan:
     """Plan one trial of ``method`` (raises the planner's Infeasible / InvalidParameter)."""
-    from zmpwalk.walking import robot_gait
-
     check_choice("method", method, METHODS)
     (v1, _), (v2, _) = _heights(spec)
     (L1, T1), (L2, T2) = spec.before, spec.after
