@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from zmpwalk.cli.main import main
-from zmpwalk.cli.walk_cmd import json_safe
+from zmpwalk.jsonsafe import json_safe
 
 #: Key names the issue fixes for ``--json`` (plus the runner's other terms).
 ISSUE_KEYS = {"sum_tau2", "joule_energy_J", "mech_work_J", "cot", "distance_m", "fallen",

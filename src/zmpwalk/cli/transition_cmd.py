@@ -7,9 +7,7 @@ import json
 import math
 
 from zmpwalk.cli.common import finite_float, positive_int
-
-#: Robots accepted by --robot (kept here so that --help needs no heavy import).
-ROBOTS = ("nao-v5", "nao-rcss3d")
+from zmpwalk.robot.registry import ROBOT_NAMES
 
 
 def speed(text: str) -> tuple[float, float]:
@@ -38,7 +36,7 @@ def register(subparsers) -> None:
         "the next step) and cpg (the programmed CPG's output). Each trial has seeded perturbations "
         "(switch-time jitter +-0.1 s, torso mass +-5 %%, sole-floor friction 0.7-1.0).",
     )
-    p.add_argument("--robot", choices=ROBOTS, required=True, help="robot model")
+    p.add_argument("--robot", choices=ROBOT_NAMES, required=True, help="robot model")
     p.add_argument("--from", dest="before", type=speed, required=True, metavar="L,T",
                    help="first speed: step length [m], step period [s]")
     p.add_argument("--to", dest="after", type=speed, required=True, metavar="L,T",
@@ -74,11 +72,9 @@ def run(args: argparse.Namespace) -> int:
                           duration=args.duration, seed=args.seed, table=table)
     result = run_transition(spec, nthread=args.threads)
     if args.plot:
-        from zmpwalk.atomic import atomic_path
-        from zmpwalk.transition.figure import plot_transition
+        from zmpwalk.transition.figure import save_transition_plot
 
-        with atomic_path(args.plot, ".png") as tmp:
-            plot_transition(result, tmp)
+        save_transition_plot(args.plot, result)
     doc = result.doc
     if args.json:
         print(json.dumps(doc, indent=2, allow_nan=False))

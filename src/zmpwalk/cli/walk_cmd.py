@@ -1,7 +1,10 @@
 """``zmpwalk walk``: simulate one open-loop walk in MuJoCo and print its measurement terms.
 
-A thin shell over :func:`zmpwalk.sim.episode.run_episode`. ``--json`` prints one object: every term
-the runner returns under its own name (``sum_tau2``, ``joule_energy_J``, ``mech_work_J``, ``cot``,
+A thin shell over :func:`zmpwalk.sim.episode.run_episode` (a :class:`zmpwalk.walking.WalkSpec`)
+and :func:`zmpwalk.schedule.run_schedule`; ``--json`` prints their documents
+(:func:`zmpwalk.sim.document.episode_document`, :func:`zmpwalk.schedule.schedule_document`), one
+object: every term the runner
+returns under its own name (``sum_tau2``, ``joule_energy_J``, ``mech_work_J``, ``cot``,
 ``distance_m``, ``fallen``, ``time_to_fall_s``, ``zmp_rms_error_m``, ``tracking_rms_rad``, ...),
 plus ``status``, ``message``, the walk (``robot``, ``step_length_m``, ``step_period_s``,
 ``duration_s``), the height used (``height_m``: ``[C, b1, b2, a1, a2]``, ``height_rule``:
@@ -24,28 +27,38 @@ exit 2 naming the entry.
 Exit codes: 0 when the episode ran (a fall is a measurement, not an error: see ``fallen``);
 2 for bad input, including a walk the planner or the IK cannot make (infeasible height,
 unreachable step), with one line on stderr; 1 when the simulation itself failed.
+
+The library is imported inside the handlers (planning pulls in SciPy, simulating MuJoCo), so that
+``zmpwalk --help`` and bad flags answer at once.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
+from contextlib import contextmanager
+from dataclasses import replace
 
 from zmpwalk.cli.common import finite_float, float_list
+from zmpwalk.errors import Infeasible, InvalidParameter, Unreachable, ZmpWalkError
+from zmpwalk.robot.registry import ROBOT_NAMES
 
 #: ``--height`` not given: ``fixed`` for a constant-speed walk, ``learned`` for a schedule.
 _UNSET = object()
 
-#: Robots the runner knows (kept here so that ``--help`` does not import the models).
-ROBOTS = ("nao-v5", "nao-rcss3d")
 #: Unit of each term in the human table (terms not listed are printed without a unit).
 UNITS = {
     "sum_tau2": "N^2 m^2", "joule_energy_J": "J", "mech_work_J": "J", "cot": "",
     "distance_m": "m", "commanded_distance_m": "m", "time_to_fall_s": "s",
     "zmp_rms_error_m": "m", "tracking_rms_rad": "rad", "com_residual_m": "m",
 }
+#: Keys of a constant-speed report that its table prints in the header, not as terms.
+_HEADER_KEYS = {"status", "message", "robot", "step_length_m", "step_period_s", "duration_s",
+                "height_rule", "height_m", "height_model", "files"}
+#: Terms the table of a scheduled walk prints, in order.
+SCHEDULE_TERMS = ("sum_tau2", "joule_energy_J", "mech_work_J", "cot", "distance_m",
+                  "commanded_distance_m", "fallen", "time_to_fall_s", "zmp_rms_error_m")
 EXIT_SIM_FAILED = 1
 
 
@@ -64,7 +77,6 @@ def height_arg(text: str):
 
 def schedule_arg(text: str):
     """argparse type of ``--schedule``: the commands of ``"T0:L0,P0; T1:L1,P1; ..."``."""
-    from zmpwalk.errors import InvalidParameter
     from zmpwalk.schedule.parse import parse_schedule
 
     try:
@@ -90,7 +102,7 @@ def register(subparsers) -> None:
         epilog="Non-finite terms (e.g. cot = inf when the robot made no progress) are null in "
         "--json. Exit 2: bad input or a walk that cannot be planned; exit 1: simulation failed.",
     )
-    p.add_argument("--robot", choices=ROBOTS, required=True, help="robot model")
+    p.add_argument("--robot", choices=ROBOT_NAMES, required=True, help="robot model")
     p.add_argument("--step-length", type=finite_float, default=None, metavar="M",
                    help="forward distance between successive footholds [m], 0..0.30")
     p.add_argument("--step-period", type=finite_float, default=None, metavar="S",
@@ -117,149 +129,107 @@ def register(subparsers) -> None:
     p.set_defaults(func=run)
 
 
-def json_safe(value):
-    """``value`` with NumPy scalars made Python ones and non-finite floats made None (-> null)."""
-    if isinstance(value, dict):
-        return {str(k): json_safe(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [json_safe(v) for v in value]
-    if hasattr(value, "item") and not isinstance(value, str):  # NumPy scalar or 0-d array
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
+@contextmanager
+def cannot_plan(what: str):
+    """Turn the planner's and the IK's refusals into one bad-input error naming the walk."""
+    try:
+        yield
+    except (Infeasible, Unreachable) as exc:
+        raise ZmpWalkError(f"cannot plan {what}: {exc}") from None
 
 
-def walk_report(spec, result, files: dict[str, str]) -> dict:
-    """The ``--json`` object of one episode (see the module docstring)."""
-    from zmpwalk.walking import height_terms
-
-    return json_safe({
-        "status": result.status,
-        "message": result.message,
-        "robot": spec.robot,
-        "step_length_m": spec.step_length,
-        "step_period_s": spec.step_period,
-        "duration_s": spec.duration,
-        "height_rule": "fixed" if spec.height is None else "given",
-        "height_m": height_terms(spec).tolist(),
-        **result.terms,
-        "files": files,
-    })
+def _status_line(report: dict) -> str:
+    return f"status: {report['status']}" + (f" ({report['message']})" if report["message"] else "")
 
 
-def _table(report: dict) -> str:
-    h = report["height_m"]
-    lines = [
-        f"{report['robot']}: step {report['step_length_m']:g} m every {report['step_period_s']:g} s "
-        f"for {report['duration_s']:g} s, height C,b1,b2,a1,a2 = "
-        f"{', '.join(f'{v:.4f}' for v in h)} m ({report['height_rule']})",
-        f"status: {report['status']}" + (f" ({report['message']})" if report["message"] else ""),
-    ]
-    skip = {"status", "message", "robot", "step_length_m", "step_period_s", "duration_s",
-            "height_rule", "height_m", "height_model", "files"}
-    for key, value in report.items():
-        if key in skip:
-            continue
+def _term_lines(report: dict, keys) -> list[str]:
+    """One aligned line per term (None: a non-finite value), then the files written."""
+    lines = []
+    for key in keys:
+        value = report.get(key)
         text = "inf/undefined" if value is None else (
             f"{value:.6g}" if isinstance(value, float) else str(value))
         lines.append(f"  {key:<24} {text:>14} {UNITS.get(key, '')}".rstrip())
-    lines += [f"  wrote {kind}: {path}" for kind, path in report["files"].items()]
-    return "\n".join(lines)
+    return lines + [f"  wrote {kind}: {path}" for kind, path in report["files"].items()]
 
 
-def _learned_height(args):
-    from zmpwalk.errors import Infeasible, Unreachable, ZmpWalkError
-    from zmpwalk.generalize import load_model
-    from zmpwalk.walking import WalkSpec
-
-    WalkSpec(args.robot, args.step_length, args.step_period, duration=args.duration)  # ranges
-    model = load_model(args.robot)
-    try:
-        vec = model.predict(args.step_length, args.step_period, duration=args.duration)
-    except (Infeasible, Unreachable) as exc:
-        raise ZmpWalkError(f"cannot plan {args.robot} at {args.step_length:g} m / "
-                           f"{args.step_period:g} s: {exc}") from None
-    return tuple(float(v) for v in vec), model.spec
+def walk_table(report: dict) -> str:
+    """The human table of a constant-speed walk's report."""
+    h = report["height_m"]
+    return "\n".join([
+        f"{report['robot']}: step {report['step_length_m']:g} m every {report['step_period_s']:g} s "
+        f"for {report['duration_s']:g} s, height C,b1,b2,a1,a2 = "
+        f"{', '.join(f'{v:.4f}' for v in h)} m ({report['height_rule']})",
+        _status_line(report),
+        *_term_lines(report, [k for k in report if k not in _HEADER_KEYS]),
+    ])
 
 
-def schedule_report(sp, result, files: dict[str, str]) -> dict:
-    """The ``--json`` object of a scheduled walk (see the module docstring)."""
-    from zmpwalk.schedule import format_schedule, segment_energy
-
-    return json_safe({
-        "status": result.status, "message": result.message, "robot": sp.robot,
-        "schedule": format_schedule(sp.commands), "duration_s": sp.duration,
-        "height_rule": sp.height_rule, "height_model": sp.model,
-        "guard_lowered_m": sp.lowered_m,
-        "commands": [{"t_s": c.t, "step_length_m": c.step_length, "step_period_s": c.step_period,
-                      "height_m": h.tolist(), "first_step_s": b, "steps": n}
-                     for c, h, b, n in zip(sp.commands, sp.heights, sp.boundaries, sp.steps,
-                                           strict=True)],
-        **result.terms,
-        "segments": segment_energy(sp, result.record) if result.record is not None else [],
-        "files": files,
-    })
+def schedule_table(report: dict) -> str:
+    """The human table of a scheduled walk's report."""
+    lowered = report["guard_lowered_m"]
+    lines = [f"{report['robot']}: schedule {report['schedule']} for {report['duration_s']:g} s "
+             f"through the CPG, {report['height_rule']} heights"
+             + (f" ({report['height_model']})" if report["height_model"] else "")
+             + (f", C lowered {lowered * 1e3:.0f} mm by the reach guard" if lowered else ""),
+             _status_line(report)]
+    for c, seg in zip(report["commands"], report["segments"] or [{}] * len(report["commands"]),
+                      strict=True):
+        lines.append(f"  from {c['t_s']:g} s: {c['step_length_m']:g} m / "
+                     f"{c['step_period_s']:g} s, C = {c['height_m'][0]:.4f} m, {c['steps']} "
+                     f"steps from {c['first_step_s']:.2f} s"
+                     + (f", sum_tau2 {seg['sum_tau2']:.4g}" if seg else ""))
+    return "\n".join(lines + _term_lines(report, SCHEDULE_TERMS))
 
 
-def _run_schedule(args: argparse.Namespace, heights) -> int:
-    from zmpwalk.errors import Infeasible, InvalidParameter, Unreachable, ZmpWalkError
-    from zmpwalk.schedule import format_schedule, run_schedule
-
-    if heights not in ("learned", None):
-        raise InvalidParameter("--schedule takes --height learned or fixed; expected no "
-                               "Fourier coefficients (each speed has its own)")
+def _check_video(args: argparse.Namespace) -> None:
+    """Fail on a bad ``--video-size`` before the simulation, not after it."""
     if args.video:
         from zmpwalk.sim.video import check_video_size
 
         check_video_size(args.video_size)
-    try:
-        sp, result = run_schedule(args.robot, args.schedule, args.duration,
-                                  "fixed" if heights is None else "learned")
-    except (Infeasible, Unreachable) as exc:
-        raise ZmpWalkError(f"cannot plan {args.robot} on schedule "
-                           f"{format_schedule(args.schedule)!r}: {exc}") from None
+
+
+def _write_files(args: argparse.Namespace, result, robot: str, save_plot) -> dict[str, str]:
+    """The ``--plot`` (``save_plot(path)``) and ``--video`` files of a walk that ran."""
     files: dict[str, str] = {}
     if result.status == "ok" and args.plot:
-        from zmpwalk.schedule.plot import save_schedule_plot
-
-        files["plot"] = str(save_schedule_plot(args.plot, sp, result))
+        files["plot"] = str(save_plot(args.plot))
     if result.status == "ok" and args.video:
-        from zmpwalk.sim.video import write_episode_video
+        from zmpwalk.sim import video
 
-        write_episode_video(args.video, result.record, args.robot, size=args.video_size)
+        video.write_episode_video(args.video, result.record, robot, size=args.video_size)
         files["video"] = str(args.video)
-    report = schedule_report(sp, result, files)
-    if args.json:
-        print(json.dumps(report, allow_nan=False))
-    else:
-        lines = [f"{sp.robot}: schedule {report['schedule']} for {sp.duration:g} s through the "
-                 f"CPG, {sp.height_rule} heights" + (f" ({sp.model})" if sp.model else "")
-                 + (f", C lowered {sp.lowered_m * 1e3:.0f} mm by the reach guard"
-                    if sp.lowered_m else ""),
-                 f"status: {result.status}" + (f" ({result.message})" if result.message else "")]
-        for c, seg in zip(report["commands"], report["segments"] or [{}] * len(sp.commands),
-                          strict=True):
-            lines.append(f"  from {c['t_s']:g} s: {c['step_length_m']:g} m / "
-                         f"{c['step_period_s']:g} s, C = {c['height_m'][0]:.4f} m, {c['steps']} "
-                         f"steps from {c['first_step_s']:.2f} s"
-                         + (f", sum_tau2 {seg['sum_tau2']:.4g}" if seg else ""))
-        for key in ("sum_tau2", "joule_energy_J", "mech_work_J", "cot", "distance_m",
-                    "commanded_distance_m", "fallen", "time_to_fall_s", "zmp_rms_error_m"):
-            v = report.get(key)
-            text = "inf/undefined" if v is None else f"{v:.6g}" if isinstance(v, float) else str(v)
-            lines.append(f"  {key:<24} {text:>14} {UNITS.get(key, '')}".rstrip())
-        lines += [f"  wrote {kind}: {path}" for kind, path in files.items()]
-        print("\n".join(lines))
+    return files
+
+
+def _finish(result) -> int:
     if result.status != "ok":
         print(f"zmpwalk: error: simulation failed: {result.message}", file=sys.stderr)
         return EXIT_SIM_FAILED
     return 0
 
 
+def _run_schedule(args: argparse.Namespace, heights) -> int:
+    from zmpwalk.schedule import format_schedule, run_schedule, schedule_document
+    from zmpwalk.schedule.plot import save_schedule_plot
+
+    if heights not in ("learned", None):
+        raise InvalidParameter("--schedule takes --height learned or fixed; expected no "
+                               "Fourier coefficients (each speed has its own)")
+    _check_video(args)
+    with cannot_plan(f"{args.robot} on schedule {format_schedule(args.schedule)!r}"):
+        sp, result = run_schedule(args.robot, args.schedule, args.duration,
+                                  "fixed" if heights is None else "learned")
+    files = _write_files(args, result, args.robot, lambda path: save_schedule_plot(path, sp, result))
+    report = schedule_document(sp, result, files)
+    print(json.dumps(report, allow_nan=False) if args.json else schedule_table(report))
+    return _finish(result)
+
+
 def run(args: argparse.Namespace) -> int:
-    from zmpwalk.errors import Infeasible, InvalidParameter, Unreachable, ZmpWalkError
-    from zmpwalk.sim.episode import run_episode
+    from zmpwalk.sim import episode
+    from zmpwalk.sim.document import episode_document
     from zmpwalk.walking import WalkSpec
 
     if args.schedule is not None:
@@ -272,37 +242,28 @@ def run(args: argparse.Namespace) -> int:
     if missing:
         raise InvalidParameter(f"the following arguments are required: {', '.join(missing)} "
                                "(or --schedule)")
-    height, model_spec = (None if args.height is _UNSET else args.height), None
+    height = None if args.height is _UNSET else args.height
+    spec = WalkSpec(args.robot, args.step_length, args.step_period,
+                    None if height == "learned" else height, args.duration)
+    what = f"{spec.robot} at {spec.step_length:g} m / {spec.step_period:g} s"
+    model_spec = None
     if height == "learned":
-        height, model_spec = _learned_height(args)
-    spec = WalkSpec(robot=args.robot, step_length=args.step_length,
-                       step_period=args.step_period, height=height, duration=args.duration)
-    if args.video:
-        from zmpwalk.sim.video import check_video_size
+        from zmpwalk.generalize import load_model
 
-        check_video_size(args.video_size)  # fail before the simulation, not after it
-    try:
-        result = run_episode(spec, record=bool(args.plot or args.video))
-    except (Infeasible, Unreachable) as exc:
-        raise ZmpWalkError(
-            f"cannot plan {spec.robot} at {spec.step_length:g} m / {spec.step_period:g} s: {exc}"
-        ) from None
-    files: dict[str, str] = {}
-    if result.status == "ok" and args.plot:
+        model = load_model(spec.robot)
+        with cannot_plan(what):
+            vec = model.predict(spec.step_length, spec.step_period, duration=spec.duration)
+        spec, model_spec = replace(spec, height=tuple(float(v) for v in vec)), model.spec
+    _check_video(args)
+    with cannot_plan(what):
+        result = episode.run_episode(spec, record=bool(args.plot or args.video))
+
+    def save_plot(path):
         from zmpwalk.viz.walk_plot import save_walk_plot
 
-        files["plot"] = str(save_walk_plot(args.plot, result))
-    if result.status == "ok" and args.video:
-        from zmpwalk.sim.video import write_episode_video
+        return save_walk_plot(path, result)
 
-        write_episode_video(args.video, result.record, spec.robot, size=args.video_size)
-        files["video"] = str(args.video)
-    report = walk_report(spec, result, files)
-    if model_spec is not None:
-        report["height_rule"] = "learned"
-        report = {**report, "height_model": model_spec}
-    print(json.dumps(report, allow_nan=False) if args.json else _table(report))
-    if result.status != "ok":
-        print(f"zmpwalk: error: simulation failed: {result.message}", file=sys.stderr)
-        return EXIT_SIM_FAILED
-    return 0
+    files = _write_files(args, result, spec.robot, save_plot)
+    report = episode_document(spec, result, files, model_spec)
+    print(json.dumps(report, allow_nan=False) if args.json else walk_table(report))
+    return _finish(result)

@@ -6,6 +6,7 @@
 CLI: ``zmpwalk walk --robot R --schedule "0:0.06,0.6; 4:0.10,0.7" --duration 12``.
 """
 
+from zmpwalk.schedule.document import schedule_document
 from zmpwalk.schedule.parse import Command, format_schedule, parse_schedule
 from zmpwalk.schedule.walk import (
     MIN_STEPS,
@@ -25,5 +26,6 @@ __all__ = [
     "parse_schedule",
     "plan_schedule",
     "run_schedule",
+    "schedule_document",
     "segment_energy",
 ]

@@ -8,6 +8,10 @@ Fourier series reads hundreds of m/s^2 and the CPG below one.
 
 from __future__ import annotations
 
+import os
+from pathlib import Path
+
+from zmpwalk.atomic import atomic_path
 from zmpwalk.transition.experiment import TransitionResult
 from zmpwalk.transition.metrics import second_difference
 
@@ -50,3 +54,10 @@ def plot_transition(result: TransitionResult, path: str, trial: int = 0) -> None
     bx.legend(loc="upper right", fontsize=8)
     fig.savefig(path, dpi=100, format="png")
     plt.close(fig)
+
+
+def save_transition_plot(path: str | os.PathLike, result: TransitionResult, trial: int = 0) -> Path:
+    """:func:`plot_transition` written atomically to ``path`` (PNG); returns the path."""
+    with atomic_path(path, ".png") as tmp:
+        plot_transition(result, tmp, trial)
+    return Path(path)

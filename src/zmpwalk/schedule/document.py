@@ -1,0 +1,30 @@
+"""The JSON document of a scheduled walk: its commands, heights, per-command energy and terms."""
+
+from __future__ import annotations
+
+from zmpwalk.jsonsafe import json_safe
+from zmpwalk.schedule.parse import format_schedule
+from zmpwalk.schedule.walk import ScheduledPlan, segment_energy
+
+
+def schedule_document(sp: ScheduledPlan, result, files: dict[str, str] | None = None) -> dict:
+    """The strict-JSON document of a scheduled walk (``zmpwalk walk --schedule ... --json``).
+
+    Keys: ``status``, ``message``, ``robot``, ``schedule`` (its text), ``duration_s``,
+    ``height_rule``, ``height_model``, ``guard_lowered_m``, ``commands`` (per command: ``t_s``,
+    ``step_length_m``, ``step_period_s``, ``height_m``, ``first_step_s``, ``steps``), every term
+    of ``result``, ``segments`` (:func:`segment_energy`; empty without a record) and ``files``.
+    """
+    return json_safe({
+        "status": result.status, "message": result.message, "robot": sp.robot,
+        "schedule": format_schedule(sp.commands), "duration_s": sp.duration,
+        "height_rule": sp.height_rule, "height_model": sp.model,
+        "guard_lowered_m": sp.lowered_m,
+        "commands": [{"t_s": c.t, "step_length_m": c.step_length, "step_period_s": c.step_period,
+                      "height_m": h.tolist(), "first_step_s": b, "steps": n}
+                     for c, h, b, n in zip(sp.commands, sp.heights, sp.boundaries, sp.steps,
+                                           strict=True)],
+        **result.terms,
+        "segments": segment_energy(sp, result.record) if result.record is not None else [],
+        "files": files or {},
+    })

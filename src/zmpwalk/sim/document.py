@@ -1,0 +1,34 @@
+"""The JSON document of one episode: its walk, the height it used and its measured terms."""
+
+from __future__ import annotations
+
+from zmpwalk.jsonsafe import json_safe
+from zmpwalk.walking import WalkSpec, height_terms
+
+
+def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None,
+                     model_spec: str | None = None) -> dict:
+    """The strict-JSON document of one episode (``zmpwalk walk --json``).
+
+    Keys: ``status``, ``message``, the walk (``robot``, ``step_length_m``, ``step_period_s``,
+    ``duration_s``), ``height_rule`` (``"fixed"``: the rule, ``"given"``: ``spec.height``,
+    ``"learned"``: given by the model ``model_spec``), ``height_m`` ``[C, b1, b2, a1, a2]``,
+    every term of ``result`` under its own name, ``files`` (what was written), and
+    ``height_model`` when ``model_spec`` is given. Non-finite values are None.
+    """
+    report = {
+        "status": result.status,
+        "message": result.message,
+        "robot": spec.robot,
+        "step_length_m": spec.step_length,
+        "step_period_s": spec.step_period,
+        "duration_s": spec.duration,
+        "height_rule": ("fixed" if spec.height is None else
+                        "given" if model_spec is None else "learned"),
+        "height_m": height_terms(spec).tolist(),
+        **result.terms,
+        "files": files or {},
+    }
+    if model_spec is not None:
+        report["height_model"] = model_spec
+    return json_safe(report)
