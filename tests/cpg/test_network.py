@@ -48,7 +48,7 @@ def test_rotation_sign_is_the_corrected_one():
     # dy = +omega x: at (1, 0) the state moves to +y; the printed -omega x gives a saddle.
     s = initial_state([5.0], P).vector.copy()
     out = np.empty_like(s)
-    _kernels.rhs(s, 0.0, P.as_array(), out)
+    _kernels.rhs(s, 0.0, P.kernel_params(), out)
     assert out[1] == pytest.approx(5.0)
     jac_ours = np.array([[P.gamma * P.mu, -5.0], [5.0, P.gamma * P.mu]])
     jac_printed = np.array([[P.gamma * P.mu, -5.0], [-5.0, P.gamma * P.mu]])
@@ -92,7 +92,7 @@ def test_zero_radius_is_safe_and_divergence_raises():
     v = np.array(s.vector)
     v[:4] = 0.0  # x = y = 0 for both oscillators
     out = np.empty_like(v)
-    _kernels.rhs(v, 0.01, P.as_array(), out)
+    _kernels.rhs(v, 0.01, P.kernel_params(), out)
     assert np.all(np.isfinite(out))
     tr = integrate(CpgState(v), lambda t: 0.25 + 0.005 * np.sin(4 * t), 3.0, P)
     assert np.all(np.isfinite(tr.state.vector)) and np.all(tr.state.radius > 0.5)
@@ -139,11 +139,11 @@ def test_uses_the_error_not_the_raw_target():
     s[3], s[5] = 0.01, 0.25
     out = np.empty_like(s)
     q = s[5] + s[3] * s[0]
-    f = _kernels.rhs(s, q, P.as_array(), out)
+    f = _kernels.rhs(s, q, P.kernel_params(), out)
     assert f == 0.0 and out[2] == 0.0 and out[3] == 0.0 and out[5] == 0.0
     # ...whereas feeding the raw target as the error makes alpha grow without bound.
     sig = lambda t: 0.005 * np.sin(4.0 * t)  # noqa: E731
-    prm, h = P.as_array(), 2e-3
+    prm, h = P.kernel_params(), 2e-3
     v = initial_state([4.0], P).vector.copy()
     k = [np.empty_like(v) for _ in range(4)]
     alphas = []

@@ -1,7 +1,8 @@
 """Numba kernels of the adaptive Hopf network: right-hand side, output derivatives, fixed-step RK4.
 
 State vector layout, shape ``(5 N + 1,)``: ``[x_0..x_{N-1}, y_.., omega_.., alpha_.., phi_..,
-alpha_bias]``. Parameters come packed by :meth:`HopfParams.as_array`.
+alpha_bias]``. Parameters come by name in a :class:`~zmpwalk.cpg.params.KernelParams`
+(:meth:`HopfParams.kernel_params`; numba compiles a NamedTuple of floats).
 
 Equations (DESIGN 3.4, after Righetti & Ijspeert 2006), for i = 0..N-1::
 
@@ -10,10 +11,16 @@ Equations (DESIGN 3.4, after Righetti & Ijspeert 2006), for i = 0..N-1::
     Q        = alpha_bias + sum_i alpha_i x_i,   F = P - Q
     dx_i     = gamma (mu - r_i^2) x_i - omega_i y_i + eps F + tau sin(D_i - phi_i)  (i >= 1)
     dy_i     = gamma (mu - r_i^2) y_i + omega_i x_i
-    domega_i = -eps F y_i / r_i
+    domega_i = -eps F y_i / r_i        if omega_i > min_omega or -eps F y_i / r_i > 0
+             = 0                       otherwise (the frequency never falls below min_omega)
     dalpha_i = eta x_i F
     dphi_i   = sin(D_i - phi_i)        (phi_0 = 0 and no coupling term on i = 0)
     dalpha_bias = eta_bias F
+
+with ``r_i = sqrt(x_i^2 + y_i^2)`` (``y_i / r_i`` and the phase taken as 0 below
+:data:`R_FLOOR`). The divergence guards (:func:`_check`) stop an integration when a state is
+non-finite, ``r_i^2 > r2_max``, ``|omega_i| > omega_max`` or ``|alpha_i|``, ``|alpha_bias| >
+weight_max``.
 
 The offset ``alpha_bias`` exists because every Hopf output ``x_i`` has zero mean: without it the
 constant term C of the Fourier height could never be learned. It follows the same error-driven
@@ -40,9 +47,10 @@ def _ratio(w_i, w_0):
 
 @njit(cache=True)
 def rhs(s, p, prm, out):
-    """Write ``ds/dt`` into ``out`` for teaching value ``p`` [u]; return ``F = p - Q`` [u]."""
+    """Write ``ds/dt`` into ``out`` for teaching value ``p`` [u] and constants ``prm``
+    (:class:`~zmpwalk.cpg.params.KernelParams`); return ``F = p - Q`` [u]."""
     n = (s.shape[0] - 1) // 5
-    gamma, mu, eps, eta, eta_b, tau = prm[0], prm[1], prm[2], prm[3], prm[4], prm[5]
+    gamma, mu, eps, eta, eta_b, tau = prm.gamma, prm.mu, prm.eps, prm.eta, prm.eta_bias, prm.tau
     q = s[5 * n]
     for i in range(n):
         q += s[3 * n + i] * s[i]
@@ -62,7 +70,7 @@ def rhs(s, p, prm, out):
         out[i] = gamma * (mu - r2) * x - w * y + eps * f + cpl
         out[n + i] = gamma * (mu - r2) * y + w * x
         dw = -eps * f * y_over_r
-        out[2 * n + i] = dw if (w > prm[9] or dw > 0.0) else 0.0
+        out[2 * n + i] = dw if (w > prm.min_omega or dw > 0.0) else 0.0  # the min_omega clamp
         out[3 * n + i] = eta * x * f
         out[4 * n + i] = dphi
     out[5 * n] = eta_b * f
@@ -78,7 +86,7 @@ def output_derivs(s, p, pd, prm, ds):
     not an integer).
     """
     n = (s.shape[0] - 1) // 5
-    gamma, mu, eps, eta, eta_b, tau = prm[0], prm[1], prm[2], prm[3], prm[4], prm[5]
+    gamma, mu, eps, eta, eta_b, tau = prm.gamma, prm.mu, prm.eps, prm.eta, prm.eta_bias, prm.tau
     f = rhs(s, p, prm, ds)
     q = p - f
     qd = ds[5 * n]
@@ -116,11 +124,11 @@ def _check(s, prm):
         if not math.isfinite(s[k]):
             return NON_FINITE
     for i in range(n):
-        if s[i] * s[i] + s[n + i] * s[n + i] > prm[6]:
+        if s[i] * s[i] + s[n + i] * s[n + i] > prm.r2_max:
             return EXPLODED
-        if abs(s[2 * n + i]) > prm[7] or abs(s[3 * n + i]) > prm[8]:
+        if abs(s[2 * n + i]) > prm.omega_max or abs(s[3 * n + i]) > prm.weight_max:
             return EXPLODED
-    if abs(s[5 * n]) > prm[8]:
+    if abs(s[5 * n]) > prm.weight_max:
         return EXPLODED
     return OK
 

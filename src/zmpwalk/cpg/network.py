@@ -179,7 +179,7 @@ def integrate(
     h = params.step
     n = int(math.floor(duration / h + 1e-9))
     rest = duration - n * h
-    prm = params.as_array()
+    prm = params.kernel_params()
     s = np.array(state.vector)
     t_full = state.t + h * np.arange(n + 1)
     p_half, _ = sample(signal, state.t + 0.5 * h * np.arange(2 * n + 1))

@@ -9,10 +9,28 @@ from __future__ import annotations
 
 import dataclasses
 import math
-
-import numpy as np
+from typing import NamedTuple
 
 from zmpwalk.validate import check_range
+
+
+class KernelParams(NamedTuple):
+    """The constants as the numba kernels (:mod:`zmpwalk.cpg._kernels`) read them, by name.
+
+    Units as in :class:`HopfParams`; ``r2_max`` is the divergence guard on the squared radius,
+    ``(max_radius_ratio * sqrt(mu))^2`` [-].
+    """
+
+    gamma: float
+    mu: float
+    eps: float
+    eta: float
+    eta_bias: float
+    tau: float
+    r2_max: float
+    omega_max: float
+    weight_max: float
+    min_omega: float
 
 
 @dataclasses.dataclass(frozen=True)
@@ -37,7 +55,9 @@ class HopfParams:
         max_radius_ratio: divergence guard, ``r_i > max_radius_ratio * sqrt(mu)`` [-].
         max_omega: divergence guard on ``|omega_i|`` [rad/s].
         max_weight: divergence guard on ``|alpha_i|`` and ``|alpha_bias|`` [u].
-        min_omega: frequency learning never lowers ``omega_i`` below this [rad/s]. An
+        min_omega: frequency learning never lowers ``omega_i`` below this [rad/s] (the
+            kernels hold ``domega_i = 0`` while ``omega_i <= min_omega`` and the learning rule
+            points down, see :mod:`zmpwalk.cpg._kernels`). An
             oscillator whose harmonic left the teaching signal otherwise drifts towards
             the mean error at 0 rad/s, becomes a second offset and makes ``omega_i/omega_0``
             explode in the coupling.
@@ -74,12 +94,10 @@ class HopfParams:
         check_range("min_omega", self.min_omega, 0.0, self.max_omega, "rad/s")
         check_range("gamma * mu * step", self.gamma * self.mu * self.step, None, 0.5, "")
 
-    def as_array(self) -> np.ndarray:
-        """Pack for the numba kernels: ``(gamma, mu, eps, eta, eta_bias, tau, r2_max, omega_max,
-        weight_max)``, shape (9,)."""
+    def kernel_params(self) -> KernelParams:
+        """The constants for the numba kernels (:class:`KernelParams`, all float)."""
         r_max = self.max_radius_ratio * math.sqrt(self.mu)
-        return np.array(
-            [self.gamma, self.mu, self.eps, self.eta, self.eta_bias, self.tau,
-             r_max * r_max, self.max_omega, self.max_weight, self.min_omega],
-            dtype=np.float64,
-        )
+        return KernelParams(
+            float(self.gamma), float(self.mu), float(self.eps), float(self.eta),
+            float(self.eta_bias), float(self.tau), float(r_max * r_max), float(self.max_omega),
+            float(self.max_weight), float(self.min_omega))
