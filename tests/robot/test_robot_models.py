@@ -199,3 +199,15 @@ def test_unknown_robot_name():
     with pytest.raises(InvalidParameter) as info:
         get_robot("nao-v6")
     assert str(info.value) == "robot = 'nao-v6' is not a valid choice; expected one of 'nao-v5', 'nao-rcss3d'"
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_parsed_inertia_tensors_equal_mujoco(name):
+    """The NumPy tree's inertia (about the body CoM, body frame) is MuJoCo's compiled one: from
+    <inertial fullinertia> on the V5, from the geoms' uniform-density shapes on rcss3d."""
+    r, m = get_robot(name), model(name)
+    for b, body in enumerate(r.tree.body_names):
+        i = m.body(body).id
+        np.testing.assert_allclose(r.tree.inertia[b], full_inertia(m, i), rtol=0,
+                                   atol=1e-12 * max(1.0, np.abs(r.tree.inertia[b]).max()) + 1e-15)
+        np.testing.assert_allclose(r.tree.com[b], m.body_ipos[i], atol=1e-12)

@@ -5,7 +5,8 @@ ranges, and link masses and CoMs are all read from it with :mod:`xml.etree`. Sup
 our models use): ``<compiler angle="radian">``, bodies with ``pos``/``quat``, at most one hinge per
 body placed at the body origin with an explicit ``axis`` and ``range``, a ``<freejoint>`` on the
 root body, and per body either an ``<inertial pos mass>`` or geoms carrying ``mass`` (CoM = the
-mass-weighted geom positions, as MuJoCo computes it for uniform-density primitives).
+mass-weighted geom positions, as MuJoCo computes it for uniform-density primitives); inertia
+tensors as in :mod:`zmpwalk.robot.mjcf_inertia`.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from zmpwalk.errors import InvalidParameter
+from zmpwalk.robot.mjcf_inertia import geom_defaults, geoms_inertia, inertial_tensor
 
 
 @dataclass(frozen=True)
@@ -32,6 +34,8 @@ class KinematicTree:
         axis: (B, 3) unit hinge axis in the body frame (zeros where no hinge).
         mass: (B,) body mass [kg].
         com: (B, 3) body CoM in the body frame [m].
+        inertia: (B, 3, 3) rotational inertia about the body CoM, body frame [kg m^2]
+            (:mod:`zmpwalk.robot.mjcf_inertia`).
         joint_names: (J,) hinge names in qpos order.
         joint_range: (J, 2) lower/upper limit [rad].
         sites: site name -> (body index, position in the body frame (3,) [m]).
@@ -46,6 +50,7 @@ class KinematicTree:
     axis: np.ndarray
     mass: np.ndarray
     com: np.ndarray
+    inertia: np.ndarray
     joint_names: tuple[str, ...]
     joint_range: np.ndarray
     sites: dict[str, tuple[int, np.ndarray]]
@@ -111,7 +116,8 @@ def load_tree(path: str | Path) -> KinematicTree:
     bodies = world.findall("body") if world is not None else []
     if len(bodies) != 1:
         raise InvalidParameter(f"{path}: expected exactly one top-level robot body")
-    names, parent, pos, rot, jidx, axis, mass, com = [], [], [], [], [], [], [], []
+    names, parent, pos, rot, jidx, axis, mass, com, inertia = [], [], [], [], [], [], [], [], []
+    defaults = geom_defaults(root)
     jnames, jrange, sites = [], [], {}
     root_joint = ""
 
@@ -148,12 +154,14 @@ def load_tree(path: str | Path) -> KinematicTree:
         if inertial is not None:
             mass.append(float(inertial.get("mass")))
             com.append(_vec(inertial, "pos", 3, None))
+            inertia.append(inertial_tensor(inertial))
         else:
             geoms = [g for g in el.findall("geom") if g.get("mass") is not None]
             m = np.array([float(g.get("mass")) for g in geoms])
             p = np.array([_vec(g, "pos", 3, (0.0, 0.0, 0.0)) for g in geoms]).reshape(-1, 3)
             mass.append(float(m.sum()))
             com.append(m @ p / m.sum() if m.sum() > 0 else np.zeros(3))
+            inertia.append(geoms_inertia(el, defaults, com[-1]))
         for s in el.findall("site"):
             sites[s.get("name")] = (b, _vec(s, "pos", 3, (0.0, 0.0, 0.0)))
         for child in el.findall("body"):
@@ -169,6 +177,7 @@ def load_tree(path: str | Path) -> KinematicTree:
         axis=np.array(axis),
         mass=np.array(mass),
         com=np.array(com),
+        inertia=np.array(inertia).reshape(-1, 3, 3),
         joint_names=tuple(jnames),
         joint_range=np.array(jrange).reshape(-1, 2),
         sites=sites,

@@ -190,6 +190,12 @@ def _linear(robot: Robot) -> _Linear:
     return _Linear(c0, G, np.linalg.inv(np.eye(3) - G[0] - G[1]))
 
 
+def jacobian_inverse(robot: Robot) -> np.ndarray:
+    """(3, 3) inverse of the nominal CoM/torso-position Jacobian (torso frame; :class:`_Linear`):
+    the torso moves by about ``J^-1 dc`` when the CoM moves by ``dc`` with the feet fixed."""
+    return _linear(robot).J_inv.copy()
+
+
 def forward_com_torso(robot: Robot, q: np.ndarray) -> np.ndarray:
     """Whole-body CoM (N, 3) [m] in the torso frame."""
     return com_sum(robot.tree, q) / robot.total_mass

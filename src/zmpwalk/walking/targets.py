@@ -56,8 +56,11 @@ def _yaw_rotations(yaw: np.ndarray) -> np.ndarray:
     return rot_z(np.asarray(yaw, float))
 
 
-def joint_targets(robot: Robot, plan: WalkPlan) -> JointTargets:
+def joint_targets(robot: Robot, plan: WalkPlan, com_tol: float = 1e-5) -> JointTargets:
     """Targets for ``robot`` following ``plan`` (vectorised over all samples).
+
+    ``com_tol`` [m]: CoM placement tolerance (:func:`~zmpwalk.robot.place_com`); the multi-body
+    ZMP correction asks for 1e-8 m, since its ZMP differentiates the placed CoM twice.
 
     Raises:
         Unreachable: a foot target out of the leg's reach (``.distance`` says by how much) or a
@@ -69,7 +72,7 @@ def joint_targets(robot: Robot, plan: WalkPlan) -> JointTargets:
     R_l = _yaw_rotations(s.left_yaw)
     R_r = _yaw_rotations(s.right_yaw)
     hyp = np.zeros(n) if robot.shared_hip_yaw_pitch else None
-    pl = place_com(robot, s.com_pos, s.left_pos, R_l, s.right_pos, R_r, hip_yaw_pitch=hyp)
+    pl = place_com(robot, s.com_pos, s.left_pos, R_l, s.right_pos, R_r, hip_yaw_pitch=hyp, tol=com_tol)
     return JointTargets(
         t=s.t,
         q=pl.q,
