@@ -1,10 +1,12 @@
-"""The 12-speed grid at fixed height on both robots (24 walks of 10 s, ~10 s on 2 cores).
+"""The 12-speed grid at the fixed-height rule on both robots (24 walks of 10 s, ~10 s on 2 cores).
 
-Measured (see the issue note for the table): every walk whose plan is in reach and whose joint
-targets stay under the motors' speed limits walks the full 10 s and covers the commanded
-distance; 15 of 24 walk. The 0.18 m steps are out of the legs' reach (nao-v5 all three periods,
-nao-rcss3d at 0.6 and 0.8 s), and the fast ones (0.10-0.18 m at 0.4 s, 0.14 m at 0.6 s) need
-more than the knee speed limit, so the rate-limited servo lags and the robot falls.
+Measured with the multi-body ZMP correction (the default; see the issue-10 note for the table):
+every walk whose plan is in reach and whose joint targets stay under the motors' speed limits
+walks the full 10 s and covers the commanded distance. The 0.18 m steps are out of the legs'
+reach (nao-v5 all three periods, nao-rcss3d at 0.6 and 0.8 s); corrected, nao-v5 0.14 m / 0.8 s
+at the rule's height passes the hip-pitch limit by 3.5e-5 rad (unreachable; the baseline height
+search steps below it). The fastest (0.14-0.18 m at 0.4 s) need far more than the knee speed
+limit, so the rate-limited servo lags and the robot falls.
 """
 
 import pytest
@@ -36,9 +38,10 @@ def test_feasible_speed_limited_walks_do_not_fall(grid):
 
 def test_slightly_speed_limited_walks_still_walk(grid):
     # Rate-limited targets lag the plan; a few hundred clipped (sample, joint) pairs out of
-    # 2001 x 23 are absorbed (measured: nao-v5 at 0.06/0.4 104, 0.10/0.6 6, 0.14/0.8 49, all walk).
-    few = [r for r in grid if r.status == "ok" and 0 < r.terms["speed_clipped_samples"] < 200]
-    assert len(few) >= 3
+    # 2001 x 23 are absorbed (measured, corrected: nao-v5 0.06/0.4 2, 0.10/0.4 468, 0.14/0.6 477,
+    # nao-rcss3d 0.10/0.4 354, 0.14/0.6 242, all walk; uncorrected the last two fell).
+    few = [r for r in grid if r.status == "ok" and 0 < r.terms["speed_clipped_samples"] < 500]
+    assert len(few) >= 4
     for r in few:
         assert not r.terms["fallen"], r.spec
 

@@ -35,7 +35,8 @@ from zmpwalk.robot.sensor_names import TOUCH_SENSORS
 from zmpwalk.sim.measure import centre_of_pressure_batch, detect_fall, energy_terms, rms
 from zmpwalk.sim.model import SimModel, load_sim_model
 from zmpwalk.sim.servo import ServoInput, servo_input
-from zmpwalk.walking import JointTargets, WalkSpec, joint_targets, prepare_walk
+from zmpwalk.walking import JointTargets, WalkSpec, prepare_walk, targets_for
+from zmpwalk.walking.multibody import MultibodyCorrection
 
 #: Blend from the keyframe to the walk's first posture [s] (not measured).
 PRELUDE_DURATION = 0.5
@@ -99,6 +100,7 @@ class PreparedEpisode:
             robot and duration; it is carried into the result).
         sm: the compiled model. plan: the planned walk. targets: IK targets.
         servo: physics-rate inputs, prelude included. n_pre: prelude length [control samples].
+        correction: the multi-body ZMP correction's record (None when not applied).
     """
 
     spec: WalkSpec
@@ -107,6 +109,7 @@ class PreparedEpisode:
     targets: JointTargets
     servo: ServoInput
     n_pre: int
+    correction: MultibodyCorrection | None = None
 
 
 @functools.lru_cache(maxsize=8)
@@ -122,7 +125,8 @@ def _initial_state(robot: str) -> np.ndarray:
     return s
 
 
-def prepare_targets(spec: WalkSpec, plan: WalkPlan, targets: JointTargets) -> PreparedEpisode:
+def prepare_targets(spec: WalkSpec, plan: WalkPlan, targets: JointTargets,
+                    correction: MultibodyCorrection | None = None) -> PreparedEpisode:
     """Servo inputs (prelude from the keyframe included) for ``targets`` of ``plan``."""
     sm = load_sim_model(spec.robot)
     n_pre = int(round(PRELUDE_DURATION / sm.ctrl_dt))
@@ -130,23 +134,25 @@ def prepare_targets(spec: WalkSpec, plan: WalkPlan, targets: JointTargets) -> Pr
     prelude = (1.0 - e) * sm.key_ctrl + e * targets.ctrl[0]
     servo = servo_input(np.vstack([prelude, targets.ctrl]), sm.ctrl_dt, sm.n_substeps, sm.kp,
                         sm.kv, sm.speed_limit)
-    return PreparedEpisode(spec, sm, plan, targets, servo, n_pre)
+    return PreparedEpisode(spec, sm, plan, targets, servo, n_pre, correction)
 
 
 def prepare_plan(spec: WalkSpec, plan: WalkPlan) -> PreparedEpisode:
-    """Targets and servo inputs for any planned walk (e.g. one whose speed changes).
+    """Targets and servo inputs for any planned walk (e.g. one whose speed changes), multi-body
+    corrected when ``spec.multibody`` (:func:`zmpwalk.walking.targets_for`).
 
     Raises:
         Unreachable, Infeasible: from the whole-body IK.
     """
-    return prepare_targets(spec, plan, joint_targets(load_sim_model(spec.robot).robot, plan))
+    walk = targets_for(load_sim_model(spec.robot).robot, plan, spec.multibody)
+    return prepare_targets(spec, walk.plan, walk.targets, walk.correction)
 
 
 def prepare(spec: WalkSpec) -> PreparedEpisode:
     """Plan, IK (:func:`zmpwalk.walking.prepare_walk`) and servo inputs of a constant-speed episode
     (raises Infeasible / Unreachable)."""
     walk = prepare_walk(spec)
-    return prepare_targets(spec, walk.plan, walk.targets)
+    return prepare_targets(spec, walk.plan, walk.targets, walk.correction)
 
 
 def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bool) -> EpisodeResult:
@@ -195,7 +201,11 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
         "peak_torque_ratio": float(np.max(np.abs(tau[walk]) / limits)),
         "speed_clipped_samples": int(p.servo.speed_clipped),
         "com_residual_m": p.targets.com_residual,
+        "multibody": p.correction is not None,
     }
+    if p.correction is not None:
+        terms["multibody_zmp_max_error_before_m"] = p.correction.max_error[0]
+        terms["multibody_zmp_max_error_m"] = p.correction.max_error[-1]
     rec = None
     if record:
         rec = EpisodeRecord(

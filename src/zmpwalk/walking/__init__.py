@@ -8,10 +8,12 @@ everything up to the joint targets can be tested and reused without a simulator.
   every simulation takes; :func:`height_terms`: its height, the fixed-height rule resolved;
 * :mod:`~zmpwalk.walking.chain`: the same chain by parts (robot, speed, height terms), for the
   fixed-height rule and the reach checks of ``learn`` and ``generalize``;
-* :func:`fixed_height` (:mod:`~zmpwalk.walking.height_rule`): the fixed walking height rule.
+* :func:`fixed_height` (:mod:`~zmpwalk.walking.height_rule`): the fixed walking height rule;
+* :mod:`~zmpwalk.walking.multibody`: the multi-body ZMP correction of a plan (on by default,
+  :attr:`WalkSpec.multibody`).
 """
 
-from zmpwalk.walking.chain import PlannedWalk, in_reach, plan_and_targets, plan_speed
+from zmpwalk.walking.chain import PlannedWalk, in_reach, plan_and_targets, plan_speed, targets_for
 from zmpwalk.walking.gait_setup import robot_gait
 from zmpwalk.walking.height_rule import FIXED_HEIGHT_KNEE_MARGIN, fixed_height, min_knee_flexion
 from zmpwalk.walking.spec import DURATION_RANGE, WalkSpec
@@ -35,5 +37,6 @@ __all__ = [
     "plan_spec",
     "prepare_walk",
     "robot_gait",
+    "targets_for",
     "walk_height",
 ]

@@ -20,15 +20,27 @@ from zmpwalk.errors import Infeasible, Unreachable
 from zmpwalk.gait import WalkPlan, build_timeline, plan_walk
 from zmpwalk.robot import Robot
 from zmpwalk.walking.gait_setup import robot_gait
+from zmpwalk.walking.multibody import MultibodyCorrection, correct_plan
 from zmpwalk.walking.targets import JointTargets, joint_targets, walk_height
 
 
 @dataclass(frozen=True)
 class PlannedWalk:
-    """A planned walk and its joint targets (see :func:`plan_and_targets`)."""
+    """A planned walk and its joint targets (see :func:`plan_and_targets`); ``correction`` is the
+    multi-body ZMP correction's record when it was applied (else None)."""
 
     plan: WalkPlan
     targets: JointTargets
+    correction: MultibodyCorrection | None = None
+
+
+def targets_for(robot: Robot, plan: WalkPlan, multibody: bool) -> PlannedWalk:
+    """Joint targets of ``plan``; with ``multibody`` the plan is first corrected so that its
+    whole-body ZMP follows the reference (:func:`~zmpwalk.walking.multibody.correct_plan`)."""
+    if not multibody:
+        return PlannedWalk(plan, joint_targets(robot, plan))
+    c = correct_plan(robot, plan)
+    return PlannedWalk(c.plan, c.targets, c)
 
 
 def plan_speed(robot: Robot, step_length: float, step_period: float, terms,
@@ -48,15 +60,18 @@ def plan_speed(robot: Robot, step_length: float, step_period: float, terms,
 
 
 def plan_and_targets(robot: Robot, step_length: float, step_period: float, terms,
-                     duration: float) -> PlannedWalk:
-    """:func:`plan_speed` and the whole-body IK of every control sample.
+                     duration: float, multibody: bool = False) -> PlannedWalk:
+    """:func:`plan_speed` and the whole-body IK of every control sample (:func:`targets_for`).
+
+    ``multibody`` False (the default here) is the pendulum plan: the reach checks (the
+    fixed-height rule, :func:`in_reach`) use it; a walk's episode follows
+    :attr:`~zmpwalk.walking.WalkSpec.multibody` (:func:`~zmpwalk.walking.prepare_walk`).
 
     Raises:
         Unreachable: a foot target out of reach or a joint limit violated.
         Infeasible: an infeasible height or a CoM placement that did not converge.
     """
-    plan = plan_speed(robot, step_length, step_period, terms, duration)
-    return PlannedWalk(plan, joint_targets(robot, plan))
+    return targets_for(robot, plan_speed(robot, step_length, step_period, terms, duration), multibody)
 
 
 def in_reach(robot: Robot, step_length: float, step_period: float, terms,

@@ -37,7 +37,9 @@ import numpy as np
 from zmpwalk.gait import WalkPlan, solve_com
 from zmpwalk.robot import Robot
 from zmpwalk.robot.momentum import multibody_zmp
+from zmpwalk.robot.whole_body import jacobian_inverse
 from zmpwalk.validate import check_range
+from zmpwalk.walking.targets import JointTargets, joint_targets
 
 #: Default stopping tolerance of the correction: max |p_ref - p_mb| over the walk [m].
 ZMP_TOLERANCE = 5e-4
@@ -64,7 +66,7 @@ class MultibodyCorrection:
     """
 
     plan: WalkPlan
-    targets: object
+    targets: JointTargets
     zmp_before: np.ndarray
     zmp_after: np.ndarray
     max_error: tuple[float, ...]
@@ -127,9 +129,6 @@ def correct_plan(robot: Robot, plan: WalkPlan, *, tol: float = ZMP_TOLERANCE,
     Raises:
         Unreachable, Infeasible: from the whole-body IK of a corrected plan.
     """
-    from zmpwalk.robot.whole_body import jacobian_inverse
-    from zmpwalk.walking.targets import joint_targets
-
     tol = check_range("tol", tol, 0.0, 0.1, "m", lo_open=True)
     max_iter = int(check_range("max_iter", max_iter, 0, 50, ""))
     s = plan.samples()

@@ -35,6 +35,9 @@ class WalkSpec:
         height: Fourier terms ``(C, b1, b2, a1, a2)`` [m] of the CoM height, or None for the
             robot's fixed-height rule (:func:`zmpwalk.walking.fixed_height`).
         duration: planned walk [s], in :data:`DURATION_RANGE`.
+        multibody: correct the plan so that the ZMP of the whole-body motion (legs, arms, angular
+            momentum) follows the reference (:mod:`zmpwalk.walking.multibody`); False: the plain
+            pendulum plan of before issue 10.
     """
 
     robot: str
@@ -42,6 +45,7 @@ class WalkSpec:
     step_period: float
     height: tuple[float, float, float, float, float] | None = None
     duration: float = 10.0
+    multibody: bool = True
 
     def __post_init__(self) -> None:
         check_choice("robot", self.robot, ROBOT_NAMES)
@@ -49,6 +53,9 @@ class WalkSpec:
         s(self, "step_length", check_range("step_length", self.step_length, *STEP_LENGTH_RANGE, "m"))
         s(self, "step_period", check_range("step_period", self.step_period, *STEP_PERIOD_RANGE, "s"))
         s(self, "duration", check_range("duration", self.duration, *DURATION_RANGE, "s"))
+        if not isinstance(self.multibody, bool | np.bool_):
+            raise InvalidParameter(f"multibody = {self.multibody!r}; expected True or False")
+        s(self, "multibody", bool(self.multibody))
         if self.height is not None:
             h = tuple(np.asarray(self.height, float).ravel().tolist())
             if len(h) != len(FOURIER_TERMS):

@@ -17,6 +17,7 @@ from zmpwalk.gait import WalkPlan
 from zmpwalk.robot import get_robot
 from zmpwalk.walking.chain import plan_and_targets, plan_speed
 from zmpwalk.walking.height_rule import fixed_height
+from zmpwalk.walking.multibody import MultibodyCorrection
 from zmpwalk.walking.spec import WalkSpec
 from zmpwalk.walking.targets import JointTargets
 
@@ -28,13 +29,15 @@ class PreparedWalk:
     Attributes:
         spec: its description. height: the Fourier terms ``(C, b1, b2, a1, a2)`` [m] it uses
             (the rule's when ``spec.height`` is None). plan: the planned walk. targets: the joint
-            targets at the plan's control samples.
+            targets at the plan's control samples. correction: the multi-body ZMP correction's
+            record (None when ``spec.multibody`` is False).
     """
 
     spec: WalkSpec
     height: np.ndarray
     plan: WalkPlan
     targets: JointTargets
+    correction: MultibodyCorrection | None = None
 
 
 def height_terms(spec: WalkSpec) -> np.ndarray:
@@ -65,5 +68,5 @@ def prepare_walk(spec: WalkSpec) -> PreparedWalk:
     """
     height = height_terms(spec)
     walk = plan_and_targets(get_robot(spec.robot), spec.step_length, spec.step_period, height,
-                            spec.duration)
-    return PreparedWalk(spec, height, walk.plan, walk.targets)
+                            spec.duration, spec.multibody)
+    return PreparedWalk(spec, height, walk.plan, walk.targets, walk.correction)
