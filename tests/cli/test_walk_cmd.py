@@ -36,6 +36,10 @@ def test_walk_json_plot_video(tmp_path, capsys):
     assert rep["status"] == "ok" and rep["message"] == ""
     assert rep["height_rule"] == "fixed" and len(rep["height_m"]) == 5
     assert 0.2 < rep["height_m"][0] < 0.3 and rep["height_m"][1:] == [0.0] * 4
+    b = rep["baseline_height"]  # the simulated search: the chosen height walked, none above it
+    assert b["height_m"] == rep["height_m"][0] and b["probes"][0]["height_m"] == b["rule_height_m"]
+    assert all(not p["stays_up"] for p in b["probes"] if p["height_m"] > b["height_m"])
+    assert rep["multibody"] is True and rep["multibody_zmp_max_error_m"] < 5e-4
     assert isinstance(rep["fallen"], bool)
     for key in ISSUE_KEYS - {"fallen", "cot"}:
         assert isinstance(rep[key], float) and math.isfinite(rep[key]), key
@@ -96,7 +100,7 @@ BASE = ["walk", "--robot", "nao-v5", "--step-length", "0.1", "--step-period", "0
          r"is infeasible \(the CoM would fall faster than gravity\); expected g \+ zdd > 0$"),
         ([*BASE, "--height", "nan,0,0,0,0"], r"argument --height: 'nan' is not finite$"),
         ([*BASE, "--height", "0.26"],
-         r"argument --height: '0\.26' is neither 'fixed', 'learned' nor 5 comma-separated values "
+         r"argument --height: '0\.26' is neither 'fixed', 'rule', 'learned' nor 5 comma-separated values "
          r"C,b1,b2,a1,a2$"),
         (["walk", "--robot", "nao-v5", "--step-length", "0.3", "--step-period", "0.4"],
          r"cannot plan nao-v5 at 0\.3 m / 0\.4 s: .*out of reach.*$"),
@@ -221,3 +225,16 @@ def test_learned_and_schedule_errors_exit_2(tmp_path, monkeypatch, capsys, args,
     assert rc == 2 and out == ""
     assert err.count("\n") == 1 and re.match(r"zmpwalk: error: " + pattern, err.rstrip("\n")), err
     assert list(tmp_path.iterdir()) == []
+
+
+def test_rule_height_and_multibody_off(capsys):
+    """``--height rule`` walks at the reach rule itself (no search), ``--multibody off`` plans the
+    plain pendulum walk."""
+    from zmpwalk.walking import fixed_height
+
+    rc = main(["walk", "--robot", "nao-v5", "--step-length", "0.06", "--step-period", "0.6",
+               "--duration", "4", "--height", "rule", "--multibody", "off", "--json"])
+    rep = _strict_json(capsys.readouterr().out)
+    assert rc == 0 and rep["height_rule"] == "rule" and "baseline_height" not in rep
+    assert rep["height_m"][0] == fixed_height("nao-v5", 0.06, 0.6, 4.0)
+    assert rep["multibody"] is False and "multibody_zmp_max_error_m" not in rep

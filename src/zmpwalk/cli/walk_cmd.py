@@ -8,8 +8,16 @@ returns under its own name (``sum_tau2``, ``joule_energy_J``, ``mech_work_J``, `
 ``distance_m``, ``fallen``, ``time_to_fall_s``, ``zmp_rms_error_m``, ``tracking_rms_rad``, ...),
 plus ``status``, ``message``, the walk (``robot``, ``step_length_m``, ``step_period_s``,
 ``duration_s``), the height used (``height_m``: ``[C, b1, b2, a1, a2]``, ``height_rule``:
-``"fixed"`` or ``"given"``) and the files written. JSON has no infinity or NaN: such a value
-is written as ``null`` (e.g. ``cot`` when the robot made no forward progress).
+``"fixed"``, ``"rule"`` or ``"given"``) and the files written. JSON has no infinity or NaN: such a
+value is written as ``null`` (e.g. ``cot`` when the robot made no forward progress).
+
+``--height fixed`` (the default) is the baseline fixed height of
+:func:`zmpwalk.sim.baseline_height.baseline_height`: the reach rule's height, lowered in 2 mm
+steps until the simulated walk stays up (``baseline_height`` in ``--json``: the height, the rule's,
+whether one walked and every height tried); ``--height rule`` walks at the reach rule itself.
+``--multibody on|off`` switches the multi-body ZMP correction of the plan (default on); the
+terms ``multibody_zmp_max_error_before_m`` / ``multibody_zmp_max_error_m`` give the planned
+whole-body ZMP's largest distance from the reference before and after it.
 
 ``--height learned`` takes the Fourier terms from the learned-height model of the robot
 (:func:`zmpwalk.generalize.load_model`: regression over the shipped learned table, reach-guarded);
@@ -55,7 +63,7 @@ UNITS = {
 }
 #: Keys of a constant-speed report that its table prints in the header, not as terms.
 _HEADER_KEYS = {"status", "message", "robot", "step_length_m", "step_period_s", "duration_s",
-                "height_rule", "height_m", "height_model", "files"}
+                "height_rule", "height_m", "height_model", "files", "baseline_height"}
 #: Terms the table of a scheduled walk prints, in order.
 SCHEDULE_TERMS = ("sum_tau2", "joule_energy_J", "mech_work_J", "cot", "distance_m",
                   "commanded_distance_m", "fallen", "time_to_fall_s", "zmp_rms_error_m")
@@ -63,15 +71,17 @@ EXIT_SIM_FAILED = 1
 
 
 def height_arg(text: str):
-    """argparse type of ``--height``: ``fixed`` (-> None), ``learned`` (-> ``"learned"``) or
-    five comma-separated floats [m]."""
+    """argparse type of ``--height``: ``fixed`` (-> None), ``rule`` (-> ``"rule"``), ``learned``
+    (-> ``"learned"``) or five comma-separated floats [m]."""
     if text.strip().lower() == "fixed":
         return None
+    if text.strip().lower() == "rule":
+        return "rule"
     if text.strip().lower() == "learned":
         return "learned"
     if "," not in text:
         raise argparse.ArgumentTypeError(
-            f"{text!r} is neither 'fixed', 'learned' nor 5 comma-separated values C,b1,b2,a1,a2")
+            f"{text!r} is neither 'fixed', 'rule', 'learned' nor 5 comma-separated values C,b1,b2,a1,a2")
     return float_list(5)(text)
 
 
@@ -115,12 +125,17 @@ def register(subparsers) -> None:
                    help="planned walk [s], 2..120 (default 10; a 0.5 s prelude from the keyframe "
                    "comes on top)")
     p.add_argument("--height", type=height_arg, default=_UNSET,
-                   metavar="fixed|learned|C,b1,b2,a1,a2",
-                   help="CoM height: 'fixed' (the robot's fixed-height rule; default without "
-                   "--schedule), 'learned' (the learned-height model of the robot; default with "
+                   metavar="fixed|rule|learned|C,b1,b2,a1,a2",
+                   help="CoM height: 'fixed' (the baseline fixed height: the highest 2 mm step "
+                   "at or below the reach rule whose walk stays up in simulation; default without "
+                   "--schedule), 'rule' (the reach rule's height itself), 'learned' (the learned-height model of the robot; default with "
                    "--schedule) or Fourier coefficients [m], t counted from the first step; write "
                    "--height=... when the first value is negative (argparse reads '-0.1,...' as "
                    "a flag)")
+    p.add_argument("--multibody", choices=("on", "off"), default="on",
+                   help="multi-body ZMP correction of the plan (default on): the CoM is shifted "
+                   "until the ZMP of the whole-body motion, legs and arms included, follows the "
+                   "reference within 0.5 mm; off: the plain pendulum plan")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p.add_argument("--plot", default=None, metavar="PATH", help="PNG plot to write")
     p.add_argument("--video", default=None, metavar="PATH", help="MP4 video to write (~30 fps)")
@@ -228,6 +243,7 @@ def _run_schedule(args: argparse.Namespace, heights) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
+    from zmpwalk.jsonsafe import json_safe
     from zmpwalk.sim import episode
     from zmpwalk.sim.document import episode_document
     from zmpwalk.walking import WalkSpec
@@ -243,9 +259,18 @@ def run(args: argparse.Namespace) -> int:
         raise InvalidParameter(f"the following arguments are required: {', '.join(missing)} "
                                "(or --schedule)")
     height = None if args.height is _UNSET else args.height
+    rule = "fixed" if height is None else height if height in ("rule", "learned") else "given"
     spec = WalkSpec(args.robot, args.step_length, args.step_period,
-                    None if height == "learned" else height, args.duration)
+                    height if rule == "given" else None, args.duration,
+                    multibody=args.multibody == "on")
     what = f"{spec.robot} at {spec.step_length:g} m / {spec.step_period:g} s"
+    baseline = None
+    if rule == "fixed":
+        from zmpwalk.sim.baseline_height import baseline_height
+
+        with cannot_plan(what):
+            baseline = baseline_height(spec, nthread=2)
+        spec = replace(spec, height=(baseline.height, 0.0, 0.0, 0.0, 0.0))
     model_spec = None
     if height == "learned":
         from zmpwalk.generalize import load_model
@@ -265,5 +290,9 @@ def run(args: argparse.Namespace) -> int:
 
     files = _write_files(args, result, spec.robot, save_plot)
     report = episode_document(spec, result, files, model_spec)
+    if model_spec is None:
+        report["height_rule"] = rule
+    if baseline is not None:
+        report["baseline_height"] = json_safe(baseline.as_dict())
     print(json.dumps(report, allow_nan=False) if args.json else walk_table(report))
     return _finish(result)

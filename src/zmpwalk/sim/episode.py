@@ -63,6 +63,7 @@ class EpisodeRecord:
         torso_pos: (N, 3) [m]. com_z_planned: (N,) [m].
         qpos_phys: (T, nq) qpos at every physics step, prelude included (for video/inverse).
         qvel_phys: (T, nv). tau_phys: (T, U). sim_dt: physics step [s].
+        correction: the plan's multi-body ZMP correction record (None when off).
     """
 
     t: np.ndarray
@@ -78,6 +79,7 @@ class EpisodeRecord:
     tau_phys: np.ndarray
     sim_dt: float
     n_prelude_steps: int
+    correction: MultibodyCorrection | None = None
 
 
 @dataclass(frozen=True)
@@ -211,7 +213,7 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
         rec = EpisodeRecord(
             t=s.t[:n], plan=p.plan, targets=p.targets, tau=tau[idx], q=q_act, q_target=q_tgt,
             cop=cop, torso_pos=torso[idx], qpos_phys=qpos, qvel_phys=qvel, tau_phys=tau,
-            sim_dt=sm.sim_dt, n_prelude_steps=p0,
+            sim_dt=sm.sim_dt, n_prelude_steps=p0, correction=p.correction,
         )
     return EpisodeResult(p.spec, "ok", "", terms, rec)
 

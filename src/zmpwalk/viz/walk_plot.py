@@ -7,7 +7,10 @@ Panels (time from the start of the planned walk, the prelude excluded; world fra
    measured torso;
 2. x(t) and 3. y(t): planned ZMP, measured CoP, planned CoM, planned and measured torso;
 4. z(t): planned CoM height, planned and measured torso height;
-5. and 6. actuator torques of the left and right leg [N m] (the NAO V5's shared HipYawPitch motor
+5. and 6. x and y of the ZMPs minus the reference [mm]: the pendulum ZMP of the executed plan,
+   the planned whole-body ZMP (legs, arms and angular momentum, :mod:`zmpwalk.robot.momentum`)
+   before and after the multi-body correction, and the measured CoP;
+7. and 8. actuator torques of the left and right leg [N m] (the NAO V5's shared HipYawPitch motor
    is drawn with the left leg).
 
 The measured CoP is undefined (NaN, a gap in the line) while the feet carry less than the runner's
@@ -70,6 +73,42 @@ def _title(result) -> str:
             f"ZMP-CoP rms = {1000 * t['zmp_rms_error_m']:.1f} mm")
 
 
+def _zmp_errors(result):
+    """``[(axis, [(label, (N,) error [mm], line style)])]`` for x and y (see panel 5/6)."""
+    from zmpwalk.walking.multibody import plan_zmp
+
+    rec = result.record
+    s = rec.plan.samples()
+    n = len(rec.t)
+    ref = s.zmp[:n]
+    g = rec.plan.params.g
+    pend = s.com_pos[:n, :2] - (s.com_pos[:n, 2] / (g + s.com_acc[:n, 2]))[:, None] * s.com_acc[:n, :2]
+    corr = rec.correction
+    if corr is not None:
+        wb = [(f"whole-body ZMP, plan before correction (max {1e3 * corr.max_error[0]:.1f} mm)",
+               corr.zmp_before[:n], {"color": "tab:gray", "ls": "--"}),
+              (f"whole-body ZMP, plan after correction (max {1e3 * corr.max_error[-1]:.2f} mm)",
+               corr.zmp_after[:n], {"color": "tab:blue"})]
+    else:
+        wb = [("whole-body ZMP of the plan (correction off)",
+               plan_zmp(get_robot(result.spec.robot), rec.plan, rec.targets)[:n],
+               {"color": "tab:gray", "ls": "--"})]
+    rows = [("pendulum ZMP of the plan", pend, {"color": ZMP}), *wb,
+            ("CoP (measured)", rec.cop, {"color": COP})]
+    return [(axis, [(lab, 1e3 * (v[:, k] - ref[:, k]), st) for lab, v, st in rows])
+            for k, axis in enumerate(("x", "y"))]
+
+
+def _robust_limits(series) -> tuple[float, float]:
+    """y limits holding every planned series and the 1-99 % range of the measured one [mm]."""
+    import numpy as np
+
+    planned = np.concatenate([np.abs(y[1:-1]) for y in series[:-1]])
+    cop = series[-1][np.isfinite(series[-1])]
+    hi = max(float(planned.max()), float(np.percentile(np.abs(cop), 99)) if len(cop) else 0.0, 1.0)
+    return -1.1 * hi, 1.1 * hi
+
+
 def plot_walk(result):
     """The figure of an episode run with ``record=True`` (an :class:`EpisodeResult`)."""
     import matplotlib
@@ -86,8 +125,8 @@ def plot_walk(result):
     n = len(rec.t)
     t, zmp, com = rec.t, s.zmp[:n], s.com_pos[:n]
     torso_plan = rec.targets.p_world_torso[:n]
-    fig = plt.figure(figsize=(13, 17), constrained_layout=True)
-    grid = fig.add_gridspec(6, 1, height_ratios=[1.4, 1, 1, 0.9, 1, 1])
+    fig = plt.figure(figsize=(13, 22), constrained_layout=True)
+    grid = fig.add_gridspec(8, 1, height_ratios=[1.4, 1, 1, 0.9, 0.9, 0.9, 1, 1])
     fig.suptitle(_title(result), fontsize=10)
 
     ax = fig.add_subplot(grid[0])
@@ -123,8 +162,16 @@ def plot_walk(result):
     a.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.07, 1.0), fontsize=7)
     axes.append(a)
 
+    for row, series in enumerate(_zmp_errors(result), start=4):
+        a = fig.add_subplot(grid[row], sharex=axes[0])
+        for label, y, style in series[1]:
+            a.plot(t, y, lw=0.9, label=label, **style)
+        a.set_ylabel(f"{series[0]} - reference [mm]")
+        a.set_ylim(*_robust_limits([y for _, y, _ in series[1]]))
+        axes.append(a)
+
     c = get_robot(result.spec.robot).constants
-    for row, (side, acts) in enumerate(leg_actuators(result.spec.robot).items(), start=4):
+    for row, (side, acts) in enumerate(leg_actuators(result.spec.robot).items(), start=6):
         a = fig.add_subplot(grid[row], sharex=axes[0])
         cmap = plt.get_cmap("tab10")
         for k, (i, name) in enumerate(acts):
