@@ -1,4 +1,7 @@
-"""Fixed-height baselines: the walk at the learned offset C, and the best fixed height.
+"""Fixed-height baselines: the learning start, the walk at the learned offset C, the best fixed height.
+
+The start (:func:`walking_start`) is the baseline height: the reach rule lowered in 2 mm steps
+until the walk stays up (issue 10); it is the top of the box's C range and of the search below.
 
 The best fixed height minimises the same objective over ``C`` alone (all amplitudes 0) on
 ``[C_rule - below, C_rule]`` with ``fixed_budget`` episodes (12 by default) in **two parallel
@@ -22,6 +25,29 @@ from __future__ import annotations
 import numpy as np
 
 from zmpwalk.learn.bounds import ParamSpace
+from zmpwalk.walking.baseline_scan import BaselineHeight, scan_baseline
+
+
+def walking_start(robot: str, step_length: float, step_period: float, duration: float,
+                  executor) -> BaselineHeight:
+    """The learning start and top of the fixed-height search: the baseline height of the walk
+    (:mod:`zmpwalk.walking.baseline_scan`: the highest 2 mm step at or below the reach rule whose
+    walk stays up), each batch of heights evaluated by ``executor`` (the scenario's own
+    evaluator, so learning and its baseline walk the same episodes).
+
+    Raises:
+        Infeasible: the walk has no reach rule.
+    """
+    from zmpwalk.walking import fixed_height
+
+    rule = float(fixed_height(robot, float(step_length), float(step_period), float(duration)))
+
+    def stays_up(heights):
+        trials = [(robot, step_length, step_period, (h, 0.0, 0.0, 0.0, 0.0), duration) for h in heights]
+        return [r["status"] == "ok" and not r["terms"].get("fallen", True)
+                for r in executor.evaluate(trials)]
+
+    return scan_baseline(rule, stays_up)
 
 
 def fixed(height: float) -> np.ndarray:

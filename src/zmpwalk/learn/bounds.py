@@ -142,8 +142,11 @@ def fixed_height_in_reach(robot: str, step_length: float, step_period: float, he
 
 
 def space_for(robot: str, step_length: float, step_period: float, duration: float = 10.0,
-              **overrides) -> ParamSpace:
+              start: float | None = None, **overrides) -> ParamSpace:
     """The box around ``robot``'s fixed-height rule for the walk (lengths [m], times [s]).
+
+    ``start`` [m]: the box's ``rule_height`` (the learning start) instead of the reach rule, e.g.
+    the baseline height that walks (:func:`zmpwalk.learn.baselines.walking_start`).
 
     ``below`` (unless overridden) is how far under the rule fixed heights stay in reach, scanned
     in :data:`REACH_STEP` steps up to :data:`C_BELOW` (at least one step).
@@ -151,7 +154,8 @@ def space_for(robot: str, step_length: float, step_period: float, duration: floa
     Raises:
         Infeasible: the walk has no fixed-height rule (no fixed height keeps it in reach).
     """
-    rule = float(fixed_height(robot, float(step_length), float(step_period), float(duration)))
+    rule = float(fixed_height(robot, float(step_length), float(step_period), float(duration))
+                 if start is None else start)
     if "below" not in overrides:
         below = REACH_STEP
         for k in range(2, int(round(C_BELOW / REACH_STEP)) + 1):

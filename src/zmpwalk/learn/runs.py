@@ -17,6 +17,7 @@ import time
 from pathlib import Path
 
 from zmpwalk.errors import ZmpWalkError
+from zmpwalk.learn.baselines import walking_start
 from zmpwalk.learn.bounds import space_for
 from zmpwalk.learn.cmaes import CmaConfig
 from zmpwalk.learn.driver import Progress, drive, open_run
@@ -86,11 +87,14 @@ def run_scenarios(scenarios: list[Scenario], config: CmaConfig, out: Path, execu
     runs = []
     for s, p in zip(scenarios, paths, strict=True):
         try:
-            space = space_for(s.robot, s.step_length, s.step_period, s.duration)
+            start = walking_start(s.robot, s.step_length, s.step_period, s.duration, executor)
+            space = space_for(s.robot, s.step_length, s.step_period, s.duration, start=start.height)
         except ZmpWalkError as exc:  # no fixed-height walk to start from: report, go on
             runs.append(ScenarioRun.failed(s, config, f"no start: {exc}"))
             continue
-        runs.append(open_run(ScenarioRun(s, config, space), p, resume))
+        run = open_run(ScenarioRun(s, config, space), p, resume)
+        run.baseline_search = start.as_dict()
+        runs.append(run)
     paths = [None if not r.space_ok else p for r, p in zip(runs, paths, strict=True)]
     bar = Progress(runs, progress, desc)
     try:

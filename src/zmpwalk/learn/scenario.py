@@ -71,6 +71,7 @@ class ScenarioRun:
         self.final: dict[str, dict] = {}
         self.learned: tuple[np.ndarray, float, dict] | None = None
         self.episodes = 0
+        self.baseline_search: dict | None = None  # the start's search (walking_start), if run
         self.wall_time_s = 0.0
         self._pending: list[tuple[str, np.ndarray]] | None = None
 
@@ -189,6 +190,7 @@ class ScenarioRun:
             "status": "failed" if self.failure else ("ok" if self.done else "incomplete"),
             "message": self.failure,
             "rule_height_m": self.space.rule_height if self.space_ok else None,
+            "baseline_search": getattr(self, "baseline_search", None),  # older checkpoints: none
             "scale": self.scale, "scale_source": self.scale_source,
             "trials": self.search.iteration * self.config.popsize,
             "episodes": self.episodes, "wall_time_s": self.wall_time_s,

@@ -1,0 +1,187 @@
+"""How well the simulated walk puts its CoP where it planned its ZMP, over the paper's grid.
+
+For every cell (step lengths 0.06/0.10/0.14/0.18 m x periods 0.4/0.6/0.8 s, both robots) and every
+*mode* (a set of :class:`zmpwalk.walking.WalkSpec` fields; default ``pendulum``: multibody off,
+``multibody``: multibody on), open-loop unless a mode says otherwise, 10 s walks:
+
+* the planned whole-body ZMP's max distance from the reference before and after the multi-body
+  correction (:func:`zmpwalk.walking.multibody.correct_plan`, pure NumPy, at the rule height);
+* at two fixed heights, ``rule`` (the reach rule, the same height for every mode) and
+  ``baseline`` (:func:`zmpwalk.sim.baseline_height.baseline_height` of that mode: the highest 2 mm
+  step at or below the rule whose walk stays up): ``walks`` (status ok, no fall),
+  ``zmp_rms_error_m`` (measured CoP vs planned ZMP reference, up to a fall),
+  ``ss_cop_inside`` (fraction of single-support samples with the CoP inside the planned support
+  polygon, :mod:`zmpwalk.sim.cop_support`), ``sum_tau2``, ``distance_m``;
+* ``summary``: per robot, mode and height kind the cells that walk, the largest and mean
+  ``zmp_rms_error_m`` and the smallest ``ss_cop_inside`` over them; and per robot and period the
+  largest planned whole-body ZMP error before and after the correction.
+
+Prints one JSON object (also written atomically with ``--out``). Usage::
+
+    python benchmarks/bench_zmp_tracking.py [--robots nao-v5 nao-rcss3d] [--out zmp.json]
+        [--mode NAME:field=value,...]... [--nthread 2] [--duration 10]
+
+``--mode`` replaces the default modes, e.g. ``--mode open:multibody=off`` ``--mode
+fb:multibody=on,feedback=on`` once the WalkSpec has a ``feedback`` field (values: on/off,
+true/false, numbers). About 5 min on 2 cores for both robots and the two default modes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import os
+import platform
+import time
+
+import numpy as np
+
+from zmpwalk.atomic import atomic_write_json
+from zmpwalk.errors import ZmpWalkError
+from zmpwalk.jsonsafe import json_safe
+from zmpwalk.robot import get_robot
+from zmpwalk.sim.baseline_height import baseline_height
+from zmpwalk.sim.cop_support import single_support_inside
+from zmpwalk.sim.episode import prepare, simulate
+from zmpwalk.walking import WalkSpec, fixed_height, plan_and_targets
+from zmpwalk.walking.multibody import correct_plan
+
+LENGTHS = (0.06, 0.10, 0.14, 0.18)
+PERIODS = (0.4, 0.6, 0.8)
+DEFAULT_MODES = {"pendulum": {"multibody": False}, "multibody": {"multibody": True}}
+
+
+def _value(text: str):
+    t = text.strip().lower()
+    if t in ("on", "true", "yes"):
+        return True
+    if t in ("off", "false", "no"):
+        return False
+    try:
+        return float(t) if any(c in t for c in ".e") else int(t)
+    except ValueError:
+        return text.strip()
+
+
+def parse_mode(text: str) -> tuple[str, dict]:
+    """``NAME:field=value,...`` -> ``(NAME, {field: value})`` (fields checked against WalkSpec)."""
+    name, _, rest = text.partition(":")
+    fields = {f.name for f in dataclasses.fields(WalkSpec)}
+    out = {}
+    for item in filter(None, (s.strip() for s in rest.split(","))):
+        key, _, val = item.partition("=")
+        if key not in fields:
+            raise SystemExit(f"--mode {text!r}: {key!r} is not a WalkSpec field; expected one of "
+                             f"{sorted(fields)}")
+        out[key] = _value(val)
+    return name.strip(), out
+
+
+def _episode_row(spec: WalkSpec, nthread: int) -> dict:
+    try:
+        p = prepare(spec)
+    except ZmpWalkError as exc:
+        return {"status": type(exc).__name__, "message": str(exc), "walks": False}
+    r = simulate([p], nthread=nthread, record=True)[0]
+    if r.status != "ok":
+        return {"status": r.status, "message": r.message, "walks": False}
+    t, rec = r.terms, r.record
+    standing = rec.t < t["time_to_fall_s"] if t["fallen"] else None
+    return {
+        "status": "ok", "walks": not t["fallen"], "fallen": t["fallen"],
+        "time_to_fall_s": t["time_to_fall_s"], "zmp_rms_error_m": t["zmp_rms_error_m"],
+        "ss_cop_inside": single_support_inside(rec.plan, rec.cop, standing),
+        "sum_tau2": t["sum_tau2"], "distance_m": t["distance_m"],
+        "commanded_distance_m": t["commanded_distance_m"],
+        "speed_clipped_samples": t["speed_clipped_samples"],
+        "multibody_zmp_max_error_m": t.get("multibody_zmp_max_error_m"),
+    }
+
+
+def _planned(robot: str, L: float, T: float, duration: float) -> dict:
+    """Planned whole-body ZMP error before/after the correction at the rule height (no physics)."""
+    try:
+        rule = fixed_height(robot, L, T, duration)
+        walk = plan_and_targets(get_robot(robot), L, T, (rule, 0, 0, 0, 0), duration)
+        c = correct_plan(get_robot(robot), walk.plan)
+    except ZmpWalkError as exc:
+        return {"status": type(exc).__name__, "message": str(exc)}
+    return {"status": "ok", "rule_height_m": rule, "max_error_m": list(c.max_error),
+            "rms_error_m": list(c.rms_error), "iterations": c.iterations, "converged": c.converged}
+
+
+def run(robots, modes: dict, duration: float, nthread: int) -> dict:
+    cells = []
+    for robot in robots:
+        for L in LENGTHS:
+            for T in PERIODS:
+                cell = {"robot": robot, "step_length_m": L, "step_period_s": T,
+                        "planned": _planned(robot, L, T, duration), "modes": {}}
+                for name, over in modes.items():
+                    spec = WalkSpec(robot, L, T, duration=duration, **over)
+                    entry = {}
+                    try:
+                        rule = fixed_height(robot, L, T, duration)
+                    except ZmpWalkError as exc:
+                        cell["modes"][name] = {"status": type(exc).__name__, "message": str(exc)}
+                        continue
+                    entry["rule"] = {"height_m": rule,
+                                     **_episode_row(dataclasses.replace(spec, height=(rule, 0, 0, 0, 0)), nthread)}
+                    b = baseline_height(spec, nthread=nthread)
+                    entry["baseline"] = {"height_m": b.height, "search": b.as_dict(),
+                                         **_episode_row(dataclasses.replace(spec, height=(b.height, 0, 0, 0, 0)),
+                                                        nthread)}
+                    cell["modes"][name] = entry
+                cells.append(cell)
+    return {"cells": cells, "summary": summarise(cells, robots, modes)}
+
+
+def summarise(cells, robots, modes) -> dict:
+    out: dict = {"tracking": {}, "planned_max_error_mm": {}}
+    for robot in robots:
+        mine = [c for c in cells if c["robot"] == robot]
+        for name in modes:
+            for kind in ("rule", "baseline"):
+                rows = [c["modes"][name][kind] for c in mine if kind in c["modes"].get(name, {})]
+                walk = [r for r in rows if r.get("walks")]
+                z = [r["zmp_rms_error_m"] for r in walk]
+                ins = [r["ss_cop_inside"] for r in walk]
+                out["tracking"][f"{robot}/{name}/{kind}"] = {
+                    "cells_walking": len(walk), "cells": len(rows),
+                    "zmp_rms_error_max_m": max(z) if z else None,
+                    "zmp_rms_error_mean_m": float(np.mean(z)) if z else None,
+                    "ss_cop_inside_min": min(ins) if ins else None,
+                    "cells_zmp_rms_le_10mm": sum(v <= 0.010 for v in z),
+                    "cells_ss_inside_ge_99pct": sum(v >= 0.99 for v in ins),
+                }
+        for T in PERIODS:
+            p = [c["planned"] for c in mine if c["step_period_s"] == T and c["planned"]["status"] == "ok"]
+            if p:
+                out["planned_max_error_mm"][f"{robot}/{T:g}"] = {
+                    "before": 1e3 * max(x["max_error_m"][0] for x in p),
+                    "after": 1e3 * max(x["max_error_m"][-1] for x in p), "cells": len(p)}
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--robots", nargs="+", default=["nao-v5", "nao-rcss3d"])
+    ap.add_argument("--mode", action="append", type=parse_mode, default=None)
+    ap.add_argument("--duration", type=float, default=10.0)
+    ap.add_argument("--nthread", type=int, default=2)
+    ap.add_argument("--out", default=None)
+    args = ap.parse_args()
+    modes = dict(args.mode) if args.mode else DEFAULT_MODES
+    t0 = time.perf_counter()
+    res = run(args.robots, modes, args.duration, args.nthread)
+    res = {"benchmark": "zmp_tracking", "modes": modes, "duration_s": args.duration,
+           "wall_s": time.perf_counter() - t0, "load_avg_1min": os.getloadavg()[0],
+           "machine": platform.machine(), **res}
+    if args.out:
+        atomic_write_json(args.out, res)
+    print(json.dumps(json_safe(res), allow_nan=False))
+
+
+if __name__ == "__main__":
+    main()
