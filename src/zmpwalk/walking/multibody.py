@@ -3,7 +3,7 @@
 The pendulum plan puts the whole-body CoM where the ZMP reference asks, but the legs' swing and
 the arms carry angular momentum about the CoM that the pendulum ignores, so the ZMP of the planned
 whole-body motion ``p_mb`` (:func:`zmpwalk.robot.momentum.multibody_zmp` of the IK joint
-trajectories) misses the reference ``p_ref`` by 6-29 mm RMS (max 12-78 mm) on the paper's grid.
+trajectories) misses the reference ``p_ref`` by 5-37 mm RMS (max 12-78 mm) on the paper's grid.
 Second stage, iterated::
 
     e_k = p_ref - p_mb(c_k);   solve the pendulum for dc with reference e_k;   c_{k+1} = c_k + dc
