@@ -16,28 +16,18 @@ from pathlib import Path
 
 import numpy as np
 
-from zmpwalk.atomic import atomic_path
 from zmpwalk.gait import FourierHeight
 from zmpwalk.learn.grid import STEP_LENGTHS, STEP_PERIODS
 from zmpwalk.learn.objective import SHORT_FLOOR
+from zmpwalk.viz.mpl import pyplot, save_png
 
 
 def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
+    return pyplot()
 
 
 def _save(fig, path) -> Path:
-    try:
-        with atomic_path(path, ".png") as tmp:
-            fig.savefig(tmp, dpi=110, format="png")
-    finally:
-        _plt().close(fig)
-    return Path(path)
+    return save_png(fig, path, 110)
 
 
 def stem(s: dict) -> str:

@@ -7,8 +7,9 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from zmpwalk.atomic import atomic_path
 from zmpwalk.schedule.parse import format_schedule
+from zmpwalk.viz.mpl import save_png
+from zmpwalk.viz.walk_plot import plot_walk
 
 
 def _title(sp, result) -> str:
@@ -28,19 +29,10 @@ def _title(sp, result) -> str:
 def save_schedule_plot(path: str | os.PathLike, sp, result) -> Path:
     """Write the plot of scheduled walk ``sp`` simulated as ``result`` (record kept) to ``path``
     as PNG (atomic, parents created); returns the path."""
-    import matplotlib.pyplot as plt
-
-    from zmpwalk.viz.walk_plot import plot_walk
-
     fig = plot_walk(result)
     fig.suptitle(_title(sp, result), fontsize=9)
     for ax in fig.axes[1:]:
         for k, c in enumerate(sp.commands[1:], start=1):
             ax.axvline(c.t, color="grey", lw=0.8, ls=":")
             ax.axvline(sp.boundaries[k], color="grey", lw=0.8, ls="--")
-    try:
-        with atomic_path(path, ".png") as tmp:
-            fig.savefig(tmp, dpi=90, format="png")
-    finally:
-        plt.close(fig)
-    return Path(path)
+    return save_png(fig, path, 90)

@@ -11,19 +11,16 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from zmpwalk.atomic import atomic_path
 from zmpwalk.transition.experiment import TransitionResult
 from zmpwalk.transition.metrics import second_difference
+from zmpwalk.viz.mpl import pyplot, save_png
 
 COLORS = {"abrupt": "tab:red", "latched": "tab:orange", "cpg": "tab:green"}
 
 
-def plot_transition(result: TransitionResult, path: str, trial: int = 0) -> None:
-    """Write the figure of ``result``'s trial ``trial`` to ``path`` (PNG)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+def transition_figure(result: TransitionResult, trial: int = 0):
+    """The figure of ``result``'s trial ``trial``."""
+    plt = pyplot()
 
     doc = result.doc
     fig, (ax, bx) = plt.subplots(2, 1, figsize=(11, 7), sharex=True, constrained_layout=True)
@@ -52,12 +49,9 @@ def plot_transition(result: TransitionResult, path: str, trial: int = 0) -> None
     bx.set_ylabel("second difference of z [m/s$^2$]")
     bx.set_xlabel("t [s]")
     bx.legend(loc="upper right", fontsize=8)
-    fig.savefig(path, dpi=100, format="png")
-    plt.close(fig)
+    return fig
 
 
 def save_transition_plot(path: str | os.PathLike, result: TransitionResult, trial: int = 0) -> Path:
-    """:func:`plot_transition` written atomically to ``path`` (PNG); returns the path."""
-    with atomic_path(path, ".png") as tmp:
-        plot_transition(result, tmp, trial)
-    return Path(path)
+    """:func:`transition_figure` written as PNG to ``path`` (atomic, parents created)."""
+    return save_png(transition_figure(result, trial), path, 100)

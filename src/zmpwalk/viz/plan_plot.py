@@ -5,23 +5,19 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from zmpwalk.atomic import atomic_path
+from zmpwalk.viz.mpl import pyplot, save_png
 
 
 def save_plan_plot(path: str | os.PathLike, plan) -> Path:
-    """:func:`plot_plan` written atomically to ``path`` (PNG); returns the path."""
-    with atomic_path(path, ".png") as tmp:
-        plot_plan(plan, tmp)
-    return Path(path)
+    """:func:`plan_figure` written as PNG to ``path`` (atomic, parents created)."""
+    return save_png(plan_figure(plan), path, 100)
 
 
-def plot_plan(plan, path: str) -> None:
-    """Ground plane (footprints, ZMP, CoM) and x(t), y(t), z(t) with the ZMP, saved as PNG."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+def plan_figure(plan):
+    """Ground plane (footprints, ZMP, CoM) and x(t), y(t), z(t) with the ZMP."""
     from matplotlib.patches import Rectangle
+
+    plt = pyplot()
 
     p = plan.params
     s = plan.samples()
@@ -59,5 +55,4 @@ def plot_plan(plan, path: str) -> None:
         a.grid(alpha=0.3)
         a.legend(loc="upper left", fontsize=7)
     a.set_xlabel("t [s]")
-    fig.savefig(path, dpi=100, format="png")
-    plt.close(fig)
+    return fig

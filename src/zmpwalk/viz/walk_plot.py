@@ -23,9 +23,9 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from zmpwalk.atomic import atomic_path
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.robot import get_robot
+from zmpwalk.viz.mpl import pyplot, save_png
 from zmpwalk.walking import height_terms
 
 ZMP, COP, COM, TORSO, TORSO_PLAN = "black", "tab:orange", "tab:green", "tab:purple", "tab:purple"
@@ -111,10 +111,7 @@ def _robust_limits(series) -> tuple[float, float]:
 
 def plot_walk(result):
     """The figure of an episode run with ``record=True`` (an :class:`EpisodeResult`)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     rec = result.record
     if result.status != "ok" or rec is None:
@@ -191,15 +188,4 @@ def plot_walk(result):
 
 def save_walk_plot(path: str | os.PathLike, result) -> Path:
     """Write :func:`plot_walk` of ``result`` as PNG to ``path`` (atomic, parents created)."""
-    import matplotlib.pyplot as plt
-
-    fig = plot_walk(result)
-    try:
-        with atomic_path(path, ".png") as tmp:
-            fig.savefig(tmp, dpi=90, format="png")
-    finally:
-        plt.close(fig)
-    return Path(path)
-
-
-__all__ = ["leg_actuators", "plot_walk", "save_walk_plot"]
+    return save_png(plot_walk(result), path, 90)
