@@ -24,7 +24,11 @@ sys.modules["mujoco"] = None
 import zmpwalk
 failed = []
 for pkg in sys.argv[1:]:
-    mod = importlib.import_module(f"zmpwalk.{pkg}")
+    try:
+        mod = importlib.import_module(f"zmpwalk.{pkg}")
+    except Exception as exc:
+        failed.append(f"zmpwalk.{pkg}: {type(exc).__name__}: {exc}")
+        continue
     for info in pkgutil.walk_packages(mod.__path__, f"zmpwalk.{pkg}."):
         try:
             importlib.import_module(info.name)
