@@ -17,8 +17,10 @@ do not depend on the executor or the number of workers.
 from __future__ import annotations
 
 import math
+import multiprocessing
 import os
 from collections.abc import Sequence
+from concurrent.futures import ProcessPoolExecutor
 from typing import Protocol
 
 from zmpwalk.errors import InvalidParameter
@@ -99,9 +101,6 @@ class ProcessExecutor(SerialExecutor):
         if not trials:
             return []
         if self._pool is None:
-            import multiprocessing
-            from concurrent.futures import ProcessPoolExecutor
-
             self._pool = ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("spawn"))
         parts = chunks(trials, self.workers * CHUNKS_PER_WORKER)
         out: list[dict] = []
@@ -123,7 +122,7 @@ class DaskExecutor(SerialExecutor):
 
     def __init__(self, address, evaluator: str = MUJOCO, connect_timeout_s: float = 20.0) -> None:
         super().__init__(evaluator)
-        from distributed import Client
+        from distributed import Client  # slow to import (~1 s); only Dask runs need it
 
         if isinstance(address, Client):
             self.client, self._own = address, False

@@ -27,7 +27,9 @@ import numpy as np
 
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.robot.kinematics import forward_kinematics, site_pose, whole_body_com
+from zmpwalk.robot.mjcf_tree import quat_to_matrix
 from zmpwalk.robot.registry import SIDES, Robot
+from zmpwalk.robot.whole_body import _linear, place_com
 from zmpwalk.validate import check_array_finite, check_range
 
 
@@ -42,8 +44,6 @@ def keyframe(robot: Robot, name: str | None = None) -> tuple[np.ndarray, np.ndar
 
 def quat_to_matrix_batch(quat: np.ndarray) -> np.ndarray:
     """(N, 3, 3) rotations of (N, 4) quaternions ``(w, x, y, z)``."""
-    from zmpwalk.robot.mjcf_tree import quat_to_matrix
-
     return np.array([quat_to_matrix(qt) for qt in np.atleast_2d(quat)])
 
 
@@ -77,8 +77,6 @@ def height_for_knee(robot: Robot, step_length, knee: float, com_x: float = 0.0, 
 
     Feet as in the module docstring; ``com_x`` shifts the CoM ahead of the feet midpoint [m].
     """
-    from zmpwalk.robot.whole_body import _linear, place_com
-
     s = np.atleast_1d(np.asarray(step_length, dtype=float))
     check_array_finite("step_length", s)
     n = len(s)
