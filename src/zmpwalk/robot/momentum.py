@@ -55,9 +55,21 @@ def _root(n: int, v, shape, default=None) -> np.ndarray:
     return np.broadcast_to(np.asarray(v, float), (n,) + shape)
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a x b`` over the last axis (NumPy's ``cross`` is several times slower on (N, 3))."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
+def _msum(m: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """``sum_b m_b x_b`` (N, 3) of (N, B, 3)."""
+    return np.matmul(m, x)
+
+
 def _link_state(tree: KinematicTree, q, p_root, R_root):
     poses = forward_kinematics(tree, q, p_root, R_root)
-    x = poses.p + np.einsum("nbij,bj->nbi", poses.R, tree.com)  # (N, B, 3) link CoMs
+    x = poses.p + np.matmul(poses.R, tree.com[:, :, None])[..., 0]  # (N, B, 3) link CoMs
     return poses, x
 
 
@@ -86,22 +98,26 @@ def _terms(tree: KinematicTree, poses, x, qd, v_root, w_root):
     v, w = _velocities(tree, poses, qd, v_root, w_root)
     m = tree.mass
     M = m.sum()
-    xv = v + np.cross(w, x - poses.p)  # link CoM velocities
-    c = np.einsum("b,nbi->ni", m, x) / M
-    cd = np.einsum("b,nbi->ni", m, xv) / M
+    xv = v + _cross(w, x - poses.p)  # link CoM velocities
+    c = _msum(m, x) / M
+    cd = _msum(m, xv) / M
     spin = _spin(tree, poses.R, w).sum(axis=1)
-    return c, cd, np.einsum("b,nbi->ni", m, np.cross(x - c[:, None], xv - cd[:, None])) + spin, spin
+    return c, cd, _msum(m, _cross(x - c[:, None], xv - cd[:, None])) + spin, spin
 
 
-def _velocities(tree: KinematicTree, poses, qd: np.ndarray, v_root: np.ndarray, w_root: np.ndarray):
-    """``(v, w)`` (N, B, 3): body-origin velocities [m/s] and angular velocities [rad/s], world."""
+def _velocities(tree: KinematicTree, poses, qd: np.ndarray, v_root, w_root: np.ndarray):
+    """``(v, w)`` (N, B, 3): body-origin velocities [m/s] (None when ``v_root`` is None) and
+    angular velocities [rad/s], world frame."""
     n, B = qd.shape[0], len(tree.body_names)
     w = np.empty((n, B, 3))
-    v = np.empty((n, B, 3))
-    w[:, 0], v[:, 0] = w_root, v_root
+    v = None if v_root is None else np.empty((n, B, 3))
+    w[:, 0] = w_root
+    if v is not None:
+        v[:, 0] = v_root
     for b in range(1, B):
         par = int(tree.parent[b])
-        v[:, b] = v[:, par] + np.cross(w[:, par], poses.p[:, b] - poses.p[:, par])
+        if v is not None:
+            v[:, b] = v[:, par] + _cross(w[:, par], poses.p[:, b] - poses.p[:, par])
         w[:, b] = w[:, par]
         j = tree.joint_index[b]
         if j >= 0:
@@ -111,8 +127,8 @@ def _velocities(tree: KinematicTree, poses, qd: np.ndarray, v_root: np.ndarray, 
 
 def _spin(tree: KinematicTree, R: np.ndarray, w: np.ndarray) -> np.ndarray:
     """(N, B, 3) spin momenta ``R_b I_b R_b^T w_b`` [kg m^2/s]."""
-    local = np.einsum("nbji,nbj->nbi", R, w)
-    return np.einsum("nbij,nbj->nbi", R, np.einsum("bij,nbj->nbi", tree.inertia, local))
+    local = np.matmul(np.swapaxes(R, -1, -2), w[..., None])
+    return np.matmul(R, np.matmul(tree.inertia, local))[..., 0]
 
 
 def _pad(a: np.ndarray) -> np.ndarray:
@@ -135,23 +151,26 @@ class MultibodyZmp:
 
     Attributes:
         zmp: (N, 2) whole-body ZMP [m]. com: (N, 3) FK CoM [m]. com_acc: (N, 3) [m/s^2].
-        angmom: (N, 3) angular momentum about the CoM [kg m^2/s] (from difference velocities).
+        angmom: (N, 3) angular momentum about the CoM [kg m^2/s] (from difference velocities;
+            None when not asked for).
         angmom_rate: (N, 3) its rate [N m].
     """
 
     zmp: np.ndarray
     com: np.ndarray
     com_acc: np.ndarray
-    angmom: np.ndarray
+    angmom: np.ndarray | None
     angmom_rate: np.ndarray
 
 
-def multibody_zmp(tree: KinematicTree, q, p_root, dt: float, R_root=None, g: float = 9.81) -> MultibodyZmp:
+def multibody_zmp(tree: KinematicTree, q, p_root, dt: float, R_root=None, g: float = 9.81,
+                  angmom: bool = True) -> MultibodyZmp:
     """Whole-body ZMP of the motion ``q (N, J)``, root ``p_root (N, 3)`` [m] sampled every ``dt`` [s].
 
     ``R_root`` (N, 3, 3) or (3, 3), default upright; its rate is taken from differences too.
     Flat floor at z = 0, gravity ``g`` [m/s^2] along -z. See the module docstring for the
-    difference scheme.
+    difference scheme. ``angmom`` False skips the angular momentum itself (the ZMP needs only
+    its rate; about a third faster).
     """
     dt = check_range("dt", dt, 0.0, 1.0, "s", lo_open=True)
     q = np.asarray(q, float)
@@ -161,15 +180,18 @@ def multibody_zmp(tree: KinematicTree, q, p_root, dt: float, R_root=None, g: flo
     poses, x = _link_state(tree, q, p_root, R_root)
     m = tree.mass
     M = m.sum()
-    c = np.einsum("b,nbi->ni", m, x) / M
+    c = _msum(m, x) / M
     cdd = _d2(c, dt)
-    orbital_rate = np.einsum("b,nbi->ni", m, np.cross(x - c[:, None], _d2(x, dt)))
+    orbital_rate = _msum(m, _cross(x - c[:, None], _d2(x, dt)))
     # Angular velocities of the links from the difference rates (the root's from R R^T).
     Rp = _pad(R_root)
     dR = (Rp[2:] - Rp[:-2]) / (2.0 * dt)
     W = dR @ np.swapaxes(R_root, 1, 2)
     w_root = 0.5 * np.stack([W[:, 2, 1] - W[:, 1, 2], W[:, 0, 2] - W[:, 2, 0], W[:, 1, 0] - W[:, 0, 1]], 1)
-    _, _, L, spin = _terms(tree, poses, x, _d1(q, dt), _d1(p_root, dt), w_root)
+    if angmom:
+        _, _, L, spin = _terms(tree, poses, x, _d1(q, dt), _d1(p_root, dt), w_root)
+    else:
+        L, spin = None, _spin(tree, poses.R, _velocities(tree, poses, _d1(q, dt), None, w_root)[1]).sum(axis=1)
     spin_rate = _d1(spin, dt)
     Ld = orbital_rate + spin_rate
     den = cdd[:, 2] + g

@@ -78,7 +78,8 @@ class MultibodyCorrection:
 
 def plan_zmp(robot: Robot, plan: WalkPlan, targets) -> np.ndarray:
     """(N, 2) whole-body ZMP [m] of ``plan`` executed by ``targets`` (torso upright)."""
-    return multibody_zmp(robot.tree, targets.q, targets.p_world_torso, plan.params.dt, g=plan.params.g).zmp
+    return multibody_zmp(robot.tree, targets.q, targets.p_world_torso, plan.params.dt, g=plan.params.g,
+                         angmom=False).zmp
 
 
 def shifted_plan(plan: WalkPlan, dc: np.ndarray) -> WalkPlan:
