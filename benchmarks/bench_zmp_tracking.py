@@ -23,7 +23,8 @@ Prints one JSON object (also written atomically with ``--out``). Usage::
 
 ``--mode`` replaces the default modes, e.g. ``--mode open:multibody=off`` ``--mode
 fb:multibody=on,feedback=on`` once the WalkSpec has a ``feedback`` field (values: on/off,
-true/false, numbers). About 5 min on 2 cores for both robots and the two default modes.
+true/false, numbers). The recorded walks run in one rollout per robot and length over
+``--nthread`` threads, the rule walk once when it is also the baseline.
 """
 
 from __future__ import annotations
@@ -78,12 +79,26 @@ def parse_mode(text: str) -> tuple[str, dict]:
     return name.strip(), out
 
 
-def _episode_row(spec: WalkSpec, nthread: int) -> dict:
-    try:
-        p = prepare(spec)
-    except ZmpWalkError as exc:
-        return {"status": type(exc).__name__, "message": str(exc), "walks": False}
-    r = simulate([p], nthread=nthread, record=True)[0]
+def _rows(specs: list[WalkSpec], nthread: int) -> list[dict]:
+    """One table row per spec; the episodes of one robot run in one rollout over ``nthread``."""
+    out: list[dict | None] = [None] * len(specs)
+    prepared, where = [], []
+    for i, spec in enumerate(specs):
+        try:
+            prepared.append(prepare(spec))
+            where.append(i)
+        except ZmpWalkError as exc:
+            out[i] = {"status": type(exc).__name__, "message": str(exc), "walks": False}
+    groups: dict[tuple, list[int]] = {}
+    for k, p in enumerate(prepared):
+        groups.setdefault((p.spec.robot, p.servo.u.shape), []).append(k)
+    for ks in groups.values():
+        for k, r in zip(ks, simulate([prepared[k] for k in ks], nthread=nthread, record=True), strict=True):
+            out[where[k]] = _row(r)
+    return out  # type: ignore[return-value]
+
+
+def _row(r) -> dict:
     if r.status != "ok":
         return {"status": r.status, "message": r.message, "walks": False}
     t, rec = r.terms, r.record
@@ -112,28 +127,29 @@ def _planned(robot: str, L: float, T: float, duration: float) -> dict:
 
 
 def run(robots, modes: dict, duration: float, nthread: int) -> dict:
-    cells = []
+    cells, jobs = [], []  # jobs: (cell, mode, kind, height)
     for robot in robots:
         for L in LENGTHS:
             for T in PERIODS:
                 cell = {"robot": robot, "step_length_m": L, "step_period_s": T,
                         "planned": _planned(robot, L, T, duration), "modes": {}}
+                cells.append(cell)
                 for name, over in modes.items():
                     spec = WalkSpec(robot, L, T, duration=duration, **over)
-                    entry = {}
                     try:
                         rule = fixed_height(robot, L, T, duration)
                     except ZmpWalkError as exc:
                         cell["modes"][name] = {"status": type(exc).__name__, "message": str(exc)}
                         continue
-                    entry["rule"] = {"height_m": rule,
-                                     **_episode_row(dataclasses.replace(spec, height=(rule, 0, 0, 0, 0)), nthread)}
                     b = baseline_height(spec, nthread=nthread)
-                    entry["baseline"] = {"height_m": b.height, "search": b.as_dict(),
-                                         **_episode_row(dataclasses.replace(spec, height=(b.height, 0, 0, 0, 0)),
-                                                        nthread)}
-                    cell["modes"][name] = entry
-                cells.append(cell)
+                    cell["modes"][name] = {"rule": {"height_m": rule},
+                                           "baseline": {"height_m": b.height, "search": b.as_dict()}}
+                    for kind, h in (("rule", rule), ("baseline", b.height)):
+                        jobs.append((cell, name, kind, dataclasses.replace(spec, height=(h, 0.0, 0.0, 0.0, 0.0))))
+    unique = list(dict.fromkeys(j[3] for j in jobs))  # the rule is often the baseline: once
+    rows = dict(zip(unique, _rows(unique, nthread), strict=True))
+    for cell, name, kind, spec in jobs:
+        cell["modes"][name][kind].update(rows[spec])
     return {"cells": cells, "summary": summarise(cells, robots, modes)}
 
 
