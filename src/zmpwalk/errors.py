@@ -34,3 +34,18 @@ class Unreachable(ZmpWalkError, ValueError):
 
 class SimulationError(ZmpWalkError, RuntimeError):
     """The physics simulation failed (divergence, warnings turned errors, non-finite state)."""
+
+
+class OutputPathError(InvalidParameter):
+    """An output path that cannot be written: a folder, a special file, read-only, no such parent.
+
+    Raised before any work starts (:mod:`zmpwalk.outpaths`) and by the atomic writer.
+    """
+
+
+class CheckpointError(InvalidParameter):
+    """A checkpoint file that is unreadable, foreign, corrupt or written for another run."""
+
+
+class RenderError(ZmpWalkError, RuntimeError):
+    """The rendering back-end is unusable (an unknown ``MUJOCO_GL`` value, no GL context)."""

@@ -53,13 +53,13 @@ def test_reproduce_quick_both_robots(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("argv, message", [
-    ([*LEARN, "--out", "x", "--iterations", "0"], "argument --iterations: '0' is out of range; expected an integer >= 1"),
+    ([*LEARN, "--out", "x", "--iterations", "0"], "argument --iterations: iterations = 0 is out of range; expected 1 <= iterations <= 10000"),
     ([*LEARN, "--out", "x", "--workers", "two"], "argument --workers: 'two' is not an integer"),
     (["learn", "--robot", "nao-v6", "--step-length", "0.1", "--step-period", "0.4", "--out", "x"],
      "argument --robot: invalid choice: 'nao-v6' (choose from 'nao-v5', 'nao-rcss3d')"),
     ([*LEARN[:4], "0.5", *LEARN[5:], "--out", "x", "--evaluator", FAKE],
      "step_length = 0.5 m is out of range; expected 0 < step_length <= 0.3"),
-    ([*LEARN, "--out", "x", "--seed", "-2", "--evaluator", FAKE], "seed = -2 is out of range; expected 0 <= seed <= 2.14748e+09"),
+    ([*LEARN, "--out", "x", "--seed", "-2", "--evaluator", FAKE], "argument --seed: seed = -2 is out of range; expected 0 <= seed <= 2147483647"),
     ([*LEARN, "--out", "x", "--cost", "watts"], "argument --cost: invalid choice: 'watts' (choose from 'tau2', 'joule')"),
     (["reproduce", "--robot", "nao"], "argument --robot: invalid choice: 'nao' (choose from 'nao-v5', 'nao-rcss3d', 'all')"),
     ([*LEARN, "--out", "x", "--evaluator", "nope"], "evaluator = 'nope' is not of the form 'module:function'"),

@@ -51,7 +51,7 @@ def test_table_is_used(tmp_path, capsys):
      "the change, 2 after it, switch jitter +-0.1 s)"),
     ([*OK, "--at", "1.3"], "at = 1.3 s is outside the walk; expected 1.4 < at <= 6.8 s"),
     ([*OK, "--at", "4", "--trials", "0"],
-     "argument --trials: '0' is out of range; expected an integer >= 1"),
+     "argument --trials: trials = 0 is out of range; expected 1 <= trials <= 1000"),
     ([*OK, "--at", "4", "--trials", "two"], "argument --trials: 'two' is not an integer"),
     ([*OK, "--at", "2.5", "--duration", "4"],
      "duration = 4 s is too short for a change from (0.06, 0.8) to (0.1, 0.6); expected room "

@@ -105,7 +105,7 @@ BASE = ["walk", "--robot", "nao-v5", "--step-length", "0.1", "--step-period", "0
         (["walk", "--robot", "nao-v5", "--step-length", "0.3", "--step-period", "0.4"],
          r"cannot plan nao-v5 at 0\.3 m / 0\.4 s: .*out of reach.*$"),
         ([*BASE, "--video", "v.mp4", "--video-size", "100x100"],
-         r"video size = 100x100 px is invalid; expected multiples of 8 within 16\.\.1280 x "
+         r"argument --video-size: video size = 100x100 px is invalid; expected multiples of 8 within 16\.\.1280 x "
          r"16\.\.720 \(the offscreen buffer\)$"),
     ],
     ids=["robot", "nan", "period", "negative-C", "g+zdd", "nan-height", "height-format",

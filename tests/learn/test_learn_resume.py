@@ -27,7 +27,7 @@ def test_atomic_files_leave_no_temporaries(tmp_path):
     assert json.loads((tmp_path / "r.json").read_text()) == {"x": None, "y": [1.5]}
     assert sorted(p.name for p in tmp_path.iterdir()) == ["c.pkl", "r.json"]
     (tmp_path / "bad.pkl").write_bytes(b"not a pickle")
-    with pytest.raises(InvalidParameter, match="cannot be read"):
+    with pytest.raises(InvalidParameter, match="is not a checkpoint of this run"):
         load_checkpoint(tmp_path / "bad.pkl")
 
 

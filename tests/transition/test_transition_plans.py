@@ -80,7 +80,7 @@ def test_change_time_outside_the_walk():
 
 
 @pytest.mark.parametrize("kw,message", [
-    ({"trials": 0}, "trials = 0 is out of range; expected trials >= 1"),
+    ({"trials": 0}, "trials = 0 is out of range; expected 1 <= trials <= 1000"),
     ({"before": (0.1,)}, "before has 1 values; expected (step length [m], step period [s])"),
     ({"after": (0.1, 0.1)}, "step_period = 0.1 s is out of range; expected 0.2 <= step_period <= 2"),
     ({"at": float("nan")}, "at = nan s is not finite"),

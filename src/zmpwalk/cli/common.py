@@ -40,3 +40,73 @@ def positive_int(text: str) -> int:
     if v < 1:
         raise argparse.ArgumentTypeError(f"{text!r} is out of range; expected an integer >= 1")
     return v
+
+
+def _reraise(exc: Exception):
+    raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def int_in(name: str, rng: tuple[int, int]):
+    """argparse type factory: an integer within ``rng`` (inclusive); the message is the Python
+    API's (:func:`zmpwalk.validate.check_int`), e.g. ``trials = 0 is out of range; expected 1 <=
+    trials <= 1000``."""
+    from zmpwalk.errors import InvalidParameter
+    from zmpwalk.validate import check_int
+
+    def parse(text: str) -> int:
+        try:
+            v = int(text.strip())
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+        try:
+            return check_int(name, v, *rng)
+        except InvalidParameter as exc:
+            _reraise(exc)
+
+    parse.__name__ = name
+    return parse
+
+
+class OutputPath(str):
+    """A validated output path (a str), so that the CLI can find every output flag of a command."""
+
+
+def output_file(text: str) -> OutputPath:
+    """argparse type: a file that can be written (:func:`zmpwalk.outpaths.check_output_file`),
+    checked when the flags are parsed, before any work."""
+    from zmpwalk.errors import OutputPathError
+    from zmpwalk.outpaths import check_output_file
+
+    try:
+        check_output_file(text, flag="")
+    except OutputPathError as exc:
+        _reraise(exc)
+    return OutputPath(text)
+
+
+def output_dir(files: tuple[str, ...] = (), dirs: tuple[str, ...] = ()):
+    """argparse type factory: a folder that is (or can be made) writable, with ``files`` and
+    ``dirs`` inside it writable too (:func:`zmpwalk.outpaths.check_output_dir`)."""
+    from zmpwalk.errors import OutputPathError
+    from zmpwalk.outpaths import check_output_dir
+
+    def parse(text: str) -> OutputPath:
+        try:
+            check_output_dir(text, flag="", files=files, dirs=dirs)
+        except OutputPathError as exc:
+            _reraise(exc)
+        return OutputPath(text)
+
+    parse.__name__ = "output_dir"
+    return parse
+
+
+def scheduler_url(text: str) -> str:
+    """argparse type: ``tcp://HOST:PORT`` (or ``tls://``, ``inproc://``), port 1..65535."""
+    import re
+
+    m = re.fullmatch(r"(tcp|tls|inproc|ucx)://([^\s:/]+|\[[0-9a-fA-F:]+\]):(\d{1,5})/?", text.strip())
+    if not m or not 1 <= int(m.group(3)) <= 65535:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a scheduler address; expected "
+                                         "tcp://HOST:PORT with a port 1..65535")
+    return text.strip()

@@ -3,21 +3,28 @@
 from __future__ import annotations
 
 import argparse
-import sys
+from pathlib import Path
 
-from zmpwalk.cli.common import finite_float, positive_int
+from zmpwalk.cli.common import finite_float, int_in, output_dir, scheduler_url
+from zmpwalk.errors import CheckpointError, ZmpWalkError
+from zmpwalk.limits import ITERATIONS, POPSIZE, SEED, WORKERS, describe
 from zmpwalk.robot.registry import ROBOT_NAMES as ROBOT_CHOICES
+
+#: What ``learn`` writes under --out (checked before any work).
+LEARN_FILES = ("results.json", "checkpoint.pkl")
 
 
 def _common(p) -> None:
-    p.add_argument("--workers", type=positive_int, default=None, metavar="N",
-                   help="local worker processes (default: the usable CPUs; 1 = in this process)")
-    p.add_argument("--scheduler", default=None, metavar="URL",
+    p.add_argument("--workers", type=int_in("workers", WORKERS), default=None, metavar="N",
+                   help=f"local worker processes, {describe(WORKERS)} (default: the usable CPUs; "
+                   "1 = in this process)")
+    p.add_argument("--scheduler", type=scheduler_url, default=None, metavar="URL",
                    help="evaluate on a Dask distributed cluster at tcp://HOST:PORT instead")
     p.add_argument("--resume", action="store_true",
-                   help="continue from the checkpoints under --out (without it, start afresh)")
-    p.add_argument("--seed", type=int, default=1, metavar="K",
-                   help="CMA-ES seed, an integer >= 0 (default 1)")
+                   help="continue from the checkpoints under --out (without it, start afresh); "
+                   "exit 2 when there is none to continue from")
+    p.add_argument("--seed", type=int_in("seed", SEED), default=1, metavar="K",
+                   help=f"CMA-ES seed, {describe(SEED)} (default 1)")
     p.add_argument("--cost", choices=("tau2", "joule"), default="tau2",
                    help="energy to minimise: sum of squared torques [N^2 m^2] (the paper's) or "
                    "Joule winding losses [J] (default tau2)")
@@ -36,11 +43,12 @@ def register(subparsers) -> None:
                    help="forward distance between successive footholds [m], 0..0.30")
     p.add_argument("--step-period", type=finite_float, required=True, metavar="S",
                    help="duration of one step [s], 0.2..2.0")
-    p.add_argument("--out", required=True, metavar="DIR", help="output folder")
-    p.add_argument("--iterations", type=positive_int, default=30, metavar="N",
-                   help="CMA-ES iterations (default 30)")
-    p.add_argument("--popsize", type=positive_int, default=8, metavar="N",
-                   help="candidates per iteration (default 8)")
+    p.add_argument("--out", required=True, type=output_dir(LEARN_FILES, ("figures",)),
+                   metavar="DIR", help="output folder")
+    p.add_argument("--iterations", type=int_in("iterations", ITERATIONS), default=30, metavar="N",
+                   help=f"CMA-ES iterations, {describe(ITERATIONS)} (default 30)")
+    p.add_argument("--popsize", type=int_in("popsize", POPSIZE), default=8, metavar="N",
+                   help=f"candidates per iteration, {describe(POPSIZE)} (default 8)")
     _common(p)
     p.set_defaults(func=run_learn)
 
@@ -51,7 +59,7 @@ def register(subparsers) -> None:
         "report.md with figures. Checkpoints per scenario; --resume continues.",
     )
     r.add_argument("--robot", choices=(*ROBOT_CHOICES, "all"), default="all")
-    r.add_argument("--out", default="out/reproduce", metavar="DIR",
+    r.add_argument("--out", default="out/reproduce", type=output_dir(), metavar="DIR",
                    help="output folder (default out/reproduce)")
     r.add_argument("--quick", action="store_true",
                    help="small-budget demo: 2 scenarios x 2 iterations per robot")
@@ -70,7 +78,25 @@ def _executor(args):
 
 
 def _progress(args) -> bool:
-    return not args.quiet and sys.stderr.isatty()
+    from zmpwalk import progress
+
+    return not args.quiet and progress.enabled()
+
+
+def _nothing_to_resume(what: str, where: str) -> CheckpointError:
+    return CheckpointError(f"--resume: nothing to resume: no checkpoint {what} {where!r}; expected "
+                           "the --out of an earlier run (drop --resume to start afresh)")
+
+
+def _check_start(scenario) -> None:
+    """A walk with no fixed-height rule has no start for CMA-ES: bad input, before any work."""
+    from zmpwalk.walking import fixed_height
+
+    try:
+        fixed_height(scenario.robot, scenario.step_length, scenario.step_period, scenario.duration)
+    except ZmpWalkError as exc:
+        raise ZmpWalkError(f"cannot learn {scenario.robot} at {scenario.step_length:g} m / "
+                           f"{scenario.step_period:g} s: no fixed-height start: {exc}") from None
 
 
 def run_learn(args: argparse.Namespace) -> int:
@@ -79,6 +105,10 @@ def run_learn(args: argparse.Namespace) -> int:
 
     scenario = Scenario(args.robot, args.step_length, args.step_period)
     config = CmaConfig(popsize=args.popsize, iterations=args.iterations, seed=args.seed, cost=args.cost)
+    checkpoint = Path(args.out) / "checkpoint.pkl"
+    if args.resume and not checkpoint.exists():
+        raise _nothing_to_resume("at", str(checkpoint))
+    _check_start(scenario)
     executor = _executor(args)
     try:
         doc = learn_scenario(scenario, config, args.out, executor, resume=args.resume, progress=_progress(args))
@@ -107,6 +137,8 @@ def run_reproduce(args: argparse.Namespace) -> int:
 
     robots = ROBOT_CHOICES if args.robot == "all" else (args.robot,)
     config = CmaConfig(seed=args.seed, cost=args.cost)
+    if args.resume and not any((Path(args.out) / r / "checkpoints").glob("*.pkl") for r in robots):
+        raise _nothing_to_resume("under", str(Path(args.out) / "<robot>" / "checkpoints"))
     executor = _executor(args)
     failed = 0
     try:

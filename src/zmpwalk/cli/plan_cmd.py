@@ -8,7 +8,11 @@ from __future__ import annotations
 
 import argparse
 
-from zmpwalk.cli.common import finite_float, float_list
+from zmpwalk.cli.common import finite_float, float_list, output_file
+from zmpwalk.limits import HEIGHT_AMPLITUDE_MAX, HEIGHT_C_MAX
+
+#: Longest planned walk [s] (the planner's MAX_DURATION, here without importing NumPy).
+MAX_DURATION = 3600.0
 
 
 def register(subparsers) -> None:
@@ -22,16 +26,20 @@ def register(subparsers) -> None:
     p.add_argument("--step-period", type=finite_float, required=True, metavar="S",
                    help="duration of one step [s], 0.2..2.0")
     p.add_argument("--duration", type=finite_float, default=10.0, metavar="S",
-                   help="length of the walk [s] (default 10)")
+                   help=f"length of the walk [s], 0..{MAX_DURATION:g} (default 10)")
     p.add_argument("--height", type=float_list(5), default=None, metavar="C,b1,b2,a1,a2",
-                   help="Fourier CoM height coefficients [m], t counted from the first step; write "
-                   "--height=... when C is negative (default: fixed 0.26 m)")
-    p.add_argument("--out", required=True, metavar="PATH", help="CSV file to write")
-    p.add_argument("--plot", default=None, metavar="PATH", help="PNG plot to write")
+                   help=f"Fourier CoM height coefficients [m], t counted from the first step: "
+                   f"0 < C <= {HEIGHT_C_MAX:g}, each amplitude within +-{HEIGHT_AMPLITUDE_MAX:g}; "
+                   "write --height=... when C is negative (default: fixed 0.26 m)")
+    p.add_argument("--out", required=True, type=output_file, metavar="PATH",
+                   help="CSV file to write")
+    p.add_argument("--plot", default=None, type=output_file, metavar="PATH",
+                   help="PNG plot to write (written together with the CSV: both or neither)")
     p.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
+    from zmpwalk.atomic import atomic_group
     from zmpwalk.gait import DEFAULT_COM_HEIGHT, FourierHeight, GaitParams, plan_walk
     from zmpwalk.gait.plan_csv import write_csv
 
@@ -39,11 +47,12 @@ def run(args: argparse.Namespace) -> int:
     vec = args.height if args.height is not None else (DEFAULT_COM_HEIGHT, 0, 0, 0, 0)
     height = FourierHeight.from_vector(vec, gait.step_period, t0=gait.first_step_time)
     plan = plan_walk(gait, height, args.duration)
-    write_csv(plan, args.out)
-    if args.plot:
-        from zmpwalk.viz.plan_plot import save_plan_plot
+    with atomic_group() as group:  # a failed plot leaves no CSV behind
+        write_csv(plan, group.path(args.out, ".csv"))
+        if args.plot:
+            from zmpwalk.viz.plan_plot import save_plan_plot
 
-        save_plan_plot(args.plot, plan)
+            save_plan_plot(group.path(args.plot, ".png"), plan)
     n = plan.timeline.n_walking_steps
     print(f"planned {n} steps, {len(plan.samples().t)} samples -> {args.out}")
     return 0

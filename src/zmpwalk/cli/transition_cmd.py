@@ -6,7 +6,8 @@ import argparse
 import json
 import math
 
-from zmpwalk.cli.common import finite_float, positive_int
+from zmpwalk.cli.common import finite_float, int_in, output_file
+from zmpwalk.limits import EPISODE_DURATION, SEED, THREADS, TRIALS, describe
 from zmpwalk.robot.registry import ROBOT_NAMES
 
 
@@ -43,19 +44,23 @@ def register(subparsers) -> None:
                    help="second speed: step length [m], step period [s]")
     p.add_argument("--at", type=finite_float, required=True, metavar="S",
                    help="command time from the start of the walk [s]")
-    p.add_argument("--trials", type=positive_int, default=10, metavar="N",
-                   help="perturbed trials per method (default 10)")
+    p.add_argument("--trials", type=int_in("trials", TRIALS), default=10, metavar="N",
+                   help=f"perturbed trials per method, {describe(TRIALS)} (default 10)")
     p.add_argument("--duration", type=finite_float, default=10.0, metavar="S",
-                   help="length of the walk [s] (default 10)")
-    p.add_argument("--seed", type=int, default=0, metavar="K", help="perturbation seed (default 0)")
+                   help=f"length of the walk [s], {describe(EPISODE_DURATION)} (default 10)")
+    p.add_argument("--seed", type=int_in("seed", SEED), default=0, metavar="K",
+                   help=f"perturbation seed, {describe(SEED)} (default 0)")
     p.add_argument("--table", default=None, metavar="PATH",
                    help='learned heights, JSON {"L,T": [C, b1, b2, a1, a2]} [m] (default: '
                    "zmpwalk/data/learned_<robot>.json if shipped, else the fixed-height C with "
                    "b2 = -3 mm)")
-    p.add_argument("--threads", type=positive_int, default=2, metavar="N",
-                   help="simulation threads (results do not depend on it; default 2)")
+    p.add_argument("--threads", type=int_in("threads", THREADS), default=2, metavar="N",
+                   help=f"simulation threads, {describe(THREADS)} (results do not depend on it; "
+                   "default 2)")
     p.add_argument("--json", action="store_true", help="print the full result as JSON")
-    p.add_argument("--plot", default=None, metavar="PATH", help="PNG figure to write (trial 0)")
+    p.add_argument("--plot", default=None, type=output_file, metavar="PATH",
+                   help="PNG figure to write (trial 0)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
 
 
@@ -70,7 +75,7 @@ def run(args: argparse.Namespace) -> int:
     table, _ = load_table(args.table, args.robot)
     spec = TransitionSpec(args.robot, args.before, args.after, args.at, trials=args.trials,
                           duration=args.duration, seed=args.seed, table=table)
-    result = run_transition(spec, nthread=args.threads)
+    result = run_transition(spec, nthread=args.threads, progress=None if not args.quiet else False)
     if args.plot:
         from zmpwalk.transition.figure import save_transition_plot
 

@@ -48,8 +48,9 @@ import sys
 from contextlib import contextmanager
 from dataclasses import replace
 
-from zmpwalk.cli.common import finite_float, float_list
+from zmpwalk.cli.common import finite_float, float_list, output_file
 from zmpwalk.errors import Infeasible, InvalidParameter, Unreachable, ZmpWalkError
+from zmpwalk.limits import EPISODE_DURATION, HEIGHT_AMPLITUDE_MAX, HEIGHT_C_MAX
 from zmpwalk.robot.registry import ROBOT_NAMES
 
 #: ``--height`` not given: ``fixed`` for a constant-speed walk, ``learned`` for a schedule.
@@ -96,12 +97,17 @@ def schedule_arg(text: str):
 
 
 def size_arg(text: str) -> tuple[int, int]:
-    """argparse type of ``--video-size``: ``WIDTHxHEIGHT`` in pixels."""
+    """argparse type of ``--video-size``: ``WIDTHxHEIGHT`` in pixels, in the valid range."""
+    from zmpwalk.validate import check_video_size
+
     try:
         w, h = (int(v) for v in text.lower().split("x"))
     except ValueError:
         raise argparse.ArgumentTypeError(f"{text!r} is not WIDTHxHEIGHT, e.g. 640x480") from None
-    return w, h
+    try:
+        return check_video_size((w, h))
+    except InvalidParameter as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def register(subparsers) -> None:
@@ -122,14 +128,15 @@ def register(subparsers) -> None:
                    "length L [m] and period P [s], e.g. '0:0.06,0.6; 4:0.10,0.7'; replaces "
                    "--step-length/--step-period; the height comes from the CPG")
     p.add_argument("--duration", type=finite_float, default=10.0, metavar="S",
-                   help="planned walk [s], 2..120 (default 10; a 0.5 s prelude from the keyframe "
-                   "comes on top)")
+                   help=f"planned walk [s], {EPISODE_DURATION[0]:g}..{EPISODE_DURATION[1]:g} "
+                   "(default 10; a 0.5 s prelude from the keyframe comes on top)")
     p.add_argument("--height", type=height_arg, default=_UNSET,
                    metavar="fixed|rule|learned|C,b1,b2,a1,a2",
                    help="CoM height: 'fixed' (the baseline fixed height: the highest 2 mm step "
                    "at or below the reach rule whose walk stays up in simulation; default without "
                    "--schedule), 'rule' (the reach rule's height itself), 'learned' (the learned-height model of the robot; default with "
-                   "--schedule) or Fourier coefficients [m], t counted from the first step; write "
+                   f"--schedule) or Fourier coefficients [m], t counted from the first step "
+                   f"(0 < C <= {HEIGHT_C_MAX:g}, amplitudes within +-{HEIGHT_AMPLITUDE_MAX:g}); write "
                    "--height=... when the first value is negative (argparse reads '-0.1,...' as "
                    "a flag)")
     p.add_argument("--multibody", choices=("on", "off"), default="on",
@@ -137,8 +144,11 @@ def register(subparsers) -> None:
                    "until the ZMP of the whole-body motion, legs and arms included, follows the "
                    "reference within 0.5 mm; off: the plain pendulum plan")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
-    p.add_argument("--plot", default=None, metavar="PATH", help="PNG plot to write")
-    p.add_argument("--video", default=None, metavar="PATH", help="MP4 video to write (~30 fps)")
+    p.add_argument("--plot", default=None, type=output_file, metavar="PATH",
+                   help="PNG plot to write")
+    p.add_argument("--video", default=None, type=output_file, metavar="PATH",
+                   help="MP4 video to write (~30 fps; written together with --plot: both or "
+                   "neither)")
     p.add_argument("--video-size", type=size_arg, default=(640, 480), metavar="WxH",
                    help="video frame size [px], multiples of 8 up to 1280x720 (default 640x480)")
     p.set_defaults(func=run)
@@ -198,24 +208,35 @@ def schedule_table(report: dict) -> str:
 
 
 def _check_video(args: argparse.Namespace) -> None:
-    """Fail on a bad ``--video-size`` before the simulation, not after it."""
+    """Fail on a bad ``--video-size`` or an unusable GL back-end before the simulation."""
     if args.video:
+        from zmpwalk.sim import render
         from zmpwalk.sim.video import check_video_size
 
         check_video_size(args.video_size)
+        render.check_render_backend()
 
 
 def _write_files(args: argparse.Namespace, result, robot: str, save_plot) -> dict[str, str]:
-    """The ``--plot`` (``save_plot(path)``) and ``--video`` files of a walk that ran."""
-    files: dict[str, str] = {}
-    if result.status == "ok" and args.plot:
-        files["plot"] = str(save_plot(args.plot))
-    if result.status == "ok" and args.video:
-        from zmpwalk.sim import video
+    """The ``--plot`` (``save_plot(path)``) and ``--video`` files of a walk that ran: both or
+    neither (staged in one atomic group and renamed together, the slow video first), so a failed
+    video leaves no plot and a failed plot no video."""
+    if result.status != "ok" or not (args.plot or args.video):
+        return {}
+    from zmpwalk.atomic import atomic_group
 
-        video.write_episode_video(args.video, result.record, robot, size=args.video_size)
-        files["video"] = str(args.video)
-    return files
+    files: dict[str, str] = {}
+    with atomic_group() as group:
+        if args.video:
+            from zmpwalk.sim import video
+
+            video.write_episode_video(group.path(args.video, ".mp4"), result.record, robot,
+                                      size=args.video_size)
+            files["video"] = str(args.video)
+        if args.plot:
+            save_plot(group.path(args.plot, ".png"))
+            files["plot"] = str(args.plot)
+    return {k: files[k] for k in ("plot", "video") if k in files}
 
 
 def _finish(result) -> int:

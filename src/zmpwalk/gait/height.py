@@ -14,11 +14,30 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from zmpwalk.errors import Infeasible, InvalidParameter
+from zmpwalk.limits import HEIGHT_AMPLITUDE_MAX, HEIGHT_C_MAX
 from zmpwalk.validate import check_finite, check_range
 
 HeightPrediction = tuple[np.ndarray, np.ndarray, np.ndarray]
 #: Names of the Fourier terms, in the order of :meth:`FourierHeight.as_vector` [m].
 FOURIER_TERMS = ("C", "b1", "b2", "a1", "a2")
+
+
+def check_height_terms(vec) -> tuple[float, ...]:
+    """``(C, b1, b2, a1, a2)`` [m] as floats if each is finite and within its physical range:
+    ``C <= HEIGHT_C_MAX`` (1 m; ``C <= 0`` is :class:`Infeasible` where the series is built) and
+    ``|b1|, |b2|, |a1|, |a2| <= HEIGHT_AMPLITUDE_MAX`` (0.5 m), see :mod:`zmpwalk.limits`.
+
+    Raises:
+        InvalidParameter: a term is not finite or out of range.
+    """
+    terms = tuple(vec)
+    if len(terms) != 5:
+        raise InvalidParameter(f"height vector has {len(terms)} values; expected 5 (C, b1, b2, a1, a2)")
+    C = check_finite("C", terms[0], "m")
+    out = [C if C <= 0.0 else check_range("C", C, 0.0, HEIGHT_C_MAX, "m", lo_open=True)]
+    for name, v in zip(("b1", "b2", "a1", "a2"), terms[1:], strict=True):
+        out.append(check_range(name, v, -HEIGHT_AMPLITUDE_MAX, HEIGHT_AMPLITUDE_MAX, "m"))
+    return tuple(out)
 
 
 @runtime_checkable
@@ -72,6 +91,7 @@ class FourierHeight:
         )
         if self.C <= 0.0:
             raise Infeasible(f"C = {self.C:g} m is infeasible; expected a CoM height C > 0")
+        check_height_terms((self.C, self.b1, self.b2, self.a1, self.a2))
 
     @classmethod
     def from_vector(cls, vec, period: float, t0: float = 0.0) -> FourierHeight:

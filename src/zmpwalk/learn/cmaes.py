@@ -24,7 +24,8 @@ import numpy as np
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.learn.bounds import ParamSpace
 from zmpwalk.learn.objective import COSTS
-from zmpwalk.validate import check_choice, check_range
+from zmpwalk.limits import ITERATIONS, POPSIZE, SEED
+from zmpwalk.validate import check_choice, check_int, check_range
 
 
 @dataclass(frozen=True)
@@ -49,13 +50,9 @@ class CmaConfig:
     fixed_budget: int = 12
 
     def __post_init__(self) -> None:
-        for name, lo, hi in (("popsize", 2, 1000), ("iterations", 1, 10000), ("seed", 0, 2**31 - 1),
-                             ("fixed_budget", 2, 1000)):
-            v = getattr(self, name)
-            if isinstance(v, bool) or int(v) != v:
-                raise InvalidParameter(f"{name} = {v!r} is not an integer")
-            check_range(name, v, lo, hi)
-            object.__setattr__(self, name, int(v))
+        for name, (lo, hi) in (("popsize", POPSIZE), ("iterations", ITERATIONS), ("seed", SEED),
+                               ("fixed_budget", (2, 1000))):
+            object.__setattr__(self, name, check_int(name, getattr(self, name), lo, hi))
         check_range("sigma0", self.sigma0, 0.0, 1.0, lo_open=True)
         check_choice("cost", self.cost, COSTS)
 

@@ -13,7 +13,7 @@ import time
 from collections.abc import Sequence
 from pathlib import Path
 
-from zmpwalk.errors import InvalidParameter
+from zmpwalk.errors import CheckpointError
 from zmpwalk.learn.checkpoint import load_checkpoint, save_checkpoint
 from zmpwalk.learn.executors import SerialExecutor
 from zmpwalk.learn.scenario import ScenarioRun
@@ -23,15 +23,21 @@ def open_run(fresh: ScenarioRun, path: Path | None, resume: bool) -> ScenarioRun
     """``fresh``, or with ``resume`` its checkpoint at ``path`` if one exists.
 
     Raises:
-        InvalidParameter: the checkpoint was written for another scenario, config or box.
+        CheckpointError: the file is no checkpoint, or one written for another scenario, config
+            or box.
     """
     if resume and path is not None and Path(path).exists():
         run = load_checkpoint(path)
-        if not isinstance(run, ScenarioRun) or not run.same_setup(fresh):
-            got = (run.scenario, run.config) if isinstance(run, ScenarioRun) else type(run).__name__
-            raise InvalidParameter(
-                f"checkpoint {str(path)!r} was written for {got}; expected "
-                f"{(fresh.scenario, fresh.config)} (use another --out or drop --resume)"
+        try:
+            same = isinstance(run, ScenarioRun) and run.same_setup(fresh)
+        except Exception:  # noqa: BLE001 - a ScenarioRun of another zmpwalk version
+            same = False
+        if not same:
+            got = (getattr(run, "scenario", None), getattr(run, "config", None)) \
+                if isinstance(run, ScenarioRun) else type(run).__name__
+            raise CheckpointError(
+                f"{str(path)!r} is not a checkpoint of this run: it was written for {got}; "
+                f"expected {(fresh.scenario, fresh.config)} (use another --out or drop --resume)"
             )
         return run
     return fresh
@@ -41,7 +47,9 @@ class Progress:
     """tqdm bar over trials (rate = trials/s), with iteration and best cost; silent if disabled."""
 
     def __init__(self, runs: Sequence[ScenarioRun], enabled: bool | None = None, desc: str = "") -> None:
-        enabled = sys.stderr.isatty() if enabled is None else enabled
+        from zmpwalk import progress
+
+        enabled = progress.enabled(enabled)
         self.runs = runs
         self.bar = None
         if enabled:

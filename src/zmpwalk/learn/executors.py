@@ -25,6 +25,8 @@ from typing import Protocol
 
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.learn.evaluators import MUJOCO, Trial, resolve, run_batch
+from zmpwalk.limits import WORKERS
+from zmpwalk.validate import check_int
 
 CHUNKS_PER_WORKER = 2
 
@@ -92,9 +94,7 @@ class ProcessExecutor(SerialExecutor):
 
     def __init__(self, workers: int, evaluator: str = MUJOCO) -> None:
         super().__init__(evaluator)
-        if int(workers) != workers or workers < 1:
-            raise InvalidParameter(f"workers = {workers!r} is out of range; expected an integer >= 1")
-        self.workers = int(workers)
+        self.workers = check_int("workers", workers, *WORKERS)
         self._pool = None
 
     def evaluate(self, trials: Sequence[Trial]) -> list[dict]:
@@ -164,6 +164,5 @@ def make_executor(workers: int | None = None, scheduler: str | None = None,
     if scheduler:
         return DaskExecutor(scheduler, evaluator)
     workers = default_workers() if workers is None else workers
-    if int(workers) != workers or workers < 1:
-        raise InvalidParameter(f"workers = {workers!r} is out of range; expected an integer >= 1")
+    workers = check_int("workers", workers, *WORKERS)
     return SerialExecutor(evaluator) if workers == 1 else ProcessExecutor(workers, evaluator)

@@ -5,4 +5,7 @@ unless the user chose a backend).
 
 import os
 
+from zmpwalk.glenv import check_mujoco_gl
+
 os.environ.setdefault("MUJOCO_GL", "egl")
+check_mujoco_gl()  # an unknown value: one clear RenderError, not MuJoCo's RuntimeError at import

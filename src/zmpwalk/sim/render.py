@@ -18,7 +18,31 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 import mujoco  # noqa: E402
 
 from zmpwalk.atomic import atomic_path  # noqa: E402
-from zmpwalk.errors import SimulationError  # noqa: E402
+from zmpwalk.errors import RenderError  # noqa: E402
+
+
+def _no_context(exc: Exception) -> RenderError:
+    return RenderError(
+        f"cannot create a headless GL context with MUJOCO_GL={os.environ.get('MUJOCO_GL')!r} "
+        f"({exc}); install EGL (libegl1) or use MUJOCO_GL=osmesa with libosmesa6")
+
+
+def check_render_backend() -> None:
+    """Create and free a 16 x 16 GL context, so that a broken back-end fails before a simulation.
+
+    Raises:
+        RenderError: no context (the message says how to get one).
+    """
+    try:
+        ctx = mujoco.GLContext(16, 16)
+    except Exception as exc:  # noqa: BLE001 - any back-end failure has the same remedy
+        raise _no_context(exc) from None
+    try:
+        ctx.make_current()
+    except Exception as exc:  # noqa: BLE001
+        raise _no_context(exc) from None
+    finally:
+        ctx.free()
 
 
 def render_frames(
@@ -43,21 +67,22 @@ def render_frames(
     try:
         renderer = mujoco.Renderer(model, height=height, width=width)
     except Exception as exc:  # GL context creation failed: say how to fix it
-        raise SimulationError(
-            f"cannot create a headless GL context with MUJOCO_GL={os.environ.get('MUJOCO_GL')!r} "
-            f"({exc}); install EGL (libegl1) or use MUJOCO_GL=osmesa with libosmesa6"
-        ) from None
+        raise _no_context(exc) from None
     cam = mujoco.MjvCamera()
     cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
     cam.trackbodyid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, track_body)
     cam.distance, cam.azimuth, cam.elevation = distance, azimuth, elevation
     frames = np.empty((len(qpos), height, width, 3), dtype=np.uint8)
+    from zmpwalk import progress
+
     try:
-        for i, q in enumerate(qpos):
-            data.qpos[:] = q
-            mujoco.mj_forward(model, data)
-            renderer.update_scene(data, camera=cam)
-            frames[i] = renderer.render()
+        with progress.bar(len(qpos), desc="render", unit="frame") as bar:
+            for i, q in enumerate(qpos):
+                data.qpos[:] = q
+                mujoco.mj_forward(model, data)
+                renderer.update_scene(data, camera=cam)
+                frames[i] = renderer.render()
+                bar.update(1)
     finally:
         renderer.close()
     return frames

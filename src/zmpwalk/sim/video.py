@@ -22,11 +22,11 @@ from pathlib import Path
 
 import numpy as np
 
-from zmpwalk.errors import InvalidParameter
 from zmpwalk.sim.episode import EpisodeRecord
 from zmpwalk.sim.model import load_sim_model
 from zmpwalk.sim.render import render_frames, write_mp4
 from zmpwalk.validate import check_range
+from zmpwalk.validate import check_video_size as check_video_size_pure
 
 #: Default frame rate asked for [1/s] (the one used is the nearest whole physics-step stride).
 VIDEO_FPS = 30.0
@@ -59,11 +59,7 @@ def video_timing(n_steps: int, sim_dt: float, fps: float = VIDEO_FPS) -> VideoTi
 
 def check_video_size(size: tuple[int, int]) -> tuple[int, int]:
     """``(width, height)`` [px] as ints, or :class:`InvalidParameter` naming the valid sizes."""
-    width, height = (int(v) for v in size)
-    if not (16 <= width <= 1280 and 16 <= height <= 720) or width % 8 or height % 8:
-        raise InvalidParameter(f"video size = {width}x{height} px is invalid; expected multiples "
-                               "of 8 within 16..1280 x 16..720 (the offscreen buffer)")
-    return width, height
+    return check_video_size_pure(size)
 
 
 def render_episode(record: EpisodeRecord, robot: str, *, fps: float = VIDEO_FPS,

@@ -29,6 +29,7 @@ import numpy as np
 from zmpwalk.errors import InvalidParameter, ZmpWalkError
 from zmpwalk.gait import FourierHeight, StepSequence, WalkPlan, build_timeline, plan_walk
 from zmpwalk.gait.params import StepCommand
+from zmpwalk.limits import EPISODE_DURATION, SEED, THREADS, TRIALS
 from zmpwalk.robot import ROBOT_NAMES, get_robot
 from zmpwalk.sim.episode import prepare_plan, simulate
 from zmpwalk.sim.model import load_sim_model
@@ -44,12 +45,16 @@ from zmpwalk.transition.sources import (
     faded,
     learned_cpg,
 )
-from zmpwalk.validate import check_choice, check_range
+from zmpwalk.validate import check_choice, check_int, check_range
 from zmpwalk.walking import WalkSpec, robot_gait
 
 METHODS = ("abrupt", "latched", "cpg")
 #: Steps of the new speed the change must leave before the walk stops [-].
 MIN_NEW_STEPS = 2
+
+
+#: Episodes per simulation thread in one rollout call (progress granularity; results do not depend on it).
+CHUNK_PER_THREAD = 4
 
 
 @dataclass(frozen=True)
@@ -84,10 +89,10 @@ class TransitionSpec:
                     f"{name} has {len(v)} values; expected (step length [m], step period [s])")
             c = StepCommand(*v)
             object.__setattr__(self, name, (c.step_length, c.step_period))
-        check_range("duration", self.duration, 2.0, 120.0, "s")
+        check_range("duration", self.duration, *EPISODE_DURATION, "s")
         check_range("at", self.at, 0.0, self.duration, "s")
-        if int(self.trials) != self.trials or self.trials < 1:
-            raise InvalidParameter(f"trials = {self.trials} is out of range; expected trials >= 1")
+        object.__setattr__(self, "trials", check_int("trials", self.trials, *TRIALS))
+        object.__setattr__(self, "seed", check_int("seed", self.seed, *SEED))
 
 
 def change_range(spec: TransitionSpec) -> tuple[float, float]:
@@ -194,7 +199,8 @@ def _summary(outcomes: list[dict]) -> dict:
 
 
 def run_transition(spec: TransitionSpec, *, nthread: int = 2,
-                   methods: tuple[str, ...] = METHODS) -> TransitionResult:
+                   methods: tuple[str, ...] = METHODS,
+                   progress: bool | None = None) -> TransitionResult:
     """Plan, simulate and measure every trial of every method.
 
     Returns the document ``{"trials": N, "methods": {m: {"falls", "peak_zdd", ...}}, ...}``:
@@ -206,8 +212,15 @@ def run_transition(spec: TransitionSpec, *, nthread: int = 2,
     Raises:
         InvalidParameter: ``at`` outside the walk.
         ZmpWalkError: a trial's plan or IK cannot be built (the message names method and trial).
+
+    ``progress`` draws a bar on stderr over planning and simulating the episodes (None: when
+    stderr is a terminal, see :mod:`zmpwalk.progress`). The episodes are simulated in chunks of
+    :data:`CHUNK_PER_THREAD` per thread (each episode is independent: chunking changes no number).
     """
+    from zmpwalk import progress as progress_mod
+
     t0 = time.perf_counter()
+    nthread = check_int("threads", nthread, *THREADS)
     check_change_time(spec)
     for m in methods:
         check_choice("method", m, METHODS)
@@ -217,18 +230,27 @@ def run_transition(spec: TransitionSpec, *, nthread: int = 2,
     espec = WalkSpec(spec.robot, *spec.after, duration=spec.duration)
     plans: dict[str, list[TrialPlan]] = {m: [] for m in methods}
     prepared, models, keys = [], [], []
-    for m in methods:
-        for k, p in enumerate(draws):
-            try:
-                tp = plan_trial(spec, m, k, p)
-                prepared.append(prepare_plan(espec, tp.plan))
-            except ZmpWalkError as exc:
-                exc.args = (f"{m} trial {k}: {exc}", *exc.args[1:])
-                raise
-            plans[m].append(tp)
-            models.append(perturb.perturbed_model(sm, p))
-            keys.append((m, k))
-    results = simulate(prepared, nthread=nthread, models=models)
+    n = len(methods) * len(draws)
+    with progress_mod.bar(2 * n, desc="transition: plan", unit="episode", flag=progress) as bar:
+        for m in methods:
+            for k, p in enumerate(draws):
+                try:
+                    tp = plan_trial(spec, m, k, p)
+                    prepared.append(prepare_plan(espec, tp.plan))
+                except ZmpWalkError as exc:
+                    exc.args = (f"{m} trial {k}: {exc}", *exc.args[1:])
+                    raise
+                plans[m].append(tp)
+                models.append(perturb.perturbed_model(sm, p))
+                keys.append((m, k))
+                bar.update(1)
+        if hasattr(bar, "set_description"):
+            bar.set_description("transition: simulate")
+        results = []
+        chunk = CHUNK_PER_THREAD * nthread
+        for i in range(0, n, chunk):
+            results += simulate(prepared[i:i + chunk], nthread=nthread, models=models[i:i + chunk])
+            bar.update(len(prepared[i:i + chunk]))
     outcomes: dict[str, list[dict]] = {m: [] for m in methods}
     for (m, k), res in zip(keys, results, strict=True):
         tp = plans[m][k]

@@ -15,13 +15,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from zmpwalk.errors import InvalidParameter
-from zmpwalk.gait.height import FOURIER_TERMS
+from zmpwalk.gait.height import FOURIER_TERMS, check_height_terms
 from zmpwalk.gait.params import STEP_LENGTH_RANGE, STEP_PERIOD_RANGE
+from zmpwalk.limits import EPISODE_DURATION
 from zmpwalk.robot.registry import ROBOT_NAMES
 from zmpwalk.validate import check_choice, check_finite, check_range
 
 #: Accepted walk durations [s] (the planned walk; the simulator's prelude comes on top).
-DURATION_RANGE = (2.0, 120.0)
+DURATION_RANGE = EPISODE_DURATION
 
 
 @dataclass(frozen=True)
@@ -63,4 +64,5 @@ class WalkSpec:
                     f"height has {len(h)} values; expected 5 (C, b1, b2, a1, a2) [m]")
             for name, v in zip(FOURIER_TERMS, h, strict=True):
                 check_finite(name, v, "m")
+            check_height_terms(h)  # physical ranges (C <= 1 m, amplitudes within 0.5 m)
             s(self, "height", h)
