@@ -67,6 +67,28 @@ def int_in(name: str, rng: tuple[int, int]):
     return parse
 
 
+def input_file(text: str) -> str:
+    """argparse type: an existing, readable regular file (a named pipe would block the read)."""
+    import os
+    import stat
+
+    if not text.strip() or "\x00" in text:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a file path")
+    try:
+        mode = os.stat(text).st_mode
+    except OSError as exc:
+        raise argparse.ArgumentTypeError(f"{text!r}: {exc.strerror}; expected an existing "
+                                         "file") from None
+    if not stat.S_ISREG(mode):
+        from zmpwalk.atomic import special_kind
+
+        raise argparse.ArgumentTypeError(f"{text!r} is {special_kind(mode)}; expected a "
+                                         "regular file")
+    if not os.access(text, os.R_OK):
+        raise argparse.ArgumentTypeError(f"{text!r} is not readable; expected a readable file")
+    return text
+
+
 class OutputPath(str):
     """A validated output path (a str), so that the CLI can find every output flag of a command."""
 

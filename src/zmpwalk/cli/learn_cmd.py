@@ -137,7 +137,8 @@ def run_reproduce(args: argparse.Namespace) -> int:
 
     robots = ROBOT_CHOICES if args.robot == "all" else (args.robot,)
     config = CmaConfig(seed=args.seed, cost=args.cost)
-    if args.resume and not any((Path(args.out) / r / "checkpoints").glob("*.pkl") for r in robots):
+    if args.resume and not any(any((Path(args.out) / r / "checkpoints").glob("*.pkl"))
+                               for r in robots):
         raise _nothing_to_resume("under", str(Path(args.out) / "<robot>" / "checkpoints"))
     executor = _executor(args)
     failed = 0

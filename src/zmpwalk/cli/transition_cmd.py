@@ -6,7 +6,7 @@ import argparse
 import json
 import math
 
-from zmpwalk.cli.common import finite_float, int_in, output_file
+from zmpwalk.cli.common import finite_float, input_file, int_in, output_file
 from zmpwalk.limits import EPISODE_DURATION, SEED, THREADS, TRIALS, describe
 from zmpwalk.robot.registry import ROBOT_NAMES
 
@@ -50,7 +50,7 @@ def register(subparsers) -> None:
                    help=f"length of the walk [s], {describe(EPISODE_DURATION)} (default 10)")
     p.add_argument("--seed", type=int_in("seed", SEED), default=0, metavar="K",
                    help=f"perturbation seed, {describe(SEED)} (default 0)")
-    p.add_argument("--table", default=None, metavar="PATH",
+    p.add_argument("--table", default=None, type=input_file, metavar="PATH",
                    help='learned heights, JSON {"L,T": [C, b1, b2, a1, a2]} [m] (default: '
                    "zmpwalk/data/learned_<robot>.json if shipped, else the fixed-height C with "
                    "b2 = -3 mm)")

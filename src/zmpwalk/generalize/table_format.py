@@ -65,9 +65,11 @@ def load_table(path: str | Path | None, robot: str) -> tuple[HeightTable, str | 
         InvalidParameter: ``path`` is unreadable or not valid JSON of the documented shape.
     """
     if path is not None:
+        if Path(path).exists() and not Path(path).is_file():  # a FIFO would block the read
+            raise InvalidParameter(f"--table {path}: not a regular file; expected a JSON file")
         try:
             doc = json.loads(Path(path).read_text())
-        except (OSError, ValueError) as exc:
+        except (OSError, ValueError, RecursionError) as exc:
             raise InvalidParameter(f"--table {path}: {exc}") from None
         return parse_table(doc, str(path)), str(path)
     res = resources.files("zmpwalk").joinpath("data", f"learned_{robot}.json")
