@@ -137,6 +137,8 @@ def atomic_group() -> Iterator[AtomicGroup]:
             for _path, target, tmp in group._staged:
                 if exc.filename == tmp:
                     raise _named(exc, target) from exc
+            if exc.filename is None and group._staged:  # e.g. ENOSPC: the file being written
+                raise _named(exc, group._staged[-1][1]) from exc
             raise
         for path, _target, _tmp in group._staged:
             check_regular_target(path)

@@ -56,7 +56,8 @@ def test_table_is_used(tmp_path, capsys):
     ([*OK, "--at", "2.5", "--duration", "4"],
      "duration = 4 s is too short for a change from (0.06, 0.8) to (0.1, 0.6); expected room "
      "for a step of each speed"),
-    ([*OK, "--at", "4", "--table", "/nonexistent/t.json"], "--table /nonexistent/t.json: "),
+    ([*OK, "--at", "4", "--table", "/nonexistent/t.json"], "argument --table: '/nonexistent/t.json': No such file or directory; expected an "
+     "existing file"),
     # a speed no fixed height can walk: the plan cannot be built at all
     (["--from", "0.06,0.8", "--to", "0.18,0.4", "--at", "4"],
      "no fixed height between 0.181 and 0.261 m keeps the walk in reach"),
