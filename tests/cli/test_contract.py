@@ -232,3 +232,38 @@ def test_quiet_anywhere_and_restored(here, capsys):
     assert main([*PLAN, "--quiet", "--out", "o.csv"]) == 0
     assert progress.QUIET is False  # main restores it
     assert capsys.readouterr().err == ""
+
+
+def test_walk_plot_and_video_are_both_or_neither(here, capsys, monkeypatch):
+    from types import SimpleNamespace
+
+    import zmpwalk.sim.episode as episode
+    import zmpwalk.sim.render as render
+    import zmpwalk.sim.video as video
+    import zmpwalk.viz.walk_plot as walk_plot
+
+    fake = SimpleNamespace(status="ok", message="", terms={"sum_tau2": 1.0, "fallen": False},
+                           record=object())
+    monkeypatch.setattr(episode, "run_episode", lambda spec, record=False: fake)
+    monkeypatch.setattr(render, "check_render_backend", lambda: None)
+
+    def video_ok(path, record, robot, size):
+        open(path, "wb").write(b"mp4")
+
+    def plot_fails(path, result):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(video, "write_episode_video", video_ok)
+    monkeypatch.setattr(walk_plot, "save_walk_plot", plot_fails)
+    one_line(capsys, main([*WALK, "--json", "--plot", "w.png", "--video", "w.mp4"]), 2,
+             r"'w.png': No space left on device")
+    assert left(here) == []  # the finished video was not left behind
+
+    def plot_ok(path, result):
+        open(path, "wb").write(b"png")
+
+    monkeypatch.setattr(walk_plot, "save_walk_plot", plot_ok)
+    assert main([*WALK, "--json", "--plot", "w.png", "--video", "w.mp4"]) == 0
+    out = capsys.readouterr().out
+    assert '"files": {"plot": "w.png", "video": "w.mp4"}' in out
+    assert left(here) == ["w.mp4", "w.png"]

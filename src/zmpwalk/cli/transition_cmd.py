@@ -39,11 +39,12 @@ def register(subparsers) -> None:
     )
     p.add_argument("--robot", choices=ROBOT_NAMES, required=True, help="robot model")
     p.add_argument("--from", dest="before", type=speed, required=True, metavar="L,T",
-                   help="first speed: step length [m], step period [s]")
+                   help="first speed: step length [m] 0..0.3, step period [s] 0.2..2")
     p.add_argument("--to", dest="after", type=speed, required=True, metavar="L,T",
-                   help="second speed: step length [m], step period [s]")
+                   help="second speed: step length [m] 0..0.3, step period [s] 0.2..2")
     p.add_argument("--at", type=finite_float, required=True, metavar="S",
-                   help="command time from the start of the walk [s]")
+                   help="command time from the start of the walk [s], 0..duration; it must "
+                   "leave a step of each speed around it (a bad value's message gives the window)")
     p.add_argument("--trials", type=int_in("trials", TRIALS), default=10, metavar="N",
                    help=f"perturbed trials per method, {describe(TRIALS)} (default 10)")
     p.add_argument("--duration", type=finite_float, default=10.0, metavar="S",

@@ -292,6 +292,18 @@ def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1,
     return results  # type: ignore[return-value]
 
 
-def run_episode(spec: WalkSpec, *, record: bool = True) -> EpisodeResult:
-    """One episode; raises the planning/IK error instead of returning a failed status."""
-    return simulate([prepare(spec)], record=record)[0]
+def run_episode(spec: WalkSpec, *, record: bool = True, progress: bool | None = None) -> EpisodeResult:
+    """One episode; raises the planning/IK error instead of returning a failed status.
+
+    ``progress`` shows the two stages (plan + IK, simulation; a 120 s walk takes ~10 s each) as
+    a bar on stderr (None: when stderr is a terminal, see :mod:`zmpwalk.progress`).
+    """
+    from zmpwalk import progress as bars
+
+    with bars.bar(2, desc="walk: plan + IK", unit="stage", flag=progress) as bar:
+        prepared = prepare(spec)
+        bar.update(1)
+        bar.set_description("walk: simulate")
+        result = simulate([prepared], record=record)[0]
+        bar.update(1)
+    return result

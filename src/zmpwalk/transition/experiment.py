@@ -244,8 +244,7 @@ def run_transition(spec: TransitionSpec, *, nthread: int = 2,
                 models.append(perturb.perturbed_model(sm, p))
                 keys.append((m, k))
                 bar.update(1)
-        if hasattr(bar, "set_description"):
-            bar.set_description("transition: simulate")
+        bar.set_description("transition: simulate")
         results = []
         chunk = CHUNK_PER_THREAD * nthread
         for i in range(0, n, chunk):
