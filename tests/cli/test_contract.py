@@ -66,12 +66,12 @@ def test_plan_output_paths_before_any_work(here, capsys, flag, value, pattern):
 
 
 def test_plan_failed_plot_leaves_no_csv(here, capsys, monkeypatch):
-    from zmpwalk.cli import plan_cmd
+    from zmpwalk.viz import plan_plot
 
     def full(plan, path):
         raise OSError(errno.ENOSPC, "No space left on device", path)
 
-    monkeypatch.setattr(plan_cmd, "plot_plan", full)
+    monkeypatch.setattr(plan_plot, "plot_plan", full)
     err = one_line(capsys, main([*PLAN, "--out", "o.csv", "--plot", "o.png"]), 2,
                    r"'o.png': No space left on device; expected free space on its disk")
     assert "tmp" not in err  # the target is named, not the temp file
@@ -179,13 +179,10 @@ def test_learn_out_is_a_file_or_holds_a_folder_named_results(here, capsys):
 
 
 def test_a_bug_is_one_line_exit_3_and_a_traceback_with_debug(here, capsys, monkeypatch):
-    from zmpwalk.cli import plan_cmd
-
     def bug(args):
         raise KeyError("oops")
 
-    monkeypatch.setattr(plan_cmd, "run", bug)
-    monkeypatch.setattr(cli_main, "build_parser", _parser_with(plan_cmd, bug))
+    monkeypatch.setattr(cli_main, "build_parser", _parser_with(None, bug))
     one_line(capsys, main([*PLAN, "--out", "o.csv"]), 3,
              r"internal error: KeyError: 'oops' \(a bug in zmpwalk; --debug shows the traceback\)")
     with pytest.raises(KeyError):
