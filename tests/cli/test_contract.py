@@ -68,10 +68,10 @@ def test_plan_output_paths_before_any_work(here, capsys, flag, value, pattern):
 def test_plan_failed_plot_leaves_no_csv(here, capsys, monkeypatch):
     from zmpwalk.viz import plan_plot
 
-    def full(plan, path):
-        raise OSError(errno.ENOSPC, "No space left on device", path)
+    def full(fig, path, dpi):
+        raise OSError(errno.ENOSPC, "No space left on device", str(path))
 
-    monkeypatch.setattr(plan_plot, "plot_plan", full)
+    monkeypatch.setattr(plan_plot, "save_png", full)
     err = one_line(capsys, main([*PLAN, "--out", "o.csv", "--plot", "o.png"]), 2,
                    r"'o.png': No space left on device; expected free space on its disk")
     assert "tmp" not in err  # the target is named, not the temp file
