@@ -85,16 +85,24 @@ def run_scenarios(scenarios: list[Scenario], config: CmaConfig, out: Path, execu
     names = checkpoint_names or [f"checkpoints/{s.key}.pkl" for s in scenarios]
     paths = [out / n for n in names]
     runs = []
-    for s, p in zip(scenarios, paths, strict=True):
-        try:
-            start = walking_start(s.robot, s.step_length, s.step_period, s.duration, executor)
-            space = space_for(s.robot, s.step_length, s.step_period, s.duration, start=start.height)
-        except ZmpWalkError as exc:  # no fixed-height walk to start from: report, go on
-            runs.append(ScenarioRun.failed(s, config, f"no start: {exc}"))
-            continue
-        run = open_run(ScenarioRun(s, config, space), p, resume)
-        run.baseline_search = start.as_dict()
-        runs.append(run)
+    from zmpwalk import progress as bars
+
+    # The baseline scans walk up to 20 fixed heights per scenario before CMA-ES starts.
+    with bars.bar(len(scenarios), desc=f"{desc}: baseline heights".lstrip(": "), unit="scenario",
+                  flag=progress) as scan_bar:
+        for s, p in zip(scenarios, paths, strict=True):
+            try:
+                start = walking_start(s.robot, s.step_length, s.step_period, s.duration, executor)
+                space = space_for(s.robot, s.step_length, s.step_period, s.duration,
+                                  start=start.height)
+            except ZmpWalkError as exc:  # no fixed-height walk to start from: report, go on
+                runs.append(ScenarioRun.failed(s, config, f"no start: {exc}"))
+                scan_bar.update(1)
+                continue
+            run = open_run(ScenarioRun(s, config, space), p, resume)
+            run.baseline_search = start.as_dict()
+            runs.append(run)
+            scan_bar.update(1)
     paths = [None if not r.space_ok else p for r, p in zip(runs, paths, strict=True)]
     bar = Progress(runs, progress, desc)
     try:
