@@ -39,7 +39,7 @@ from zmpwalk.cli.main import build_parser, main
 from zmpwalk.learn.evaluators import FAKE
 
 SEED = 13
-N_SOUPS = 150  #: random multi-mutation cases on top of the exhaustive single-flag ones
+N_SOUPS = 25  #: random multi-mutation cases per subcommand, on top of the single-flag ones
 CASE_LIMIT_S = 30
 
 #: A valid command per subcommand (all fast to refuse; learn/reproduce on the fake evaluator).
@@ -173,7 +173,7 @@ def corpus() -> list[list[str]]:
             if a.option_strings and a.nargs == 0 and not isinstance(a, argparse._HelpAction):
                 cases.append([*base, f"{a.option_strings[-1]}=1"])
         cases += [[*base, "--bogus"], [*base, "stray"], [*base, "--height", "-0.1,0,0,0,0"]]
-        for _ in range(N_SOUPS // len(leaves)):  # 1-3 malformed flags, junk, shuffled pairs
+        for _ in range(N_SOUPS):  # 1-3 malformed flags given at once, sometimes junk
             argv = list(base)
             for flag, _action, values in rng.sample(flags, min(len(flags), rng.randint(1, 3))):
                 argv = _with(argv, flag, rng.choice(values), joined=True)

@@ -39,6 +39,7 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from zmpwalk import progress
     from zmpwalk.atomic import atomic_group
     from zmpwalk.gait import DEFAULT_COM_HEIGHT, FourierHeight, GaitParams, plan_walk
     from zmpwalk.gait.plan_csv import write_csv
@@ -46,13 +47,20 @@ def run(args: argparse.Namespace) -> int:
     gait = GaitParams(step_length=args.step_length, step_period=args.step_period)
     vec = args.height if args.height is not None else (DEFAULT_COM_HEIGHT, 0, 0, 0, 0)
     height = FourierHeight.from_vector(vec, gait.step_period, t0=gait.first_step_time)
-    plan = plan_walk(gait, height, args.duration)
-    with atomic_group() as group:  # a failed plot leaves no CSV behind
-        write_csv(plan, group.path(args.out, ".csv"))
-        if args.plot:
-            from zmpwalk.viz.plan_plot import save_plan_plot
+    # Stages, for long plans (a 600 s plan takes seconds, its 17 MB CSV as long again).
+    with progress.bar(2 + bool(args.plot), desc="plan", unit="stage") as bar:
+        plan = plan_walk(gait, height, args.duration)
+        bar.update(1)
+        bar.set_description("plan: write CSV")
+        with atomic_group() as group:  # a failed plot leaves no CSV behind
+            write_csv(plan, group.path(args.out, ".csv"))
+            bar.update(1)
+            if args.plot:
+                from zmpwalk.viz.plan_plot import save_plan_plot
 
-            save_plan_plot(group.path(args.plot, ".png"), plan)
+                bar.set_description("plan: plot")
+                save_plan_plot(group.path(args.plot, ".png"), plan)
+                bar.update(1)
     n = plan.timeline.n_walking_steps
     print(f"planned {n} steps, {len(plan.samples().t)} samples -> {args.out}")
     return 0
