@@ -150,10 +150,10 @@ def test_learn_resume_with_nothing_to_resume(here, capsys):
 
 
 @pytest.mark.parametrize("content", [
-    os.urandom(0) + bytes(range(256)) * 3,          # random-looking bytes
+    bytes(range(256)) * 3,                          # bytes that are no pickle
     b"\x80\x05" + bytes(range(200)),                # a pickle header, then garbage
     b"\x80\x05K\x01.",                              # another program's pickle (an int)
-])
+], ids=["bytes", "pickle-header-then-garbage", "foreign-pickle"])
 def test_learn_resume_from_a_foreign_file(here, capsys, content):
     (here / "L").mkdir()
     (here / "L" / "checkpoint.pkl").write_bytes(content)

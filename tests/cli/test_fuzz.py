@@ -14,6 +14,9 @@ a file ``F`` and a named pipe ``P`` (never a real device node), and must:
 * answer within :data:`CASE_LIMIT_S` (a value accepted by mistake would start a simulation).
 
 A few cases run as subprocesses (the console entry point, an unknown ``MUJOCO_GL``).
+
+Cost: ~900 cases at 7-30 ms each (parser build, the checks, two folder snapshots), 6-25 s
+depending on the machine's load; in-process so that the corpus can be this large.
 """
 
 from __future__ import annotations
