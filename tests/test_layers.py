@@ -16,7 +16,7 @@ import zmpwalk
 
 ROOT = Path(zmpwalk.__file__).parent
 #: The pure NumPy core (STYLE/COMMON: only sim/ and rendering import mujoco).
-PURE_CORE = ("gait", "robot", "walking", "cpg", "learn", "generalize")
+PURE_CORE = ("gait", "robot", "walking", "cpg", "learn", "generalize", "balance")
 
 BLOCKED_IMPORT = """
 import importlib, pkgutil, sys

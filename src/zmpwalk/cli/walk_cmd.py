@@ -32,6 +32,19 @@ the episode terms, ``schedule``, ``commands`` (per command: ``t_s``, ``step_leng
 command's steps, adding up to the total), ``guard_lowered_m`` and ``files``. Malformed schedules
 exit 2 naming the entry.
 
+Balance and disturbances (constant-speed walks): ``--feedback on|off`` switches the balance
+feedback (:mod:`zmpwalk.balance` on the batched stepper :mod:`zmpwalk.sim.feedback`; default
+:data:`DEFAULT_FEEDBACK`); ``--push "T:FX,FY,FZ:D; ..."`` applies forces [N] at the torso's CoM
+(world frame) from T [s] (counted from the start of the planned walk) for D [s];
+``--mass-scale K`` scales the torso's mass and inertia in the simulated model (0.5..2) and
+``--friction MU`` sets the sole-floor sliding friction (0.05..2); the plan keeps the nominal robot.
+The ``--json`` object then also has ``feedback``, ``pushes`` (``t_s``, ``force_N``,
+``duration_s``, ``impulse_Ns``), ``mass_scale`` and ``friction``; ``fallen`` and
+``time_to_fall_s`` say whether and when it fell (a walk through the stepper stops at the fall, so
+its energy terms cover the walk up to it). The baseline height (``--height fixed``) is searched
+open loop and undisturbed, so both feedback modes walk at the same height. ``--feedback off``
+without disturbances is the open-loop runner (:func:`zmpwalk.sim.episode.run_episode`).
+
 Exit codes: 0 when the episode ran (a fall is a measurement, not an error: see ``fallen``);
 2 for bad input, including a walk the planner or the IK cannot make (infeasible height,
 unreachable step), with one line on stderr; 1 when the simulation itself failed.
@@ -64,11 +77,23 @@ UNITS = {
 }
 #: Keys of a constant-speed report that its table prints in the header, not as terms.
 _HEADER_KEYS = {"status", "message", "robot", "step_length_m", "step_period_s", "duration_s",
-                "height_rule", "height_m", "height_model", "files", "baseline_height"}
+                "height_rule", "height_m", "height_model", "files", "baseline_height", "pushes"}
 #: Terms the table of a scheduled walk prints, in order.
 SCHEDULE_TERMS = ("sum_tau2", "joule_energy_J", "mech_work_J", "cot", "distance_m",
                   "commanded_distance_m", "fallen", "time_to_fall_s", "zmp_rms_error_m")
 EXIT_SIM_FAILED = 1
+#: ``--feedback`` when not given (constant-speed walks).
+DEFAULT_FEEDBACK = "on"
+
+
+def push_arg(text: str):
+    """argparse type of ``--push``: the pushes of ``"T:FX,FY,FZ:D; ..."``."""
+    from zmpwalk.sim.disturbance import parse_pushes
+
+    try:
+        return parse_pushes(text)
+    except InvalidParameter as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def height_arg(text: str):
@@ -143,6 +168,17 @@ def register(subparsers) -> None:
                    help="multi-body ZMP correction of the plan (default on): the CoM is shifted "
                    "until the ZMP of the whole-body motion, legs and arms included, follows the "
                    "reference within 0.5 mm; off: the plain pendulum plan")
+    p.add_argument("--feedback", choices=("on", "off"), default=None,
+                   help=f"balance feedback from the robot's sensors (default {DEFAULT_FEEDBACK}; "
+                   "constant-speed walks only)")
+    p.add_argument("--push", type=push_arg, default=(), metavar="T:FX,FY,FZ:D;...",
+                   help="external forces [N] at the torso's CoM (world frame) from T [s] after the "
+                   "walk's start for D [s], e.g. '3.0:30,0,0:0.05'")
+    p.add_argument("--mass-scale", type=finite_float, default=1.0, metavar="K",
+                   help="torso mass and inertia scale of the simulated robot, 0.5..2 (default 1)")
+    p.add_argument("--friction", type=finite_float, default=None, metavar="MU",
+                   help="sole-floor sliding friction of the simulated robot, 0.05..2 (default: "
+                   "the model's)")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p.add_argument("--plot", default=None, type=output_file, metavar="PATH",
                    help="PNG plot to write")
@@ -187,6 +223,9 @@ def walk_table(report: dict) -> str:
         f"{', '.join(f'{v:.4f}' for v in h)} m ({report['height_rule']})",
         _status_line(report),
         *_term_lines(report, [k for k in report if k not in _HEADER_KEYS]),
+        *[f"  push from {q['t_s']:g} s for {q['duration_s']:g} s: force "
+          f"{', '.join(f'{v:g}' for v in q['force_N'])} N ({q['impulse_Ns']:.3g} N s)"
+          for q in report.get("pushes", [])],
     ])
 
 
@@ -270,6 +309,9 @@ def run(args: argparse.Namespace) -> int:
     from zmpwalk.walking import WalkSpec
 
     if args.schedule is not None:
+        if args.feedback == "on" or args.push or args.mass_scale != 1.0 or args.friction is not None:
+            raise InvalidParameter("--schedule walks open loop and undisturbed; expected no "
+                                   "--feedback on, --push, --mass-scale or --friction with it")
         if args.step_length is not None or args.step_period is not None:
             raise InvalidParameter("--schedule replaces --step-length and --step-period; "
                                    "expected one or the other")
@@ -285,6 +327,16 @@ def run(args: argparse.Namespace) -> int:
                     height if rule == "given" else None, args.duration,
                     multibody=args.multibody == "on")
     what = f"{spec.robot} at {spec.step_length:g} m / {spec.step_period:g} s"
+    for q in args.push:
+        if q.t >= spec.duration:
+            raise InvalidParameter(f"push time = {q.t:g} s is out of range; expected 0 <= T < "
+                                   f"{spec.duration:g} s (the walk's duration)")
+    feedback = (args.feedback or DEFAULT_FEEDBACK) == "on"
+    variant = args.mass_scale != 1.0 or args.friction is not None
+    if variant:
+        from zmpwalk.sim.disturbance import check_variant
+
+        check_variant(args.mass_scale, args.friction)  # before any simulation
     baseline = None
     if rule == "fixed":
         from zmpwalk.sim.baseline_height import baseline_height
@@ -302,7 +354,16 @@ def run(args: argparse.Namespace) -> int:
         spec, model_spec = replace(spec, height=tuple(float(v) for v in vec)), model.spec
     _check_video(args)
     with cannot_plan(what):
-        result = episode.run_episode(spec, record=bool(args.plot or args.video))
+        if feedback or args.push or variant:
+            from zmpwalk.sim.disturbance import model_variant
+            from zmpwalk.sim.feedback import simulate_feedback
+
+            p = episode.prepare(spec)
+            models = [model_variant(p.sm, args.mass_scale, args.friction)] if variant else None
+            result = simulate_feedback([p], feedback=feedback, pushes=[args.push], models=models,
+                                       record=bool(args.plot or args.video))[0]
+        else:
+            result = episode.run_episode(spec, record=bool(args.plot or args.video))
 
     def save_plot(path):
         from zmpwalk.viz.walk_plot import save_walk_plot
@@ -315,5 +376,7 @@ def run(args: argparse.Namespace) -> int:
         report["height_rule"] = rule
     if baseline is not None:
         report["baseline_height"] = json_safe(baseline.as_dict())
+    report.update(feedback=feedback, pushes=[q.as_dict() for q in args.push],
+                  mass_scale=args.mass_scale, friction=args.friction)
     print(json.dumps(report, allow_nan=False) if args.json else walk_table(report))
     return _finish(result)

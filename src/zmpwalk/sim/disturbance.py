@@ -115,8 +115,8 @@ def push_wrenches(sm: SimModel, pushes, n_steps: int, walk_start_step: int) -> n
     return out
 
 
-def model_variant(sm: SimModel, mass_scale: float = 1.0, friction: float | None = None) -> mujoco.MjModel:
-    """A copy of ``sm.model`` with the torso mass/inertia scaled and the sole friction set."""
+def check_variant(mass_scale: float = 1.0, friction: float | None = None) -> None:
+    """Raise InvalidParameter naming a torso mass scale or friction out of range."""
     lo, hi = MASS_SCALE_RANGE
     if not math.isfinite(mass_scale) or not lo <= mass_scale <= hi:
         raise InvalidParameter(f"mass scale = {mass_scale:g} is out of range; expected {lo:g} <= K <= {hi:g}")
@@ -124,6 +124,11 @@ def model_variant(sm: SimModel, mass_scale: float = 1.0, friction: float | None 
         lo, hi = FRICTION_RANGE
         if not math.isfinite(friction) or not lo <= friction <= hi:
             raise InvalidParameter(f"friction = {friction:g} is out of range; expected {lo:g} <= MU <= {hi:g}")
+
+
+def model_variant(sm: SimModel, mass_scale: float = 1.0, friction: float | None = None) -> mujoco.MjModel:
+    """A copy of ``sm.model`` with the torso mass/inertia scaled and the sole friction set."""
+    check_variant(mass_scale, friction)
     m = copy.copy(sm.model)
     c = sm.robot.constants
     torso = torso_body(sm)

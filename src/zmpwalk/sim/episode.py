@@ -32,6 +32,7 @@ from zmpwalk.errors import Infeasible, InvalidParameter, SimulationError, Unreac
 from zmpwalk.gait import WalkPlan
 from zmpwalk.gait.segments import smoothstep5
 from zmpwalk.robot.sensor_names import TOUCH_SENSORS
+from zmpwalk.sim.cop_support import single_support_inside
 from zmpwalk.sim.measure import centre_of_pressure_batch, detect_fall, energy_terms, rms
 from zmpwalk.sim.model import SimModel, load_sim_model
 from zmpwalk.sim.servo import ServoInput, servo_input
@@ -187,6 +188,7 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
     n = len(idx)
     standing = s.t[:n] < t_fall if fallen else np.ones(n, bool)  # the CoP of a fallen robot is not a walk's
     zmp_err = rms((cop - s.zmp[:n])[standing])
+    in_support = single_support_inside(p.plan, cop, standing)
     q_act = qpos[idx][:, sm.act_qpos]
     q_tgt = p.servo.q_target[p.n_pre:p.n_pre + n]
     legs = sm.leg_act
@@ -199,6 +201,7 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
         "fallen": bool(fallen),
         "time_to_fall_s": float(t_fall),
         "zmp_rms_error_m": zmp_err,
+        "cop_in_support_ss": in_support,
         "tracking_rms_rad": float(rms(q_tgt[:, legs] - q_act[:, legs]) / np.sqrt(len(legs))),
         "peak_torque_ratio": float(np.max(np.abs(tau[walk]) / limits)),
         "speed_clipped_samples": int(p.servo.speed_clipped),

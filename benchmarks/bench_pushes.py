@@ -1,0 +1,205 @@
+"""Balance feedback on the grid: ZMP tracking, pushes, model errors, energy; feedback on vs off.
+
+Prints one JSON object (``--out`` also writes it atomically). Cells: the 12-speed grid at the
+fixed-height rule, 10 s walks, both robots; a cell is *walkable* when its open-loop walk
+(feedback off, no disturbance) stays up for the 10 s. For every walkable cell and both
+feedback modes:
+
+* ``tracking``: ``zmp_rms_error_m``, ``cop_in_support_ss`` (share of single-support samples with
+  the CoP in the planned support polygon), ``sum_tau2``, ``fallen`` (goals: <= 10 mm, >= 99 %).
+* ``pushes``: sagittal +-``--sagittal`` N (default 30) and lateral +-``--lateral`` N (20) for
+  ``--push-duration`` s (0.05: +-1.5 N s and +-1.0 N s) at the torso's CoM, at 8 phases of one
+  gait cycle (two steps) starting at the first touch-down after 3 s; falls per direction.
+* ``model_errors``: torso mass x0.9 and x1.1, sole friction 0.5: fallen or not.
+* ``max_impulse`` (``--max-impulse``, on the cells named by ``--impulse-cells``): the largest impulse
+  on the ladder 0.5, 1.0, ... ``--impulse-top`` N s (force scaled, 0.05 s) survived at all 8
+  phases, per direction.
+
+The summary counts falls per table. Usage: ``python benchmarks/bench_pushes.py [--robots nao-v5]
+[--cells 0.06,0.6 0.10,0.8] [--max-impulse] [--nthread 2] [--out FILE]``. A full run is ~1 hour
+of CPU; the episodes of one robot and one feedback mode share one batched stepper call per table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+import numpy as np
+
+from zmpwalk.atomic import atomic_write_text
+from zmpwalk.jsonsafe import json_safe
+from zmpwalk.sim.disturbance import Push, model_variant
+from zmpwalk.sim.episode import EpisodeSpec, prepare
+from zmpwalk.sim.feedback import simulate_feedback
+
+GRID = [(L, T) for L in (0.06, 0.10, 0.14, 0.18) for T in (0.4, 0.6, 0.8)]
+DIRECTIONS = {"+x": (1.0, 0.0), "-x": (-1.0, 0.0), "+y": (0.0, 1.0), "-y": (0.0, -1.0)}
+N_PHASES = 8
+BATCH = 32  # episodes per stepper call (memory: ~25 MB each for 10 s)
+
+
+def _run(prepared, pushes=None, models=None, feedback=True, nthread=1):
+    out = []
+    for i in range(0, len(prepared), BATCH):
+        sl = slice(i, i + BATCH)
+        out += simulate_feedback(prepared[sl], feedback=feedback, nthread=nthread,
+                                 pushes=None if pushes is None else pushes[sl],
+                                 models=None if models is None else models[sl])
+    return out
+
+
+def push_times(p) -> list[float]:
+    """8 push times [s] over the first full gait cycle (two steps) after 3 s."""
+    lands = [f.t_land for f in p.plan.footsteps if f.t_land >= 3.0]
+    T = p.spec.step_period
+    return [lands[0] + k * 2.0 * T / N_PHASES for k in range(N_PHASES)]
+
+
+def _fall(r) -> bool:
+    return r.status != "ok" or bool(r.terms["fallen"])
+
+
+def _pushes(p, force: float, direction, duration: float):
+    fx, fy = direction
+    return [[Push(t, (fx * force, fy * force, 0.0), duration)] for t in push_times(p)]
+
+
+def robot_tables(robot: str, cells, args) -> dict:
+    specs = [EpisodeSpec(robot, L, T) for L, T in cells]
+    prepared = [prepare(s) for s in specs]
+    out: dict = {"cells": [], "walkable": []}
+    base = {fb: _run(prepared, feedback=fb, nthread=args.nthread) for fb in (False, True)}
+    walk_idx = [i for i, r in enumerate(base[False]) if not _fall(r)]
+    for i, p in enumerate(prepared):
+        row = {"step_length_m": p.spec.step_length, "step_period_s": p.spec.step_period,
+               "walkable": i in walk_idx}
+        for fb in (False, True):
+            t = base[fb][i].terms
+            row["on" if fb else "off"] = {k: t.get(k) for k in (
+                "fallen", "time_to_fall_s", "zmp_rms_error_m", "cop_in_support_ss", "sum_tau2",
+                "distance_m")}
+        out["cells"].append(row)
+    walk = [prepared[i] for i in walk_idx]
+    out["walkable"] = [[p.spec.step_length, p.spec.step_period] for p in walk]
+    # pushes: cells x directions x phases, one call per feedback mode
+    forces = {"+x": args.sagittal, "-x": args.sagittal, "+y": args.lateral, "-y": args.lateral}
+    eps, pushes, keys = [], [], []
+    for p in walk:
+        for d, v in DIRECTIONS.items():
+            for k, ps in enumerate(_pushes(p, forces[d], v, args.push_duration)):
+                eps.append(p)
+                pushes.append(ps)
+                keys.append((p.spec.step_length, p.spec.step_period, d, k))
+    mass = []
+    for p in walk:
+        for label, kw in (("mass_0.9", {"mass_scale": 0.9}), ("mass_1.1", {"mass_scale": 1.1}),
+                          ("friction_0.5", {"friction": 0.5})):
+            mass.append((p, label, model_variant(p.sm, **kw)))
+    out["pushes"], out["model_errors"] = {}, {}
+    for fb in (False, True):
+        mode = "on" if fb else "off"
+        res = _run(eps, pushes, feedback=fb, nthread=args.nthread)
+        table: dict = {}
+        for (L, T, d, k), r in zip(keys, res, strict=True):
+            cell = table.setdefault(f"{L:g}/{T:g}", {dd: [] for dd in DIRECTIONS})
+            cell[d].append(k if _fall(r) else None)
+        out["pushes"][mode] = {c: {d: [k for k in v if k is not None] for d, v in row.items()}
+                               for c, row in table.items()}
+        res = _run([m[0] for m in mass], models=[m[2] for m in mass], feedback=fb, nthread=args.nthread)
+        me: dict = {}
+        for (p, label, _), r in zip(mass, res, strict=True):
+            me.setdefault(f"{p.spec.step_length:g}/{p.spec.step_period:g}", {})[label] = _fall(r)
+        out["model_errors"][mode] = me
+    if args.max_impulse:
+        out["max_impulse"] = max_impulse(walk, args)
+    return out
+
+
+def max_impulse(walk, args) -> dict:
+    """Largest ladder impulse survived at every phase, per cell, direction and feedback mode."""
+    chosen = [p for p in walk if f"{p.spec.step_length:g},{p.spec.step_period:g}" in args.impulse_cells]
+    ladder = np.arange(0.5, args.impulse_top + 1e-9, 0.5)
+    out: dict = {}
+    for fb in (False, True):
+        mode = "on" if fb else "off"
+        eps, pushes, keys = [], [], []
+        for p in chosen:
+            for d, v in DIRECTIONS.items():
+                for J in ladder:
+                    for ps in _pushes(p, J / args.push_duration, v, args.push_duration):
+                        eps.append(p)
+                        pushes.append(ps)
+                        keys.append((f"{p.spec.step_length:g}/{p.spec.step_period:g}", d, float(J)))
+        res = _run(eps, pushes, feedback=fb, nthread=args.nthread)
+        fell: dict = {}
+        for key, r in zip(keys, res, strict=True):
+            fell[key] = fell.get(key, False) or _fall(r)
+        table: dict = {}
+        for p in chosen:
+            c = f"{p.spec.step_length:g}/{p.spec.step_period:g}"
+            table[c] = {}
+            for d in DIRECTIONS:
+                ok = [J for J in ladder if not any(fell[(c, d, float(j))] for j in ladder if j <= J)]
+                table[c][d] = float(ok[-1]) if ok else 0.0
+        out[mode] = table
+    return out
+
+
+def summary(tables: dict) -> dict:
+    s: dict = {}
+    for mode in ("off", "on"):
+        cells = [c for t in tables.values() for c in t["cells"] if c["walkable"]]
+        push_falls = sum(len(v) for t in tables.values() for row in t["pushes"][mode].values()
+                         for v in row.values())
+        n_push = sum(len(t["walkable"]) for t in tables.values()) * len(DIRECTIONS) * N_PHASES
+        s[mode] = {
+            "walkable_cells": len(cells),
+            "cells_fallen_undisturbed": sum(bool(c[mode]["fallen"]) for c in cells),
+            "cells_zmp_rms_le_10mm": sum((c[mode]["zmp_rms_error_m"] or 1.0) <= 0.010 for c in cells),
+            "cells_cop_in_support_ge_99pct": sum((c[mode]["cop_in_support_ss"] or 0.0) >= 0.99
+                                                 for c in cells),
+            "zmp_rms_error_mm_mean": float(np.mean([c[mode]["zmp_rms_error_m"] for c in cells]) * 1e3),
+            "push_falls": push_falls, "push_episodes": n_push,
+            "model_error_falls": sum(v for t in tables.values()
+                                     for row in t["model_errors"][mode].values() for v in row.values()),
+        }
+    return s
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--robots", nargs="+", default=["nao-v5", "nao-rcss3d"])
+    ap.add_argument("--cells", nargs="+", default=None, metavar="L,T", help="default: the 12-speed grid")
+    ap.add_argument("--sagittal", type=float, default=30.0, help="sagittal push force [N]")
+    ap.add_argument("--lateral", type=float, default=20.0, help="lateral push force [N]")
+    ap.add_argument("--push-duration", type=float, default=0.05, help="[s]")
+    ap.add_argument("--max-impulse", action="store_true", help="also the impulse ladder")
+    ap.add_argument("--impulse-cells", nargs="+", default=["0.1,0.6", "0.06,0.8"])
+    ap.add_argument("--impulse-top", type=float, default=4.0, help="top of the ladder [N s]")
+    ap.add_argument("--nthread", type=int, default=1)
+    ap.add_argument("--out", default=None)
+    args = ap.parse_args()
+    cells = GRID if args.cells is None else [tuple(float(v) for v in c.split(",")) for c in args.cells]
+    t0 = time.perf_counter()
+    tables = {}
+    for r in args.robots:
+        ok = []
+        for L, T in cells:
+            try:
+                prepare(EpisodeSpec(r, L, T))
+                ok.append((L, T))
+            except Exception:  # noqa: BLE001 - out of reach / infeasible: not a grid cell that walks
+                continue
+        tables[r] = robot_tables(r, ok, args)
+    doc = {"summary": summary(tables), "robots": tables, "wall_s": time.perf_counter() - t0,
+           "push_duration_s": args.push_duration, "sagittal_N": args.sagittal, "lateral_N": args.lateral}
+    text = json.dumps(json_safe(doc), indent=1, allow_nan=False)
+    if args.out:
+        atomic_write_text(args.out, text + "\n")
+    print(text)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,228 @@
+"""Balance feedback for a batch of walks, one vectorised NumPy step per control period.
+
+The robot's own sensors only: IMU orientation ``R`` (torso), gyro ``w`` [rad/s] (torso frame),
+joint encoders ``q`` [rad], and the four touch zones per sole ``f_zi`` [N] (FSRs). Never the
+simulator's CoM. Control period ``dt`` = 5 ms (the NAO's DCM runs at 10-12 ms). Per period:
+
+**State estimation** (linearised forward kinematics around the plan, see
+:mod:`zmpwalk.balance.reference`). With ``dq = q - q_ref``, for each foot ``f``::
+
+    c_t = com_t + J_com dq,   f_t = foot_t + J_foot dq                   (torso frame)
+    c_f = p_f + R (c_t - f_t)                                            (world, foot f not slipping)
+    F_f = sum_z f_fz,  w_f = F_f / (F_l + F_r),  c = sum_f w_f c_f
+    v = lowpass_tau_v( sum_f w_f (c_f - c_f,prev) / dt )
+    xi = c + v / omega,  e = xi - xi_ref  with xi_ref = c_ref + v_ref / omega  (horizontal)
+    CoP_f = sum_z f_fz r_z / F_f (foot frame, r_z the zone corners),  p = sum_f w_f (p_f + CoP_f)
+
+**Laws**:
+
+1. DCM feedback: desired ZMP ``p_d = p_ref + k_dcm e`` (``k_dcm > 1``).
+2. CoM shift in the IK realising it: the commanded CoM offset ``d`` obeys the pendulum with the
+   desired ZMP, ``d'' = omega^2 ((c - c_ref) - (p_d - p_ref))``, which closes to
+   ``dc'' + k omega dc' + (k - 1) omega^2 dc = 0`` (critically damped at k = 2); the joints move
+   by ``dq_dcom @ d`` (linearised IK, feet fixed, torso upright). ``|d|`` <= ``max_shift``.
+3. Ankle admittance (foot damping control) from the measured CoP of each loaded foot
+   (``w_f`` > ``min_load``): ``a_pitch' = A_p (CoP*_x - CoP_x) - a_pitch / T``,
+   ``a_roll' = -A_r (CoP*_y - CoP_y) - a_roll / T``, with ``CoP* = p_d - p_f`` clipped to the
+   sole shrunk by ``margin``; in double support only the pitch. Unloaded feet relax with ``T_swing``.
+4. Gyro damping on the loaded ankles: ``a_pitch += K_gp w_y w_f``, ``a_roll -= K_gr w_x w_f``.
+5. Foot-force difference control (Kajita et al. 2010): with both legs stiff, the load split of
+   double support is set by sub-millimetre leg-length differences; the desired split is
+   ``F_l* = alpha F``, ``alpha`` the position of ``p_d`` on the segment between the feet (0 or 1
+   in planned single support), and the leg-length difference ``dz = z_l - z_r`` (foot heights
+   relative to the torso) follows ``dz' = K_f ((F_l - F_r) - (F_l* - F_r*)) - dz / T_z``, applied
+   as ``+-dz / 2`` through ``dq_dfoot``: a foot that carries too much is raised.
+
+Positive ankle pitch presses the toes (moves the CoP forward), positive ankle roll lifts the
+sole's left edge (moves the CoP right): hence the signs.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+import numpy as np
+
+from zmpwalk.balance.reference import BalanceReference
+from zmpwalk.robot import Robot
+from zmpwalk.validate import check_range
+
+
+@dataclass(frozen=True)
+class BalanceGains:
+    """Gains of the laws in the module docstring.
+
+    Attributes:
+        k_dcm: DCM feedback gain [-] (> 1). max_shift: CoM shift limit [m].
+        ankle_pitch, ankle_roll: admittance A_p, A_r [rad / (m s)]. ankle_leak: T [s].
+        swing_leak: T_swing of unloaded feet [s]. max_ankle: ankle offset limit [rad].
+        gyro_pitch, gyro_roll: K_gp, K_gr [s]. tau_v: CoM velocity filter [s].
+        min_load: load share for a foot to count as loaded [-]. margin: sole margin [m].
+        min_force: total sole force below which the robot is airborne [N].
+        force_diff: K_f [m / (N s)]. force_leak: T_z [s]. max_dz: leg-length limit [m].
+    """
+
+    k_dcm: float = 2.0
+    max_shift: float = 0.0
+    ankle_pitch: float = 1.0
+    ankle_roll: float = 4.0
+    ankle_leak: float = 2.0
+    swing_leak: float = 0.05
+    max_ankle: float = 0.15
+    gyro_pitch: float = 0.0
+    gyro_roll: float = 0.0
+    tau_v: float = 0.01
+    min_load: float = 0.2
+    margin: float = 0.005
+    min_force: float = 5.0
+    force_diff: float = 0.0005
+    force_leak: float = 1.0
+    max_dz: float = 0.015
+
+    def __post_init__(self) -> None:
+        check_range("k_dcm", self.k_dcm, 1.0, 20.0, "", lo_open=True)
+        for name in ("max_shift", "ankle_pitch", "ankle_roll", "max_ankle", "gyro_pitch",
+                     "gyro_roll", "margin", "min_force", "force_diff", "max_dz"):
+            check_range(name, getattr(self, name), 0.0, None, "")
+        for name in ("ankle_leak", "swing_leak", "tau_v", "force_leak"):
+            check_range(name, getattr(self, name), 0.0, None, "s", lo_open=True)
+        check_range("min_load", self.min_load, 0.0, 1.0, "")
+
+
+@dataclass(frozen=True)
+class Sensors:
+    """Sensor readings of b episodes.
+
+    Attributes:
+        R: (b, 3, 3) torso orientation from the IMU. gyro: (b, 3) [rad/s] in the torso frame.
+        q: (b, J) encoder angles [rad] (hinge order). touch: (b, 2, 4) zone forces [N].
+    """
+
+    R: np.ndarray
+    gyro: np.ndarray
+    q: np.ndarray
+    touch: np.ndarray
+
+
+@dataclass(frozen=True)
+class Geometry:
+    """Foot geometry of the robot: touch-zone corners ``points (2, 4, 2)`` [m] in the foot frame
+    and the sole box ``lo (2,)``, ``hi (2,)`` [m] (x back/front, y right/left, both feet), and the
+    hinge indices of the ankle pitch/roll joints ``ankle (2, 2)`` (foot, [pitch, roll])."""
+
+    points: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+    ankle: np.ndarray
+
+
+@functools.cache
+def foot_geometry(robot: Robot) -> Geometry:
+    """Touch-zone corners, sole boxes and ankle hinges of ``robot``."""
+    c = robot.constants
+    points = np.stack([robot.touch_points(s)[:, :2] for s in ("left", "right")])
+    lo = np.array([[-c.SOLE_BACK, -c.SOLE_INNER], [-c.SOLE_BACK, -c.SOLE_OUTER]])
+    hi = np.array([[c.SOLE_FRONT, c.SOLE_OUTER], [c.SOLE_FRONT, c.SOLE_INNER]])
+    ankle = np.array([[robot.tree.joint(c.LEG_JOINTS[s][4]), robot.tree.joint(c.LEG_JOINTS[s][5])]
+                      for s in ("left", "right")])
+    return Geometry(points, lo, hi, ankle)
+
+
+class BalanceController:
+    """The laws of the module docstring for a batch of B walks sharing one control clock.
+
+    ``refs`` are stacked :class:`BalanceReference` arrays (B, N, ...); :meth:`step` returns the
+    hinge-angle offsets (b, J) [rad] to add to the planned targets of walk sample ``i``.
+    """
+
+    def __init__(self, refs: list[BalanceReference], geometry: Geometry, gains: BalanceGains,
+                 dt: float) -> None:
+        self.g, self.geo, self.dt = gains, geometry, dt
+        unique: dict[int, int] = {}
+        for r in refs:  # episodes sharing one plan (e.g. pushed copies) share its references
+            unique.setdefault(id(r), len(unique))
+        firsts = {i: r for r in refs for k, i in [(id(r), unique[id(r)])]}
+        order = [firsts[i] for i in range(len(unique))]
+        self.which = np.array([unique[id(r)] for r in refs])
+        self.ref = {k: np.stack([getattr(r, k) for r in order]) for k in (
+            "q", "com_t", "foot_t", "J_com", "J_foot", "dq_dcom", "dq_dfoot", "com", "com_vel", "zmp",
+            "feet", "omega", "support")}
+        B = len(refs)
+        self.shift = np.zeros((B, 2))
+        self.shift_vel = np.zeros((B, 2))
+        self.ankle = np.zeros((B, 2, 2))
+        self.vel = np.zeros((B, 2))
+        self.dz = np.zeros(B)
+        self.c_prev: np.ndarray | None = None
+
+    def step(self, i: int, active: np.ndarray, s: Sensors) -> np.ndarray:
+        g, dt, a = self.g, self.dt, active
+        u = self.which[a]
+        r = {k: v[u, i] for k, v in self.ref.items()}  # sample i of each active episode
+        dq = s.q - r["q"]
+        c_t = r["com_t"] + np.einsum("bkj,bj->bk", r["J_com"], dq)
+        f_t = r["foot_t"] + np.einsum("bfkj,bj->bfk", r["J_foot"], dq)
+        c_f = r["feet"] + np.einsum("bkl,bfl->bfk", s.R, c_t[:, None] - f_t)  # (b, 2, 3)
+        F = s.touch.sum(axis=2)  # (b, 2)
+        total = F.sum(axis=1, keepdims=True)
+        w = np.where(total > g.min_force, F / np.maximum(total, 1e-9), 0.5)
+        c = np.einsum("bf,bfk->bk", w, c_f)[:, :2]
+        if self.c_prev is None:
+            self.c_prev = np.zeros((len(self.shift), 2, 3))
+            self.c_prev[a] = c_f
+        raw_v = np.einsum("bf,bfk->bk", w, (c_f - self.c_prev[a]) / dt)[:, :2]
+        self.c_prev[a] = c_f
+        alpha = dt / (g.tau_v + dt)
+        self.vel[a] += alpha * (raw_v - self.vel[a])
+        om = r["omega"][:, None]
+        dc = c - r["com"][:, :2]
+        e = dc + (self.vel[a] - r["com_vel"][:, :2]) / om
+        dp = g.k_dcm * e  # p_d - p_ref
+        # 2. CoM shift through the pendulum with the desired ZMP
+        acc = om**2 * (dc - dp)
+        self.shift_vel[a] += dt * acc
+        self.shift[a] += dt * self.shift_vel[a]
+        norm = np.linalg.norm(self.shift[a], axis=1, keepdims=True)
+        over = norm > g.max_shift
+        if over.any():
+            self.shift[a] = np.where(over, self.shift[a] * g.max_shift / np.maximum(norm, 1e-12), self.shift[a])
+            self.shift_vel[a] = np.where(over, 0.0, self.shift_vel[a])
+        # 3. ankle admittance from each foot's measured CoP
+        p_d = r["zmp"] + dp
+        with np.errstate(invalid="ignore", divide="ignore"):
+            cop = np.einsum("bfz,fzk->bfk", s.touch, self.geo.points) / F[..., None]
+        target = np.clip(p_d[:, None] - r["feet"][:, :, :2], self.geo.lo + g.margin,
+                         self.geo.hi - g.margin)
+        err = np.nan_to_num(target - cop)
+        loaded = w > g.min_load
+        single = loaded.sum(axis=1, keepdims=True) == 1
+        ank = self.ankle[a]
+        rate = np.zeros_like(ank)
+        rate[..., 0] = g.ankle_pitch * err[..., 0]
+        rate[..., 1] = np.where(single, -g.ankle_roll * err[..., 1], 0.0)
+        leak = np.where(loaded, 1.0 / g.ankle_leak, 1.0 / g.swing_leak)[..., None]
+        ank = ank + dt * (np.where(loaded[..., None], rate, 0.0) - leak * ank)
+        self.ankle[a] = np.clip(ank, -g.max_ankle, g.max_ankle)
+        # 4. gyro damping on the loaded ankles
+        damp = np.stack([g.gyro_pitch * s.gyro[:, 1:2] * w, -g.gyro_roll * s.gyro[:, 0:1] * w], axis=2)
+        # 5. foot-force difference control
+        feet_xy = r["feet"][:, :, :2]
+        seg = feet_xy[:, 0] - feet_xy[:, 1]
+        alpha = np.clip(np.einsum("bk,bk->b", p_d - feet_xy[:, 1], seg)
+                        / np.maximum(np.einsum("bk,bk->b", seg, seg), 1e-9), 0.0, 1.0)
+        sup = r["support"]
+        alpha = np.where(sup == 1, 1.0, np.where(sup == 2, 0.0, alpha))
+        tot = total[:, 0]
+        diff_err = (F[:, 0] - F[:, 1]) - (2.0 * alpha - 1.0) * tot
+        on = tot > g.min_force
+        dz = self.dz[a] + dt * (np.where(on, g.force_diff * diff_err, 0.0) - self.dz[a] / g.force_leak)
+        self.dz[a] = np.clip(dz, -g.max_dz, g.max_dz)
+        out = np.einsum("bjk,bk->bj", r["dq_dcom"], self.shift[a])
+        out += np.einsum("bjk,bk->bj", r["dq_dfoot"],
+                         0.5 * self.dz[a][:, None] * np.array([1.0, -1.0]))
+        ankle_total = self.ankle[a] + damp
+        for f in range(2):
+            for k in range(2):
+                out[:, self.geo.ankle[f, k]] += ankle_total[:, f, k]
+        return out

@@ -1,0 +1,155 @@
+"""What the balance controller needs from a planned walk, precomputed per control sample (NumPy).
+
+For every control sample ``i`` of the plan (N of them), with the planned hinge angles ``q_i``:
+
+* ``com_t[i]`` (3,) and ``foot_t[i]`` (2, 3): the whole-body CoM and the two foot-frame origins in
+  the **torso frame** (forward kinematics of every link), and their Jacobians ``J_com[i]`` (3, J)
+  and ``J_foot[i]`` (2, 3, J) with respect to the leg hinge angles, from the same forward
+  kinematics: for hinge j at ``o_j`` with axis ``a_j``, ``dc/dq_j = (m_j / M) a_j x (c_j - o_j)``
+  (``m_j``, ``c_j`` the mass and CoM of the links it moves) and ``dp_f/dq_j = a_j x (p_f - o_j)``
+  for the hinges of foot f's leg.
+  The estimator linearises around the plan: ``c_t(q) = com_t + J_com (q - q_i)``; with the
+  600 N m/rad leg servos the joints stay within ~2 mrad of the plan (tracking_rms_rad), where the
+  linearisation error is ~1e-6 m.
+* ``dq_dcom[i]`` (J, 2): the hinge motion that moves the whole-body CoM by a unit horizontal
+  vector with both feet fixed and the torso upright (the legs' IK at the torso shifted by 1 mm in
+  x and y, divided by the CoM shift it produced). The controller's CoM shift is realised as
+  ``dq = dq_dcom @ dc``: a linearised IK correction.
+* ``dq_dfoot[i]`` (J, 2): the hinge motion that raises the left / right foot by a unit height
+  relative to the torso (the leg's IK at the foot raised by 1 mm): a leg-length change, used by
+  the foot-force difference control.
+* the plan's CoM (position, velocity), ZMP, feet and support phase, and the pendulum frequency
+  ``omega = sqrt(g / (z_com - z_sole))`` [1/s].
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from zmpwalk.gait import WalkPlan
+from zmpwalk.robot import Robot, rot_z
+from zmpwalk.robot.kinematics import com_sum, forward_kinematics, site_pose
+from zmpwalk.robot.whole_body import solve_legs
+
+GRAVITY = 9.81
+#: Finite-difference step of the torso shift and foot lift [m].
+H_P = 1e-3
+
+
+@dataclass(frozen=True, eq=False)
+class BalanceReference:
+    """Per-sample references of one planned walk (N samples, J hinges, see the module docstring).
+
+    Attributes:
+        q: (N, J) planned hinge angles [rad]. com_t: (N, 3) [m]. foot_t: (N, 2, 3) [m] (left, right).
+        J_com: (N, 3, J) [m/rad]. J_foot: (N, 2, 3, J) [m/rad]. dq_dcom: (N, J, 2) [rad/m].
+        dq_dfoot: (N, J, 2) [rad/m] (left, right foot height).
+        com: (N, 3) planned CoM [m]; com_vel: (N, 3) [m/s]; zmp: (N, 2) [m]; feet: (N, 2, 3) [m].
+        support: (N,) support codes (0 double, 1 left, 2 right). omega: (N,) [1/s].
+        leg_hinges: (L,) hinge indices of the leg joints (the only ones the Jacobians cover).
+    """
+
+    q: np.ndarray
+    com_t: np.ndarray
+    foot_t: np.ndarray
+    J_com: np.ndarray
+    J_foot: np.ndarray
+    dq_dcom: np.ndarray
+    dq_dfoot: np.ndarray
+    com: np.ndarray
+    com_vel: np.ndarray
+    zmp: np.ndarray
+    feet: np.ndarray
+    support: np.ndarray
+    omega: np.ndarray
+    leg_hinges: np.ndarray
+
+
+def _jacobians(robot: Robot, q: np.ndarray, legs: np.ndarray):
+    """Torso-frame CoM (N, 3), feet (N, 2, 3) and their hinge Jacobians (N, 3, J), (N, 2, 3, J)."""
+    tree = robot.tree
+    poses = forward_kinematics(tree, q)
+    n, J = q.shape
+    nb = len(tree.body_names)
+    p = np.zeros((n, nb, 3))
+    R = np.zeros((n, nb, 3, 3))
+    p[:, poses.index], R[:, poses.index] = poses.p, poses.R
+    mass = tree.mass
+    x = p + np.einsum("nbij,bj->nbi", R, tree.com)  # link CoMs
+    sub_m = mass.astype(float).copy()
+    sub_mx = mass[None, :, None] * x
+    for b in range(nb - 1, 0, -1):  # bodies come after their parents
+        par = int(tree.parent[b])
+        sub_m[par] += sub_m[b]
+        sub_mx[:, par] += sub_mx[:, b]
+    M = robot.total_mass
+    com = sub_mx[:, 0] / M
+    feet, J_foot = [], np.zeros((n, 2, 3, J))
+    J_com = np.zeros((n, 3, J))
+    body_of = {int(tree.joint_index[b]): b for b in range(nb) if tree.joint_index[b] >= 0}
+    for f, side in enumerate(("left", "right")):
+        fb, off = tree.sites[robot.constants.FOOT_SITES[side]]
+        pf = p[:, fb] + R[:, fb] @ off
+        feet.append(pf)
+        chain = set()
+        b = fb
+        while b > 0:
+            chain.add(b)
+            b = int(tree.parent[b])
+        for j in legs:
+            b = body_of[int(j)]
+            if b in chain:
+                a = R[:, b] @ tree.axis[b]
+                J_foot[:, f, :, j] = np.cross(a, pf - p[:, b])
+    for j in legs:
+        b = body_of[int(j)]
+        a = R[:, b] @ tree.axis[b]
+        J_com[:, :, j] = sub_m[b] / M * np.cross(a, sub_mx[:, b] / sub_m[b] - p[:, b])
+    return com, np.stack(feet, axis=1), J_com, J_foot
+
+
+def _com_and_feet(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Torso-frame CoM (N, 3) and foot-frame origins (N, 2, 3) of hinge angles q (N, J)."""
+    poses = forward_kinematics(robot.tree, q)
+    feet = np.stack([site_pose(robot.tree, poses, robot.constants.FOOT_SITES[s])[0]
+                     for s in ("left", "right")], axis=1)
+    return com_sum(robot.tree, q) / robot.total_mass, feet
+
+
+def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
+                      p_world_torso: np.ndarray) -> BalanceReference:
+    """References of ``plan`` whose IK gave hinge angles ``q (N, J)`` at torso positions (N, 3)."""
+    s = plan.samples()
+    q = np.asarray(q, float)
+    n, J = q.shape
+    c = robot.constants
+    legs = np.array(sorted(robot.tree.joint(j) for side in ("left", "right")
+                           for j in c.LEG_JOINTS[side]))
+    com_t, foot_t, J_com, J_foot = _jacobians(robot, q, legs)
+    R_l, R_r = rot_z(s.left_yaw), rot_z(s.right_yaw)
+    hyp = np.zeros(n) if robot.shared_hip_yaw_pitch else None
+    base = p_world_torso + com_t  # world CoM (torso upright)
+    dq = np.zeros((n, J, 2))
+    dc = np.zeros((n, 2, 2))
+    for k in range(2):
+        shift = np.zeros(3)
+        shift[k] = H_P
+        qs = solve_legs(robot, p_world_torso + shift, np.eye(3), s.left_pos, R_l, s.right_pos, R_r,
+                        q_upper=q, hip_yaw_pitch=hyp).q
+        dq[:, :, k] = (qs - q) / H_P
+        dc[:, :, k] = ((p_world_torso + shift + _com_and_feet(robot, qs)[0] - base)[:, :2]) / H_P
+    dq_dcom = dq @ np.linalg.inv(dc)
+    up = np.array([0.0, 0.0, H_P])
+    dq_dfoot = np.stack([
+        (solve_legs(robot, p_world_torso, np.eye(3), s.left_pos + (side == 0) * up, R_l,
+                    s.right_pos + (side == 1) * up, R_r, q_upper=q, hip_yaw_pitch=hyp).q - q) / H_P
+        for side in (0, 1)], axis=2)
+    z = s.com_pos[:, 2] - 0.5 * (s.left_pos[:, 2] + s.right_pos[:, 2])
+    return BalanceReference(
+        q=q, com_t=com_t, foot_t=foot_t, J_com=J_com, J_foot=J_foot, dq_dcom=dq_dcom, dq_dfoot=dq_dfoot,
+        com=s.com_pos, com_vel=s.com_vel, zmp=s.zmp,
+        feet=np.stack([s.left_pos, s.right_pos], axis=1), support=np.asarray(s.support),
+        omega=np.sqrt(GRAVITY / z), leg_hinges=legs,
+    )

@@ -1,0 +1,177 @@
+"""Closed-loop (or disturbed open-loop) walking episodes on the batched stepper.
+
+:func:`simulate_feedback` runs prepared episodes of one robot and length through
+:func:`zmpwalk.sim.stepper.run_batch`, one control period (5 ms, 5 physics steps) per call. Each
+period the :class:`~zmpwalk.balance.BalanceController` (``feedback=True``) reads the robot's own
+sensors of the whole batch (IMU ``imu_quat`` and ``imu_gyro`` at the ``imu`` site, the hinge
+encoders, the 8 touch zones) and returns joint-target offsets, added to the planned servo targets
+with the servo's first-order hold and velocity feed-forward (:mod:`zmpwalk.sim.servo`): the offset
+ramps from its previous to its new value over the period. Without feedback the planned inputs are
+replayed in chunks of :data:`OPEN_LOOP_CHUNK` periods. Pushes (:class:`~zmpwalk.sim.disturbance.Push`)
+enter as the torso's ``xfrc_applied``; per-episode model variants carry mass and friction errors.
+
+Encoder readings are the hinge entries of the state at the start of the period; the IMU and touch
+readings are one physics step (1 ms) older (the rollout's sensor timing). The feedback starts with
+the planned walk (the keyframe prelude runs open loop). An episode leaves the batch when it falls
+(after the prelude); its terms are then measured up to the fall.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import mujoco
+import numpy as np
+
+from zmpwalk.balance import (
+    BalanceController,
+    BalanceGains,
+    Sensors,
+    balance_reference,
+    foot_geometry,
+)
+from zmpwalk.errors import InvalidParameter, SimulationError
+from zmpwalk.robot.sensor_names import GYRO_SENSOR, IMU_QUAT_SENSOR, TOUCH_SENSORS
+from zmpwalk.sim.disturbance import Push, torso_body
+from zmpwalk.sim.episode import (
+    FALL_HEIGHT,
+    EpisodeResult,
+    PreparedEpisode,
+    _failed,
+    _initial_state,
+    _measure,
+)
+from zmpwalk.sim.model import SimModel
+from zmpwalk.sim.stepper import Observation, control_size, run_batch
+
+#: Periods per rollout call without feedback (0.25 s).
+OPEN_LOOP_CHUNK = 50
+
+
+def quat_to_matrix(q: np.ndarray) -> np.ndarray:
+    """Rotation matrices (b, 3, 3) of unit quaternions (b, 4) ``(w, x, y, z)``."""
+    w, x, y, z = np.moveaxis(np.asarray(q, float), -1, 0)
+    return np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
+        np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
+        np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
+    ], -2)
+
+
+class SensorReader:
+    """Reads :class:`~zmpwalk.balance.Sensors` from state and sensordata rows of a batch."""
+
+    def __init__(self, sm: SimModel) -> None:
+        self.quat = slice(sm.sensor[IMU_QUAT_SENSOR][0], sm.sensor[IMU_QUAT_SENSOR][0] + 4)
+        self.gyro = slice(sm.sensor[GYRO_SENSOR][0], sm.sensor[GYRO_SENSOR][0] + 3)
+        self.touch = np.array([[sm.sensor[n][0] for n in TOUCH_SENSORS[s]] for s in ("left", "right")])
+        self.hinges = slice(1 + 7, 1 + sm.model.nq)  # state = [time, qpos (free joint first), ...]
+
+    def __call__(self, state: np.ndarray, sens: np.ndarray) -> Sensors:
+        return Sensors(R=quat_to_matrix(sens[:, self.quat]), gyro=sens[:, self.gyro],
+                       q=state[:, self.hinges], touch=sens[:, self.touch])
+
+
+def _push_table(pushes: Sequence[Sequence[Push]], p0: int, sim_dt: float):
+    """Per-episode push windows as (episode, first step, end step, force) rows."""
+    rows = []
+    for b, ps in enumerate(pushes):
+        for p in ps:
+            eps = 1e-9
+            first = p0 + int(np.ceil(p.t / sim_dt - eps))
+            end = p0 + int(np.ceil((p.t + p.duration) / sim_dt - eps))
+            rows.append((b, first, end, np.array(p.force)))
+    return rows
+
+
+def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = True,
+                      gains: BalanceGains | None = None,
+                      pushes: Sequence[Sequence[Push]] | None = None,
+                      models: Sequence[mujoco.MjModel] | None = None, nthread: int = 1,
+                      record: bool = False) -> list[EpisodeResult]:
+    """Simulate episodes of one robot and length with (or without) balance feedback.
+
+    Args:
+        prepared: episodes with equal robot and input length.
+        feedback: run the balance controller (else replay the planned inputs).
+        gains: controller gains (default :class:`BalanceGains`).
+        pushes: per-episode pushes (times from the start of the walk).
+        models: per-episode model variants (same sizes); default the robot's model.
+        nthread: rollout threads (results do not depend on it). record: keep trajectories.
+    """
+    if not prepared:
+        return []
+    sm = prepared[0].sm
+    if any(p.sm is not sm or p.servo.u.shape != prepared[0].servo.u.shape for p in prepared):
+        raise InvalidParameter("simulate_feedback() needs episodes of one robot and one length")
+    B, m = len(prepared), sm.model
+    pushes = [()] * B if pushes is None else [tuple(p) for p in pushes]
+    models = [m] * B if models is None else list(models)
+    if len(pushes) != B or len(models) != B:
+        raise InvalidParameter(f"{len(pushes)} push lists and {len(models)} models for {B} "
+                               "episodes; expected one each")
+    K, n_pre = sm.n_substeps, prepared[0].n_pre
+    p0 = n_pre * K
+    u = np.stack([p.servo.u for p in prepared])  # (B, T, U)
+    n_periods = u.shape[1] // K
+    nu, nc = m.nu, control_size(m)
+    force_cols = slice(nu + 6 * torso_body(sm), nu + 6 * torso_body(sm) + 3)
+    table = _push_table(pushes, p0, sm.sim_dt)
+    gains = gains or BalanceGains()
+    ratio = (sm.kv / sm.kp)[None, None, :]
+    act_cols = [sm.robot.tree.joint(j) for j in sm.robot.constants.ACTUATOR_JOINTS.values()]
+    frac = (np.arange(K) / K)[None, :, None]
+    if feedback:
+        cache: dict[int, object] = {}
+        for p in prepared:  # once per distinct plan (pushed copies share theirs)
+            if id(p) not in cache:
+                cache[id(p)] = balance_reference(sm.robot, p.plan, p.targets.q, p.targets.p_world_torso)
+        refs = [cache[id(p)] for p in prepared]
+        ctl = BalanceController(refs, foot_geometry(sm.robot), gains, sm.ctrl_dt)
+        read = SensorReader(sm)
+        n_walk = refs[0].q.shape[0]
+    offset = np.zeros((B, nu))
+
+    def controller(obs: Observation, n: int) -> np.ndarray:
+        a, i0 = obs.active, obs.period * K
+        out = np.zeros((len(a), n * K, nc))
+        out[..., :nu] = u[a, i0:i0 + n * K]
+        j = obs.period - n_pre
+        if feedback and 0 <= j < n_walk:
+            new = ctl.step(j, a, read(obs.state, obs.sensordata))[:, act_cols]
+            d = new - offset[a]
+            out[..., :nu] += offset[a][:, None] + frac * d[:, None] + ratio * (d / sm.ctrl_dt)[:, None]
+            offset[a] = new
+        elif feedback:
+            out[..., :nu] += offset[a][:, None]
+        if table:
+            pos = {int(b): r for r, b in enumerate(a)}
+            for b, first, end, f in table:
+                r = pos.get(b)
+                lo, hi = max(first, i0), min(end, i0 + n * K)
+                if r is not None and lo < hi:
+                    out[r, lo - i0:hi - i0, force_cols] += f
+        return out
+
+    t_walk = p0 * sm.sim_dt
+    za, pz = sm.sensor["torso_zaxis"][0] + 2, sm.sensor["torso_pos"][0] + 2
+
+    def stop(state: np.ndarray, sens: np.ndarray) -> np.ndarray:
+        walking = state[..., 0] > t_walk
+        return (walking & ((sens[..., za] < 0.6) | (sens[..., pz] < FALL_HEIGHT))).any(axis=1)
+
+    init = np.repeat(_initial_state(prepared[0].spec.robot)[None], B, axis=0)
+    try:
+        tr = run_batch(models, init, controller, n_periods, K, nthread=nthread,
+                       chunk_periods=1 if feedback else OPEN_LOOP_CHUNK, stop=stop)
+    except SimulationError as exc:
+        return [_failed(p.spec, exc) for p in prepared]
+    out = []
+    for b, p in enumerate(prepared):
+        n = int(tr.n_steps[b])
+        res = _measure(p, tr.state[b, :n], tr.sensordata[b, :n], record)
+        if res.status == "ok":
+            res.terms["feedback"] = bool(feedback)
+            res.terms["pushes"] = [q.as_dict() for q in pushes[b]]
+        out.append(res)
+    return out

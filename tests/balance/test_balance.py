@@ -1,0 +1,92 @@
+"""Balance references and laws (pure NumPy): exact on the plan, Jacobians, signs, validation."""
+
+import numpy as np
+import pytest
+
+from zmpwalk.balance import (
+    BalanceController,
+    BalanceGains,
+    Sensors,
+    balance_reference,
+    foot_geometry,
+)
+from zmpwalk.balance.reference import _com_and_feet, _jacobians
+from zmpwalk.errors import InvalidParameter
+from zmpwalk.robot import get_robot
+from zmpwalk.walking import WalkSpec, prepare_walk
+
+
+@pytest.fixture(scope="module", params=["nao-v5", "nao-rcss3d"])
+def walk(request):
+    robot = get_robot(request.param)
+    w = prepare_walk(WalkSpec(request.param, 0.06, 0.6, duration=4.0))
+    return robot, w, balance_reference(robot, w.plan, w.targets.q, w.targets.p_world_torso)
+
+
+def _geometry(robot):
+    return foot_geometry(robot)
+
+
+def test_jacobians_match_finite_differences(walk):
+    robot, w, ref = walk
+    q = w.targets.q[::100]
+    com, feet, J_com, J_foot = _jacobians(robot, q, ref.leg_hinges)
+    h = 1e-6
+    for j in ref.leg_hinges:
+        qp, qm = q.copy(), q.copy()
+        qp[:, j] += h
+        qm[:, j] -= h
+        (cp, fp), (cm, fm) = _com_and_feet(robot, qp), _com_and_feet(robot, qm)
+        assert np.abs(J_com[:, :, j] - (cp - cm) / (2 * h)).max() < 1e-8  # measured 2e-11
+        assert np.abs(J_foot[:, :, :, j] - (fp - fm) / (2 * h)).max() < 1e-8
+
+
+def test_on_the_plan_the_estimate_is_the_planned_com(walk):
+    robot, w, ref = walk
+    ctl = BalanceController([ref], _geometry(robot), BalanceGains(), 0.005)
+    i = 40  # standing, both feet loaded equally
+    touch = np.full((1, 2, 4), 6.5)
+    s = Sensors(R=np.eye(3)[None], gyro=np.zeros((1, 3)), q=ref.q[i][None], touch=touch)
+    ctl.step(i, np.array([0]), s)
+    out = ctl.step(i, np.array([0]), s)
+    # the IK placed the whole-body CoM on the plan: the DCM error is the plan's own velocity
+    # term only (standing: < 1e-3 m/s), so no CoM shift and no force-difference action
+    assert np.abs(ctl.vel[0]).max() < 1e-9
+    assert np.abs(ctl.dz).max() < 1e-6
+    assert np.abs(out).max() < 0.01
+
+
+def test_ankle_admittance_signs(walk):
+    robot, w, ref = walk
+    geo = _geometry(robot)
+    ctl = BalanceController([ref], geo, BalanceGains(), 0.005)
+    i = np.flatnonzero(ref.support == 1)[5]  # left single support
+    touch = np.zeros((1, 2, 4))
+    touch[0, 0, 2:] = 25.0  # all load on the left heel: the CoP is behind the desired one
+    s = Sensors(R=np.eye(3)[None], gyro=np.zeros((1, 3)), q=ref.q[i][None], touch=touch)
+    out = ctl.step(i, np.array([0]), s)
+    pitch, roll = geo.ankle[0]
+    assert out[0, pitch] > 0  # toes pressed: the CoP moves forward
+    touch[0, 0] = [25.0, 0.0, 25.0, 0.0]  # all on the left edge of the left sole
+    ctl2 = BalanceController([ref], geo, BalanceGains(), 0.005)
+    out = ctl2.step(i, np.array([0]), Sensors(R=np.eye(3)[None], gyro=np.zeros((1, 3)),
+                                                q=ref.q[i][None], touch=touch))
+    assert out[0, roll] > 0  # the left edge lifted: the CoP moves right, towards the target
+
+
+def test_force_difference_raises_the_overloaded_foot(walk):
+    robot, w, ref = walk
+    ctl = BalanceController([ref], _geometry(robot), BalanceGains(force_diff=0.001), 0.005)
+    i = 40  # standing: the desired split is near even
+    touch = np.zeros((1, 2, 4))
+    touch[0, 0] = 10.0  # left 40 N, right 12 N
+    touch[0, 1] = 3.0
+    ctl.step(i, np.array([0]), Sensors(np.eye(3)[None], np.zeros((1, 3)), ref.q[i][None], touch))
+    assert ctl.dz[0] > 0
+
+
+def test_gains_are_validated():
+    with pytest.raises(InvalidParameter, match=r"^k_dcm = 1 is out of range; expected 1 < k_dcm <= 20$"):
+        BalanceGains(k_dcm=1.0)
+    with pytest.raises(InvalidParameter, match=r"^ankle_pitch = -1 is out of range"):
+        BalanceGains(ankle_pitch=-1.0)
