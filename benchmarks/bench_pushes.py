@@ -1,9 +1,10 @@
 """Balance feedback on the grid: ZMP tracking, pushes, model errors, energy; feedback on vs off.
 
 Prints one JSON object (``--out`` also writes it atomically). Cells: the 12-speed grid at the
-fixed-height rule, 10 s walks, both robots; a cell is *walkable* when its open-loop walk
-(feedback off, no disturbance) stays up for the 10 s. For every walkable cell and both
-feedback modes:
+baseline fixed height (:func:`zmpwalk.sim.baseline_height.baseline_height`: the highest height at
+or below the reach rule whose open-loop walk stays up), 10 s walks, both robots; a cell is
+*walkable* when such a height exists. Both feedback modes walk at that height. For every walkable
+cell and both feedback modes:
 
 * ``tracking``: ``zmp_rms_error_m``, ``cop_in_support_ss`` (share of single-support samples with
   the CoP in the planned support polygon), ``sum_tau2``, ``fallen`` (goals: <= 10 mm, >= 99 %).
@@ -16,8 +17,8 @@ feedback modes:
   phases, per direction.
 
 The summary counts falls per table. Usage: ``python benchmarks/bench_pushes.py [--robots nao-v5]
-[--cells 0.06,0.6 0.10,0.8] [--max-impulse] [--nthread 2] [--out FILE]``. A full run is ~1 hour
-of CPU; the episodes of one robot and one feedback mode share one batched stepper call per table.
+[--cells 0.06,0.6 0.10,0.8] [--max-impulse] [--nthread 2] [--out FILE]``. Episodes of one robot
+and one feedback mode run through the batched stepper in batches of 32.
 """
 
 from __future__ import annotations
@@ -28,8 +29,11 @@ import time
 
 import numpy as np
 
+from dataclasses import replace
+
 from zmpwalk.atomic import atomic_write_text
 from zmpwalk.jsonsafe import json_safe
+from zmpwalk.sim.baseline_height import baseline_height
 from zmpwalk.sim.disturbance import Push, model_variant
 from zmpwalk.sim.episode import EpisodeSpec, prepare
 from zmpwalk.sim.feedback import simulate_feedback
@@ -67,14 +71,17 @@ def _pushes(p, force: float, direction, duration: float):
 
 
 def robot_tables(robot: str, cells, args) -> dict:
-    specs = [EpisodeSpec(robot, L, T) for L, T in cells]
+    specs = []
+    for L, T in cells:
+        b = baseline_height(EpisodeSpec(robot, L, T), nthread=args.nthread)
+        specs.append(replace(EpisodeSpec(robot, L, T), height=(b.height, 0.0, 0.0, 0.0, 0.0)))
     prepared = [prepare(s) for s in specs]
     out: dict = {"cells": [], "walkable": []}
     base = {fb: _run(prepared, feedback=fb, nthread=args.nthread) for fb in (False, True)}
     walk_idx = [i for i, r in enumerate(base[False]) if not _fall(r)]
     for i, p in enumerate(prepared):
         row = {"step_length_m": p.spec.step_length, "step_period_s": p.spec.step_period,
-               "walkable": i in walk_idx}
+               "height_m": p.spec.height[0], "walkable": i in walk_idx}
         for fb in (False, True):
             t = base[fb][i].terms
             row["on" if fb else "off"] = {k: t.get(k) for k in (

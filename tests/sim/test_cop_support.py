@@ -36,3 +36,16 @@ def test_missing_cop_counts_outside_and_fallen_samples_are_left_out():
     standing[:ss[10]] = False  # "fell" before: those samples do not count
     assert single_support_inside(plan, cop, standing) == 1.0
     assert np.isnan(single_support_inside(plan, cop[:ss[0]]))  # no single support at all
+
+
+def test_vectorised_margins_equal_the_polygon_margins():
+    from zmpwalk.gait import polygon_margin, support_polygon
+
+    plan = _plan()
+    s = plan.samples()
+    rng = np.random.default_rng(0)
+    cop = s.zmp + rng.normal(0.0, 0.05, s.zmp.shape)  # inside and outside, corners included
+    ss = np.flatnonzero(s.support != Support.DOUBLE)
+    loop = [polygon_margin(support_polygon(plan.params, int(s.support[i]), s.left_pos[i, :2],
+                                           s.right_pos[i, :2]), cop[i]) for i in ss]
+    assert np.allclose(single_support_margins(plan, cop), loop, atol=1e-12)

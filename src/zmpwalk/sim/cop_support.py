@@ -11,23 +11,27 @@ from __future__ import annotations
 
 import numpy as np
 
-from zmpwalk.gait import Support, WalkPlan, polygon_margin, support_polygon
+from zmpwalk.gait import Support, WalkPlan
 
 
 def single_support_margins(plan: WalkPlan, cop: np.ndarray, standing: np.ndarray | None = None) -> np.ndarray:
     """Signed distance [m] (> 0 inside) of the CoP ``(n, 2)`` to the planned polygon at every
-    single-support sample of the first ``n`` (where ``standing``, default all); NaN for no CoP."""
+    single-support sample of the first ``n`` (where ``standing``, default all); NaN for no CoP.
+
+    In single support the planner's polygon is the support foot's sole rectangle
+    (:func:`zmpwalk.gait.sole_corners`, axis-aligned), so the margin is the smallest of the four
+    edge distances, computed for all samples at once (equal to :func:`polygon_margin` of
+    :func:`support_polygon`, tested)."""
     s = plan.samples()
+    cop = np.asarray(cop, float)
     n = len(cop)
     keep = (s.support[:n] != Support.DOUBLE) & (np.ones(n, bool) if standing is None else standing[:n])
-    out = []
-    for i in np.flatnonzero(keep):
-        if not np.all(np.isfinite(cop[i])):
-            out.append(np.nan)
-            continue
-        poly = support_polygon(plan.params, int(s.support[i]), s.left_pos[i, :2], s.right_pos[i, :2])
-        out.append(polygon_margin(poly, cop[i]))
-    return np.array(out)
+    g = plan.params
+    foot = np.where((s.support[:n] == Support.LEFT)[:, None], s.left_pos[:n, :2], s.right_pos[:n, :2])
+    d = cop - foot - np.array([g.sole_center_x, 0.0])
+    half = np.array([0.5 * g.sole_length, 0.5 * g.sole_width])
+    margin = np.min(half - np.abs(d), axis=1)
+    return margin[keep]
 
 
 def single_support_inside(plan: WalkPlan, cop: np.ndarray, standing: np.ndarray | None = None) -> float:
