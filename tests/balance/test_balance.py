@@ -49,10 +49,11 @@ def test_on_the_plan_the_estimate_is_the_planned_com(walk):
     s = Sensors(R=np.eye(3)[None], gyro=np.zeros((1, 3)), q=ref.q[i][None], touch=touch)
     ctl.step(i, np.array([0]), s)
     out = ctl.step(i, np.array([0]), s)
-    # the IK placed the whole-body CoM on the plan: the DCM error is the plan's own velocity
-    # term only (standing: < 1e-3 m/s), so no CoM shift and no force-difference action
+    # the IK placed the whole-body CoM on the plan: the estimate does not move (velocity 0);
+    # the even load split differs from the planned ZMP's split by < 5 % of the 52 N, so two
+    # periods of force-difference action move the legs by < 2 * 0.005 s * K_f * 2.6 N = 1.3e-5 m
     assert np.abs(ctl.vel[0]).max() < 1e-9
-    assert np.abs(ctl.dz).max() < 1e-6
+    assert np.abs(ctl.dz).max() < 1.3e-5
     assert np.abs(out).max() < 0.01
 
 

@@ -73,7 +73,7 @@ def test_simulation_failure_exits_1_after_printing(monkeypatch, capsys):
         return episode.EpisodeResult(spec, "simulation_error", "non-finite simulation state at t = 1.000 s")
 
     monkeypatch.setattr(episode, "run_episode", failing)
-    rc = main([*WALK, "--height", "0.25,0,0,0,0", "--json"])
+    rc = main([*WALK, "--height", "0.25,0,0,0,0", "--json", "--feedback", "off"])
     out, err = capsys.readouterr()
     assert rc == 1
     assert _strict_json(out)["status"] == "simulation_error"
