@@ -16,6 +16,12 @@ Prints JSON with
   minus the bare same-input rollout, one thread). ``first_prepare_s`` is the first, uncached batch: it includes
   the fixed-height rule's bisection (plan + IK per probe).
 
+* ``feedback_ratio`` (goal <= 1.5 with feedback on): ``sim.feedback.simulate_feedback`` of the
+  same prepared batch (the batched stepper, one ``mujoco.rollout`` call per 5 ms control period
+  with the balance controller of the whole batch between calls, or the planned inputs in 0.25 s
+  chunks when off; early exit; balance references and measurement included; planning excluded)
+  divided by the bare rollout of the same inputs, for ``on`` and ``off``, nthread 2 and 1.
+
 Every time is the best of ``--repeats`` interleaved rounds (after one warm-up); the 1-minute load
 average is printed because other processes on the 2 cores skew the nthread=2 numbers. Usage:
 ``python benchmarks/bench_episode.py [--robot nao-v5] [--duration 10] [--repeats 2]``
@@ -34,6 +40,7 @@ import numpy as np
 from mujoco import rollout
 
 from zmpwalk.sim.episode import prepare, run_episodes, simulate
+from zmpwalk.sim.feedback import simulate_feedback
 from zmpwalk.sim.model import load_sim_model
 from zmpwalk.walking import WalkSpec
 
@@ -100,6 +107,8 @@ def main() -> None:
         jobs[f"bare_zero{n}"] = bare(n, zero)
         jobs[f"bare_same{n}"] = bare(n, u)
         jobs[f"simulate{n}"] = lambda n=n: simulate(prepared, nthread=n)
+        jobs[f"feedback_on{n}"] = lambda n=n: simulate_feedback(prepared, feedback=True, nthread=n)
+        jobs[f"feedback_off{n}"] = lambda n=n: simulate_feedback(prepared, feedback=False, nthread=n)
     run_episodes(specs, nthread=2)  # warm-up (thread pool, caches)
     best = dict.fromkeys(jobs, float("inf"))
     for _ in range(args.repeats):  # interleaved rounds: a load change hits every job alike
@@ -130,6 +139,12 @@ def main() -> None:
         "overhead_ratio_goal": 1.3,
         "overhead_ratio_same_input": episodes[2] / bare_same[2],
         "overhead_ratio_nthread1": episodes[1] / bare_zero[1],
+        "feedback_ratio": {mode: best[f"feedback_{mode}2"] / bare_same[2] for mode in ("on", "off")},
+        "feedback_ratio_goal": 1.5,
+        "feedback_ratio_nthread1": {mode: best[f"feedback_{mode}1"] / bare_same[1]
+                                    for mode in ("on", "off")},
+        "feedback_s": {f"{mode}_nthread{n}": best[f"feedback_{mode}{n}"] for mode in ("on", "off")
+                       for n in (1, 2)},
         "run_episodes_s": {str(n): v for n, v in episodes.items()},
         "bare_rollout_zero_ctrl_s": {str(n): v for n, v in bare_zero.items()},
         "bare_rollout_same_input_s": {str(n): v for n, v in bare_same.items()},
