@@ -26,10 +26,9 @@ from __future__ import annotations
 import argparse
 import json
 import time
+from dataclasses import replace
 
 import numpy as np
-
-from dataclasses import replace
 
 from zmpwalk.atomic import atomic_write_text
 from zmpwalk.jsonsafe import json_safe
