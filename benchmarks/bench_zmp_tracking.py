@@ -1,14 +1,16 @@
 """How well the simulated walk puts its CoP where it planned its ZMP, over the paper's grid.
 
 For every cell (step lengths 0.06/0.10/0.14/0.18 m x periods 0.4/0.6/0.8 s, both robots) and every
-*mode* (a set of :class:`zmpwalk.walking.WalkSpec` fields; default ``pendulum``: multibody off,
-``multibody``: multibody on), open-loop unless a mode says otherwise, 10 s walks:
+*mode* (a set of :class:`zmpwalk.walking.WalkSpec` fields, plus ``feedback``: the closed-loop
+balance of :func:`zmpwalk.sim.feedback.simulate_feedback`; default modes ``pendulum``: multibody
+off, ``multibody``: multibody on, ``feedback``: multibody on with feedback), 10 s walks:
 
 * the planned whole-body ZMP's max distance from the reference before and after the multi-body
   correction (:func:`zmpwalk.walking.multibody.correct_plan`, pure NumPy, at the rule height);
 * at two fixed heights, ``rule`` (the reach rule, the same height for every mode) and
-  ``baseline`` (:func:`zmpwalk.sim.baseline_height.baseline_height` of that mode: the highest 2 mm
-  step at or below the rule whose walk stays up): ``walks`` (status ok, no fall),
+  ``baseline`` (:func:`zmpwalk.sim.baseline_height.baseline_height` of that mode's plan: the
+  highest 2 mm step at or below the rule whose open-loop walk stays up, as ``zmpwalk walk``
+  uses it with and without feedback): ``walks`` (status ok, no fall),
   ``zmp_rms_error_m`` (measured CoP vs planned ZMP reference, up to a fall),
   ``ss_cop_inside`` (fraction of single-support samples with the CoP inside the planned support
   polygon, :mod:`zmpwalk.sim.cop_support`), ``sum_tau2``, ``distance_m``;
@@ -22,8 +24,7 @@ Prints one JSON object (also written atomically with ``--out``). Usage::
         [--mode NAME:field=value,...]... [--nthread 2] [--duration 10]
 
 ``--mode`` replaces the default modes, e.g. ``--mode open:multibody=off`` ``--mode
-fb:multibody=on,feedback=on`` once the WalkSpec has a ``feedback`` field (values: on/off,
-true/false, numbers). The recorded walks run in one rollout per robot and length over
+fb:multibody=on,feedback=on`` (values: on/off, true/false, numbers). The recorded walks run in one rollout per robot and length over
 ``--nthread`` threads, the rule walk once when it is also the baseline.
 """
 
@@ -50,7 +51,10 @@ from zmpwalk.walking.multibody import correct_plan
 
 LENGTHS = (0.06, 0.10, 0.14, 0.18)
 PERIODS = (0.4, 0.6, 0.8)
-DEFAULT_MODES = {"pendulum": {"multibody": False}, "multibody": {"multibody": True}}
+DEFAULT_MODES = {"pendulum": {"multibody": False}, "multibody": {"multibody": True},
+                 "feedback": {"multibody": True, "feedback": True}}
+#: Mode keys that are simulation options, not WalkSpec fields.
+SIM_OPTIONS = ("feedback",)
 
 
 def _value(text: str):
@@ -68,7 +72,7 @@ def _value(text: str):
 def parse_mode(text: str) -> tuple[str, dict]:
     """``NAME:field=value,...`` -> ``(NAME, {field: value})`` (fields checked against WalkSpec)."""
     name, _, rest = text.partition(":")
-    fields = {f.name for f in dataclasses.fields(WalkSpec)}
+    fields = {f.name for f in dataclasses.fields(WalkSpec)} | set(SIM_OPTIONS)
     out = {}
     for item in filter(None, (s.strip() for s in rest.split(","))):
         key, _, val = item.partition("=")
@@ -79,8 +83,16 @@ def parse_mode(text: str) -> tuple[str, dict]:
     return name.strip(), out
 
 
-def _rows(specs: list[WalkSpec], nthread: int) -> list[dict]:
-    """One table row per spec; the episodes of one robot run in one rollout over ``nthread``."""
+def _simulate(prepared, nthread: int, feedback: bool):
+    if not feedback:
+        return simulate(prepared, nthread=nthread, record=True)
+    from zmpwalk.sim.feedback import simulate_feedback
+
+    return simulate_feedback(prepared, feedback=True, nthread=nthread, record=True)
+
+
+def _rows(specs: list[WalkSpec], nthread: int, feedback: bool = False) -> list[dict]:
+    """One table row per spec; the episodes of one robot run in one batch over ``nthread``."""
     out: list[dict | None] = [None] * len(specs)
     prepared, where = [], []
     for i, spec in enumerate(specs):
@@ -93,7 +105,7 @@ def _rows(specs: list[WalkSpec], nthread: int) -> list[dict]:
     for k, p in enumerate(prepared):
         groups.setdefault((p.spec.robot, p.servo.u.shape), []).append(k)
     for ks in groups.values():
-        for k, r in zip(ks, simulate([prepared[k] for k in ks], nthread=nthread, record=True), strict=True):
+        for k, r in zip(ks, _simulate([prepared[k] for k in ks], nthread, feedback), strict=True):
             out[where[k]] = _row(r)
     return out  # type: ignore[return-value]
 
@@ -135,7 +147,8 @@ def run(robots, modes: dict, duration: float, nthread: int) -> dict:
                         "planned": _planned(robot, L, T, duration), "modes": {}}
                 cells.append(cell)
                 for name, over in modes.items():
-                    spec = WalkSpec(robot, L, T, duration=duration, **over)
+                    spec = WalkSpec(robot, L, T, duration=duration,
+                                    **{k: v for k, v in over.items() if k not in SIM_OPTIONS})
                     try:
                         rule = fixed_height(robot, L, T, duration)
                     except ZmpWalkError as exc:
@@ -144,12 +157,16 @@ def run(robots, modes: dict, duration: float, nthread: int) -> dict:
                     b = baseline_height(spec, nthread=nthread)
                     cell["modes"][name] = {"rule": {"height_m": rule},
                                            "baseline": {"height_m": b.height, "search": b.as_dict()}}
+                    fb = bool(over.get("feedback", False))
                     for kind, h in (("rule", rule), ("baseline", b.height)):
-                        jobs.append((cell, name, kind, dataclasses.replace(spec, height=(h, 0.0, 0.0, 0.0, 0.0))))
+                        jobs.append((cell, name, kind, (dataclasses.replace(spec, height=(h, 0.0, 0.0, 0.0, 0.0)), fb)))
     unique = list(dict.fromkeys(j[3] for j in jobs))  # the rule is often the baseline: once
-    rows = dict(zip(unique, _rows(unique, nthread), strict=True))
-    for cell, name, kind, spec in jobs:
-        cell["modes"][name][kind].update(rows[spec])
+    rows = {}
+    for fb in (False, True):
+        todo = [u for u in unique if u[1] == fb]
+        rows.update(zip(todo, _rows([u[0] for u in todo], nthread, fb), strict=True))
+    for cell, name, kind, key in jobs:
+        cell["modes"][name][kind].update(rows[key])
     return {"cells": cells, "summary": summarise(cells, robots, modes)}
 
 
