@@ -1,0 +1,57 @@
+"""Closed-loop episodes: feedback holds a push the open-loop walk falls from, tracks the ZMP
+closer, and gives identical numbers on any thread count."""
+
+import numpy as np
+import pytest
+
+from zmpwalk.errors import InvalidParameter
+from zmpwalk.sim.disturbance import Push
+from zmpwalk.sim.episode import prepare
+from zmpwalk.sim.feedback import quat_to_matrix, simulate_feedback
+from zmpwalk.walking import WalkSpec
+
+#: nao-v5 0.10 m / 0.6 s for 5 s at the 10 s walk's reach-rule height (0.2625 m).
+SPEC = WalkSpec("nao-v5", 0.10, 0.6, height=(0.2625, 0.0, 0.0, 0.0, 0.0), duration=5.0)
+
+
+@pytest.fixture(scope="module")
+def walk():
+    return prepare(SPEC)
+
+
+def _push_time(p) -> float:
+    """Phase 5/8 of the first gait cycle after 2 s: the open-loop walk's weak phase for a
+    lateral push (measured: it falls at this phase only, of 8)."""
+    first = [f.t_land for f in p.plan.footsteps if f.t_land >= 2.0][0]
+    return first + 5 * 2 * p.spec.step_period / 8
+
+
+def test_feedback_holds_a_push_that_topples_the_open_loop_walk(walk):
+    push = [[Push(_push_time(walk), (0.0, -20.0, 0.0), 0.05)]]  # 1 N s sideways
+    off = simulate_feedback([walk], feedback=False, pushes=push)[0]
+    on = simulate_feedback([walk], feedback=True, pushes=push)[0]
+    assert off.terms["fallen"] and not on.terms["fallen"]
+    assert off.terms["time_to_fall_s"] < SPEC.duration  # measured up to the fall (early exit)
+    assert on.terms["pushes"] == [push[0][0].as_dict()] and on.terms["feedback"] is True
+
+
+def test_feedback_tracks_the_zmp_closer_and_numbers_do_not_depend_on_threads(walk):
+    off = simulate_feedback([walk], feedback=False)[0]
+    on1 = simulate_feedback([walk, walk], feedback=True, nthread=1)
+    on2 = simulate_feedback([walk, walk], feedback=True, nthread=2)
+    assert on1[0].terms == on1[1].terms == on2[0].terms == on2[1].terms  # bitwise equal
+    # measured 21.4 -> 13.8 mm RMS and 0.933 -> 0.984 of single support inside the sole
+    assert on1[0].terms["zmp_rms_error_m"] < 0.8 * off.terms["zmp_rms_error_m"]
+    assert on1[0].terms["cop_in_support_ss"] > off.terms["cop_in_support_ss"]
+    assert not on1[0].terms["fallen"]
+
+
+def test_quaternions_become_rotations():
+    q = np.array([[np.cos(0.3), 0.0, np.sin(0.3), 0.0]])  # 0.6 rad about y
+    R = quat_to_matrix(q)[0]
+    assert np.allclose(R, [[np.cos(0.6), 0, np.sin(0.6)], [0, 1, 0], [-np.sin(0.6), 0, np.cos(0.6)]])
+
+
+def test_mismatched_inputs_are_named(walk):
+    with pytest.raises(InvalidParameter, match=r"^2 push lists and 1 models for 1 episodes; expected one each$"):
+        simulate_feedback([walk], pushes=[(), ()])
