@@ -74,6 +74,8 @@ SCHEDULES = ["", "0:0.06", "1:0.06,0.6", "0:0.06,0.6; 0:0.1,0.6", "0:0.4,0.6", "
              "0:0.06,0.6;;", "0:nan,0.6", "0:0.06,0.6; 1e308:0.1,0.6"]
 SIZES = ["100x100", "0x0", "640", "axb", "-8x8", "1288x720", "640x480x3", "", "640x1e308"]
 SCHEDULERS = ["foo", "tcp://", "tcp://host", "tcp://h:0", "tcp://h:99999", "http://h:80", ""]
+PUSHES = ["", "x", "3:30,0,0", "3:1e308,0,0:0.05", "3:30,0,0:-1", "3:nan,0,0:0.05",
+          "3:30,0,0:20", "3:30,0:0.05", "3:600,0,0:0.05"]
 CHOICES = ["nao", "", "NAO-V5", "nao-v6", "x" * 50]
 #: Argument types without a pool of their own: numeric garbage any range-checked flag refuses.
 OTHER = ["nan", "inf", "1e308", "-1e308", "abc"]
@@ -108,6 +110,8 @@ def pool(action: argparse.Action) -> list[str] | None:
         return SCHEDULES
     if short == "size_arg":
         return SIZES
+    if short == "push_arg":
+        return PUSHES
     if t is None or action.help == argparse.SUPPRESS:
         return None
     return OTHER

@@ -173,7 +173,8 @@ def register(subparsers) -> None:
                    "constant-speed walks only)")
     p.add_argument("--push", type=push_arg, default=(), metavar="T:FX,FY,FZ:D;...",
                    help="external forces [N] at the torso's CoM (world frame) from T [s] after the "
-                   "walk's start for D [s], e.g. '3.0:30,0,0:0.05'")
+                   "walk's start for D [s], each |F| <= 500 N and 0 < D <= 10 s, e.g. "
+                   "'3.0:30,0,0:0.05'")
     p.add_argument("--mass-scale", type=finite_float, default=1.0, metavar="K",
                    help="torso mass and inertia scale of the simulated robot, 0.5..2 (default 1)")
     p.add_argument("--friction", type=finite_float, default=None, metavar="MU",
