@@ -10,7 +10,8 @@ cell and both feedback modes:
   the CoP in the planned support polygon), ``sum_tau2``, ``fallen`` (goals: <= 10 mm, >= 99 %).
 * ``pushes``: sagittal +-``--sagittal`` N (default 30) and lateral +-``--lateral`` N (20) for
   ``--push-duration`` s (0.05: +-1.5 N s and +-1.0 N s) at the torso's CoM, at 8 phases of one
-  gait cycle (two steps) starting at the first touch-down after 3 s; falls per direction.
+  gait cycle (two steps) starting at the first touch-down after 3 s; falls per direction within
+  :data:`AFTER_PUSH` (3 s) after the push (the walk is simulated until then).
 * ``model_errors``: torso mass x0.9 and x1.1, sole friction 0.5: fallen or not.
 * ``max_impulse`` (``--max-impulse``, on the cells named by ``--impulse-cells``): the largest impulse
   on the ladder 0.5, 1.0, ... ``--impulse-top`` N s (force scaled, 0.05 s) survived at all 8
@@ -41,15 +42,22 @@ GRID = [(L, T) for L in (0.06, 0.10, 0.14, 0.18) for T in (0.4, 0.6, 0.8)]
 DIRECTIONS = {"+x": (1.0, 0.0), "-x": (-1.0, 0.0), "+y": (0.0, 1.0), "-y": (0.0, -1.0)}
 N_PHASES = 8
 BATCH = 32  # episodes per stepper call (memory: ~25 MB each for 10 s)
+#: A pushed walk is simulated until this long after the end of its batch's last push [s] (about 5
+#: steps at 0.6 s); a fall later than that is not counted (it saves a third of the simulation).
+AFTER_PUSH = 3.0
 
 
 def _run(prepared, pushes=None, models=None, feedback=True, nthread=1):
+    """Episodes in batches; pushed ones stop :data:`AFTER_PUSH` after their batch's last push."""
     out = []
     for i in range(0, len(prepared), BATCH):
         sl = slice(i, i + BATCH)
+        until = None
+        if pushes is not None:
+            until = max(p.t + p.duration for ps in pushes[sl] for p in ps) + AFTER_PUSH
         out += simulate_feedback(prepared[sl], feedback=feedback, nthread=nthread,
                                  pushes=None if pushes is None else pushes[sl],
-                                 models=None if models is None else models[sl])
+                                 models=None if models is None else models[sl], until_s=until)
     return out
 
 

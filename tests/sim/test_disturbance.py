@@ -30,7 +30,7 @@ def test_bad_pushes_are_named(text, message):
 
 
 def test_push_wrench_rows_cover_the_push_exactly():
-    sm = load_sim_model("nao-v5")
+    sm = load_sim_model("nao-v5", 0.001)  # 1 ms physics steps, whatever the default
     w = push_wrenches(sm, [Push(0.1, (30.0, 0.0, 0.0), 0.05), Push(0.12, (0.0, 5.0, 0.0), 0.01)], 400, 100)
     b = torso_body(sm)
     on = np.flatnonzero(w[:, b, 0])

@@ -79,14 +79,14 @@ def test_a_push_in_the_controls_moves_the_torso(batch):
     K = sm.n_substeps
     torso = mujoco.mj_name2id(sm.model, mujoco.mjtObj.mjOBJ_BODY, sm.robot.constants.ROOT_BODY)
     xfrc = np.zeros((c.shape[1], sm.model.nbody, 6))
-    xfrc[:50, torso, 1] = 20.0  # 20 N sideways for 50 ms = 1 N s
+    xfrc[:50, torso, 1] = 20.0  # 20 N sideways for 50 physics steps (1 N s at 1 ms steps)
     pushed = c.copy()
     pushed[0] = pack_controls(sm.model, c[0, :, :sm.model.nu], xfrc)
     a = run_batch(sm.model, init[:1], open_loop(c[:1], K), 20, K)
     b = run_batch(sm.model, init[:1], open_loop(pushed[:1], K), 20, K)
     i = sm.sensor["torso_pos"][0] + 1
     dy = b.sensordata[0, -1, i] - a.sensordata[0, -1, i]
-    assert dy > 1e-3  # 1 N s on 5.3 kg: ~0.19 m/s, the feet hold part of it back
+    assert dy > 1e-3  # ~1 N s on 5.3 kg: ~0.19 m/s for 0.1 s, the feet hold part of it back
 
 
 def test_bad_controller_shape_is_named(batch):

@@ -88,7 +88,7 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
                       gains: BalanceGains | None = None,
                       pushes: Sequence[Sequence[Push]] | None = None,
                       models: Sequence[mujoco.MjModel] | None = None, nthread: int = 1,
-                      record: bool = False) -> list[EpisodeResult]:
+                      record: bool = False, until_s: float | None = None) -> list[EpisodeResult]:
     """Simulate episodes of one robot and length with (or without) balance feedback.
 
     Args:
@@ -98,6 +98,8 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
         pushes: per-episode pushes (times from the start of the walk).
         models: per-episode model variants (same sizes); default the robot's model.
         nthread: rollout threads (results do not depend on it). record: keep trajectories.
+        until_s: stop every episode this long after the start of the walk [s] (default: the
+            whole walk); its terms then cover the walk up to there.
     """
     if not prepared:
         return []
@@ -114,6 +116,8 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
     p0 = n_pre * K
     u = np.stack([p.servo.u for p in prepared])  # (B, T, U)
     n_periods = u.shape[1] // K
+    if until_s is not None:
+        n_periods = min(n_periods, n_pre + max(1, int(np.ceil(until_s / sm.ctrl_dt - 1e-9))))
     nu, nc = m.nu, control_size(m)
     force_cols = slice(nu + 6 * torso_body(sm), nu + 6 * torso_body(sm) + 3)
     table = _push_table(pushes, p0, sm.sim_dt)
