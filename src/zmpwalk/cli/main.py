@@ -43,6 +43,8 @@ COMMAND_MODULES = (
     "zmpwalk.cli.walk_cmd",
     "zmpwalk.cli.learn_cmd",
     "zmpwalk.cli.transition_cmd",
+    "zmpwalk.cli.league_cmd",
+    "zmpwalk.cli.agent_cmd",
 )
 #: Commands that never simulate or render (no ``MUJOCO_GL`` check); any other one is checked.
 PURE_COMMANDS = frozenset({"plan", "robot"})

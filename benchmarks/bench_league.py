@@ -1,0 +1,77 @@
+"""Energy of the walk in the RoboCup 3D league server (rcsssmj) beside our own simulator's.
+
+For every grid speed of the paper (step length 0.06/0.10/0.14/0.18 m x period 0.4/0.6/0.8 s),
+fixed and learned heights (learned only inside the learned model's region), the agent walks
+10 s in a headless ``rcssservermj --no-realtime`` started from `zmpwalk league setup`'s venv;
+the same walk in our simulator comes from the agent's feed-forward episode. Prints JSON (and
+writes it with ``--out``): per speed and height, the league terms and ours.
+
+    python benchmarks/bench_league.py [--out docs/league/energy.json] [--speeds 0.06,0.6;...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+
+GRID = [(L, T) for L in (0.06, 0.10, 0.14, 0.18) for T in (0.4, 0.6, 0.8)]
+KEEP = ("sum_tau2", "joule_energy_J", "distance_m", "commanded_distance_m", "fallen",
+        "time_to_fall_s", "tracking_rms_rad", "peak_torque_ratio")
+
+
+def main(argv=None) -> int:
+    from zmpwalk.atomic import atomic_write_text
+    from zmpwalk.cli.walk_cmd import json_safe
+    from zmpwalk.errors import ZmpWalkError
+    from zmpwalk.league.agent import AgentConfig
+    from zmpwalk.league.run import league_walk
+    from zmpwalk.league.server import free_port, start_server, stop_server
+    from zmpwalk.league.venv import setup
+    from zmpwalk.league.walk_targets import constant_walk
+
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--speeds", default=None, help="'L,T;L,T' (default: the 12 grid speeds)")
+    args = ap.parse_args(argv)
+    speeds = GRID if not args.speeds else [tuple(float(v) for v in s.split(","))
+                                           for s in args.speeds.split(";")]
+    setup(log=lambda m: print(m, file=sys.stderr))
+    port, mport = free_port(), free_port()
+    proc = start_server(aport=port, mport=mport)
+    cfg = AgentConfig()
+    rows, t0 = [], time.perf_counter()
+    try:
+        for L, T in speeds:
+            for height in ("fixed", "learned"):
+                row = {"step_length_m": L, "step_period_s": T, "height": height}
+                try:
+                    walk = constant_walk("nao-rcss3d", L, T, height, 10.0)
+                    lw = league_walk("127.0.0.1", port, walk, cfg=cfg)
+                except ZmpWalkError as exc:
+                    row.update(status="not planned", message=str(exc))
+                    rows.append(row)
+                    print(json.dumps(json_safe(row)), file=sys.stderr)
+                    continue
+                row.update(status="ok", height_m=list(walk.height_m),
+                           league={k: lw.terms[k] for k in KEEP},
+                           ours={k: lw.sim_terms[k] for k in KEEP})
+                rows.append(row)
+                print(json.dumps(json_safe(row)), file=sys.stderr)
+    finally:
+        stop_server(proc)
+    out = json_safe({
+        "server": "rcsssmj 0.2.1 (mujoco 3.5.0, 5 ms Euler x 4 = 20 ms cycle), --no-realtime",
+        "agent": {"kp_leg": cfg.kp_leg, "kd_leg": cfg.kd_leg, "k_att": cfg.balance.k_att,
+                  "k_rate": cfg.balance.k_rate, "feedforward": cfg.feedforward},
+        "duration_s": 10.0, "wall_s": time.perf_counter() - t0, "walks": rows})
+    text = json.dumps(out, indent=1, allow_nan=False)
+    if args.out:
+        atomic_write_text(args.out, text + "\n")
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
