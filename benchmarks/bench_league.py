@@ -34,13 +34,27 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", default=None)
     ap.add_argument("--speeds", default=None, help="'L,T;L,T' (default: the 12 grid speeds)")
+    ap.add_argument("--feedforward", choices=("on", "off"), default="on",
+                    help="send our simulator's torques as feed-forward (default on)")
+    ap.add_argument("--feedback", choices=("on", "off"), default="on",
+                    help="attitude damping (default on)")
+    ap.add_argument("--kp", type=float, default=None, help="leg kp [N m/rad] (default the agent's)")
+    ap.add_argument("--kd", type=float, default=None, help="leg kd [N m s/rad]")
     args = ap.parse_args(argv)
     speeds = GRID if not args.speeds else [tuple(float(v) for v in s.split(","))
                                            for s in args.speeds.split(";")]
     setup(log=lambda m: print(m, file=sys.stderr))
     port, mport = free_port(), free_port()
     proc = start_server(aport=port, mport=mport)
+    from dataclasses import replace
+
+    from zmpwalk.league.balance import BalanceGains
+
     cfg = AgentConfig()
+    cfg = replace(cfg, feedforward=args.feedforward == "on",
+                  kp_leg=cfg.kp_leg if args.kp is None else args.kp,
+                  kd_leg=cfg.kd_leg if args.kd is None else args.kd,
+                  balance=cfg.balance if args.feedback == "on" else BalanceGains(0.0, 0.0))
     rows, t0 = [], time.perf_counter()
     try:
         for L, T in speeds:
@@ -55,8 +69,9 @@ def main(argv=None) -> int:
                     print(json.dumps(json_safe(row)), file=sys.stderr)
                     continue
                 row.update(status="ok", height_m=list(walk.height_m),
-                           league={k: lw.terms[k] for k in KEEP},
-                           ours={k: lw.sim_terms[k] for k in KEEP})
+                           league={k: lw.terms[k] for k in KEEP})
+                if lw.sim_terms is not None:
+                    row["ours"] = {k: lw.sim_terms[k] for k in KEEP}
                 rows.append(row)
                 print(json.dumps(json_safe(row)), file=sys.stderr)
     finally:

@@ -56,17 +56,20 @@ def test_walks_ten_seconds_without_falling(server, L, T):
     assert lw.record.pos[-1, 2] > 0.3  # still standing at the end (torso ~0.36 m)
 
 
-def test_agent_cli_json(server):
+def test_agent_cli_json_and_plot(server, tmp_path):
     env = {**os.environ}
+    png = tmp_path / "league.png"
     out = subprocess.run([sys.executable, "-m", "zmpwalk.cli.main", "agent", "--port", str(server),
                           "--step-length", "0.06", "--step-period", "0.6", "--duration", "4",
-                          "--json"], capture_output=True, text=True, env=env, timeout=120)
+                          "--json", "--plot", str(png)], capture_output=True, text=True, env=env,
+                         timeout=120)
     assert out.returncode == 0, out.stderr
     rep = json.loads(out.stdout)
     for key in ("sum_tau2", "joule_energy_J", "mech_work_J", "cot", "distance_m",
                 "commanded_distance_m", "fallen", "time_to_fall_s", "tracking_rms_rad"):
         assert key in rep
     assert rep["status"] == "ok" and rep["height_rule"] == "fixed" and rep["duration_s"] == 4.0
+    assert rep["files"]["plot"] == str(png) and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_robot_not_installed(server, monkeypatch):

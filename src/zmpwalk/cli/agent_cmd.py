@@ -42,6 +42,8 @@ def register(subparsers) -> None:
     p.add_argument("--feedback", choices=("on", "off"), default="on",
                    help="attitude damping on the supporting ankles (default on)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--plot", default=None, metavar="PATH",
+                   help="PNG of the perceived torso trajectory beside the plan")
     p.set_defaults(func=run)
 
 
@@ -95,6 +97,10 @@ def run(args: argparse.Namespace) -> int:
         cfg = replace(cfg, balance=BalanceGains(0.0, 0.0))
     lw = league_walk(args.host, args.port, walk, args.robot, cfg)
     rep = agent_report(lw, args, cfg)
+    if args.plot:
+        from zmpwalk.league.plot import save_league_plot
+
+        rep["files"] = {"plot": str(save_league_plot(args.plot, lw))}
     if args.json:
         print(json.dumps(rep, allow_nan=False))
     else:
