@@ -23,8 +23,8 @@ KEEP = ("sum_tau2", "joule_energy_J", "distance_m", "commanded_distance_m", "fal
 
 def main(argv=None) -> int:
     from zmpwalk.atomic import atomic_write_text
-    from zmpwalk.cli.walk_cmd import json_safe
     from zmpwalk.errors import ZmpWalkError
+    from zmpwalk.jsonsafe import json_safe
     from zmpwalk.league.agent import AgentConfig
     from zmpwalk.league.run import league_walk
     from zmpwalk.league.server import free_port, start_server, stop_server

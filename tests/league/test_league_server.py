@@ -84,14 +84,14 @@ def test_server_command_stops_cleanly_on_sigterm(install):
     port, mport = free_port(), free_port()
     proc = subprocess.Popen([sys.executable, "-m", "zmpwalk.cli.main", "league", "server",
                              "--venv", str(install.venv), "--aport", str(port), "--mport",
-                             str(mport)])
+                             str(mport)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
-        deadline = time.monotonic() + 30
+        deadline = time.monotonic() + 90  # the server imports MuJoCo and compiles its world
         while not _port_open("127.0.0.1", port):
             assert proc.poll() is None and time.monotonic() < deadline
             time.sleep(0.2)
         proc.send_signal(signal.SIGTERM)
-        assert proc.wait(20) == 0
+        assert proc.wait(60) == 0
         assert not _port_open("127.0.0.1", port)
     finally:
         if proc.poll() is None:

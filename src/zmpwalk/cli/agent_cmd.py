@@ -15,7 +15,8 @@ import argparse
 import json
 
 from zmpwalk.cli.common import finite_float
-from zmpwalk.cli.walk_cmd import _UNSET, height_arg, json_safe, schedule_arg
+from zmpwalk.cli.walk_cmd import _UNSET, height_arg, schedule_arg
+from zmpwalk.jsonsafe import json_safe
 
 
 def register(subparsers) -> None:

@@ -20,10 +20,9 @@ from zmpwalk.league.walk_targets import WalkTargets
 def simulated_torques(walk: WalkTargets, robot_name: str) -> tuple[np.ndarray, np.ndarray, dict]:
     """(t, tau, terms): the actuator torques (N, U) [N m] our simulator applied at the plan's
     5 ms samples walking ``walk`` open-loop, and that walk's terms (``zmpwalk walk``'s)."""
-    from zmpwalk.sim.episode import EpisodeSpec, prepare_plan, simulate
+    from zmpwalk.sim.episode import prepare_targets, simulate
 
-    spec = EpisodeSpec(robot_name, 0.06, 0.6, duration=walk.duration)  # robot and duration only
-    res = simulate([prepare_plan(spec, walk.plan)], record=True)[0]
+    res = simulate([prepare_targets(walk.spec, walk.plan, walk.targets)], record=True)[0]
     if res.status != "ok" or res.record is None:
         raise RuntimeError(f"feed-forward walk failed: {res.message}")
     return res.record.t, res.record.tau, dict(res.terms)

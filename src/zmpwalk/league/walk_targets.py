@@ -1,9 +1,9 @@
 """The walk an agent follows: the same planner and whole-body IK as ``zmpwalk walk`` (pure NumPy).
 
-A constant-speed walk uses the robot's gait (:func:`zmpwalk.walking.robot_gait`), the height
-``fixed`` (the fixed-height rule), ``learned`` (the learned-height model) or given Fourier terms,
-the planner and :func:`zmpwalk.walking.joint_targets`, exactly as the episode runner does; a
-schedule goes through :func:`zmpwalk.schedule.plan_schedule` (the CPG heights). The result is
+A constant-speed walk is a :class:`zmpwalk.walking.WalkSpec` through
+:func:`zmpwalk.walking.prepare_walk`, the one chain every simulated walk takes, with the height
+``fixed`` (the fixed-height rule), ``learned`` (the learned-height model) or given Fourier terms;
+a schedule goes through :func:`zmpwalk.schedule.plan_schedule` (the CPG heights). The result is
 sampled at the planner's 5 ms; :meth:`WalkTargets.at` interpolates it at any time.
 """
 
@@ -14,11 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from zmpwalk.errors import Infeasible, InvalidParameter, Unreachable, ZmpWalkError
-from zmpwalk.gait import WalkPlan, build_timeline, plan_walk
-from zmpwalk.gait.params import STEP_LENGTH_RANGE, STEP_PERIOD_RANGE
+from zmpwalk.gait import WalkPlan
 from zmpwalk.robot import get_robot
-from zmpwalk.validate import check_range
-from zmpwalk.walking import fixed_height, joint_targets, robot_gait, walk_height
+from zmpwalk.walking import JointTargets, WalkSpec, joint_targets, prepare_walk
 
 
 @dataclass(frozen=True)
@@ -30,7 +28,8 @@ class WalkTargets:
         in the robot's actuator order. plan: the planned walk. height_m: (5,) Fourier terms of
         the (first) speed. height_rule: ``fixed``, ``learned`` or ``given``. height_model: the
         learned model's spec or None. commanded_distance_m: planned travel of the feet midpoint.
-        schedule: the scheduled plan (None for a constant speed).
+        schedule: the scheduled plan (None for a constant speed). spec: the walk's
+        description for the simulator (robot, duration). targets: the IK targets.
     """
 
     t: np.ndarray
@@ -41,6 +40,8 @@ class WalkTargets:
     height_model: str | None
     commanded_distance_m: float
     schedule: object = None
+    spec: WalkSpec | None = None
+    targets: JointTargets | None = None
 
     @property
     def duration(self) -> float:
@@ -63,45 +64,33 @@ def _commanded(plan: WalkPlan) -> float:
                  - 0.5 * (s.left_pos[0, 0] + s.right_pos[0, 0]))
 
 
-def _targets(robot_name: str, plan: WalkPlan, height, rule: str, model, schedule=None):
-    try:
-        jt = joint_targets(get_robot(robot_name), plan)
-    except (Unreachable, Infeasible) as exc:
-        raise ZmpWalkError(f"cannot plan {robot_name}: {exc}") from None
-    return WalkTargets(jt.t, jt.ctrl, plan, tuple(float(v) for v in height), rule, model,
-                       _commanded(plan), schedule)
-
-
 def constant_walk(robot_name: str, step_length: float, step_period: float, height="fixed",
                   duration: float = 10.0) -> WalkTargets:
-    """A straight walk at one speed; ``height`` is ``"fixed"``, ``"learned"`` or 5 values [m]."""
-    check_range("step_length", step_length, *STEP_LENGTH_RANGE, "m")
-    check_range("step_period", step_period, *STEP_PERIOD_RANGE, "s")
-    check_range("duration", duration, 2.0, 120.0, "s")
+    """A straight walk at one speed; ``height`` is ``"fixed"``, ``"learned"`` or 5 values [m].
+
+    Goes through :func:`zmpwalk.walking.prepare_walk`, the path of every simulated walk.
+    """
+    WalkSpec(robot_name, step_length, step_period, duration=duration)  # ranges, named
     model = None
     try:
         if isinstance(height, str) and height == "fixed":
-            vec, rule = np.array([fixed_height(robot_name, step_length, step_period, duration),
-                                  0, 0, 0, 0], float), "fixed"
+            vec, rule = None, "fixed"
         elif isinstance(height, str) and height == "learned":
             from zmpwalk.generalize import load_model
 
             m = load_model(robot_name)
-            vec, rule, model = np.asarray(m.predict(step_length, step_period, duration=duration),
-                                          float), "learned", m.spec
+            vec, rule, model = tuple(m.predict(step_length, step_period, duration=duration)), \
+                "learned", m.spec
         else:
-            vec, rule = np.asarray(height, float).ravel(), "given"
-            if vec.shape != (5,) or not np.isfinite(vec).all():
-                raise InvalidParameter(f"height {height!r}: expected 5 finite values C,b1,b2,a1,a2 [m]")
-        gait = robot_gait(get_robot(robot_name), step_length, step_period)
-        seq = gait.steps_for(duration)
-        timeline = build_timeline(seq, duration)
-        src = walk_height(vec, step_period, gait.first_step_time, timeline.footsteps[-1].t_land)
-        plan = plan_walk(seq, src, duration)
+            vec, rule = tuple(np.asarray(height, float).ravel()), "given"
+        spec = WalkSpec(robot_name, step_length, step_period, vec, duration)
+        pw = prepare_walk(spec)
     except (Unreachable, Infeasible) as exc:
         raise ZmpWalkError(f"cannot plan {robot_name} at {step_length:g} m / "
                            f"{step_period:g} s: {exc}") from None
-    return _targets(robot_name, plan, vec, rule, model)
+    return WalkTargets(pw.targets.t, pw.targets.ctrl, pw.plan,
+                       tuple(float(v) for v in pw.height), rule, model, _commanded(pw.plan),
+                       spec=spec, targets=pw.targets)
 
 
 def scheduled_walk(robot_name: str, commands, duration: float, height: str = "learned"
@@ -114,6 +103,11 @@ def scheduled_walk(robot_name: str, commands, duration: float, height: str = "le
                                "Fourier coefficients (each speed has its own)")
     try:
         sp = plan_schedule(robot_name, commands, duration, height)
+        jt = joint_targets(get_robot(robot_name), sp.plan)
     except (Unreachable, Infeasible) as exc:
         raise ZmpWalkError(f"cannot plan {robot_name} on the schedule: {exc}") from None
-    return _targets(robot_name, sp.plan, sp.heights[0], height, sp.model, sp)
+    last = sp.commands[-1]
+    spec = WalkSpec(robot_name, last.step_length, last.step_period, tuple(sp.heights[-1]),
+                    duration)  # robot and duration for the simulator (as run_schedule does)
+    return WalkTargets(jt.t, jt.ctrl, sp.plan, tuple(float(v) for v in sp.heights[0]), height,
+                       sp.model, _commanded(sp.plan), sp, spec, jt)
