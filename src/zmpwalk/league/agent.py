@@ -9,8 +9,10 @@ for that step); the agent answers ``S_0`` with a command for every joint, so eac
 driven.
 
 Per interval the agent sends, for every joint, the plan's target at the interval's end, the
-plan's mean speed over it as the target speed, its PD gains and no feed-forward torque; the
-attitude damping of :mod:`zmpwalk.league.balance` adds to the supporting ankles' targets.
+plan's mean speed over it as the target speed, its PD gains and, as the feed-forward torque,
+the mean over the interval of the torque our own simulator applied on the same walk
+(:mod:`zmpwalk.league.feedforward`); the attitude damping of :mod:`zmpwalk.league.balance`
+adds to the supporting ankles' targets.
 
 Phases (server time from ``S_0``): beam to :attr:`AgentConfig.beam` with the joints at 0 (the
 server's beam zeroes them), a quintic blend to the walk's first posture in ``blend_s``, a

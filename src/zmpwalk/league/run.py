@@ -50,7 +50,7 @@ def league_walk(host: str, port: int, walk: WalkTargets, league_robot: str = LEA
             t, tau, sim_terms = simulated_torques(walk, robot)
             ff = (t, tau)
         try:
-            rec = run_agent(_FirstMessageGuard(conn, league_robot), walk, robot, league_robot, cfg,
+            rec = run_agent(_FirstMessageGuard(conn), walk, robot, league_robot, cfg,
                             ff)
         except _ClosedBeforeFirstPerception:
             raise RobotNotInstalled(
@@ -68,7 +68,7 @@ class _ClosedBeforeFirstPerception(Exception):
 class _FirstMessageGuard:
     """A connection wrapper telling a refused init apart from a later protocol error."""
 
-    def __init__(self, conn: Connection, robot: str) -> None:
+    def __init__(self, conn: Connection) -> None:
         self._conn = conn
         self._first = True
 

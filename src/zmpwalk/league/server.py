@@ -63,8 +63,12 @@ def start_server(venv=None, host: str = "127.0.0.1", aport: int = 60000, mport: 
     run_dir = venv / "run"
     run_dir.mkdir(exist_ok=True)
     out = open(log_path, "wb") if log_path else subprocess.DEVNULL
-    proc = subprocess.Popen(server_command(venv, host, aport, mport, realtime), cwd=run_dir,
-                            stdout=out, stderr=subprocess.STDOUT)
+    try:
+        proc = subprocess.Popen(server_command(venv, host, aport, mport, realtime), cwd=run_dir,
+                                stdout=out, stderr=subprocess.STDOUT)
+    finally:
+        if log_path:
+            out.close()  # the child holds its own descriptor
     deadline = time.monotonic() + wait
     while time.monotonic() < deadline:
         if proc.poll() is not None:

@@ -27,7 +27,8 @@ class LeagueSetupError(ZmpWalkError):
 
 
 class InstallUnavailable(LeagueSetupError):
-    """pip could not fetch rcsssmj (no network, no index): the server cannot be installed here."""
+    """No venv could be made or pip could not fetch rcsssmj (no network, no index): the server
+    cannot be installed here."""
 
 
 def default_venv() -> Path:
@@ -110,7 +111,8 @@ def setup(venv: str | Path | None = None, *, log=print) -> ServerInstall:
         if not venv_python(venv).is_file():
             log(f"creating venv {venv}")
             venv.parent.mkdir(parents=True, exist_ok=True)
-            _run([sys.executable, "-m", "venv", str(venv)], f"creating the venv {venv}")
+            _run([sys.executable, "-m", "venv", str(venv)], f"creating the venv {venv}",
+                 error=InstallUnavailable)  # e.g. a Python without ensurepip
         log(f"installing rcsssmj=={RCSSSMJ_VERSION} into {venv}")
         env = {**os.environ, "PIP_CONSTRAINT": "", "PIP_DISABLE_PIP_VERSION_CHECK": "1"}
         _run([str(venv_python(venv)), "-m", "pip", "install", "-q",
