@@ -96,3 +96,11 @@ def test_server_command_stops_cleanly_on_sigterm(install):
     finally:
         if proc.poll() is None:
             proc.kill()
+
+
+def test_setup_is_idempotent(install):
+    xml = install.model_dir / "robot.xml"
+    before = xml.stat().st_mtime_ns
+    again = setup(install.venv, log=lambda m: None)
+    assert again == install and xml.stat().st_mtime_ns == before
+    assert again.version == "0.2.1"
