@@ -80,18 +80,25 @@ def test_robot_not_installed(server, monkeypatch):
                     AgentConfig(feedforward=False))
 
 
-def test_server_command_stops_cleanly_on_sigterm(install):
+def test_server_command_stops_cleanly_on_sigterm(install, tmp_path):
     port, mport = free_port(), free_port()
+    log = open(tmp_path / "server.log", "wb")
     proc = subprocess.Popen([sys.executable, "-m", "zmpwalk.cli.main", "league", "server",
                              "--venv", str(install.venv), "--aport", str(port), "--mport",
-                             str(mport)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                             str(mport)], stdout=log, stderr=subprocess.STDOUT)
+    log.close()
+
+    def output() -> str:
+        return (tmp_path / "server.log").read_text(errors="replace")[-2000:]
+
     try:
         deadline = time.monotonic() + 90  # the server imports MuJoCo and compiles its world
         while not _port_open("127.0.0.1", port):
-            assert proc.poll() is None and time.monotonic() < deadline
+            assert proc.poll() is None, output()
+            assert time.monotonic() < deadline, output()
             time.sleep(0.2)
         proc.send_signal(signal.SIGTERM)
-        assert proc.wait(60) == 0
+        assert proc.wait(60) == 0, output()
         assert not _port_open("127.0.0.1", port)
     finally:
         if proc.poll() is None:
