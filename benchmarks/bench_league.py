@@ -1,7 +1,9 @@
 """Energy of the walk in the RoboCup 3D league server (rcsssmj) beside our own simulator's.
 
 For every grid speed of the paper (step length 0.06/0.10/0.14/0.18 m x period 0.4/0.6/0.8 s),
-fixed and learned heights (learned only inside the learned model's region), the agent walks
+three heights as ``zmpwalk walk`` names them: ``fixed`` (the baseline fixed height that walks in
+our simulator), ``rule`` (the reach rule) and ``learned`` (inside the learned model's region), the
+agent walks
 10 s in a headless ``rcssservermj --no-realtime`` started from `zmpwalk league setup`'s venv;
 the same walk in our simulator comes from the agent's feed-forward episode. Prints JSON (and
 writes it with ``--out``): per speed and height, the league terms and ours.
@@ -38,6 +40,8 @@ def main(argv=None) -> int:
                     help="send our simulator's torques as feed-forward (default on)")
     ap.add_argument("--feedback", choices=("on", "off"), default="on",
                     help="attitude damping (default on)")
+    ap.add_argument("--heights", default="fixed,rule,learned",
+                    help="comma-separated heights (default fixed,rule,learned)")
     ap.add_argument("--kp", type=float, default=None, help="leg kp [N m/rad] (default the agent's)")
     ap.add_argument("--kd", type=float, default=None, help="leg kd [N m s/rad]")
     args = ap.parse_args(argv)
@@ -58,7 +62,7 @@ def main(argv=None) -> int:
     rows, t0 = [], time.perf_counter()
     try:
         for L, T in speeds:
-            for height in ("fixed", "learned"):
+            for height in args.heights.split(","):
                 row = {"step_length_m": L, "step_period_s": T, "height": height}
                 try:
                     walk = constant_walk("nao-rcss3d", L, T, height, 10.0)

@@ -17,19 +17,23 @@ from zmpwalk.league.walk_targets import constant_walk
 
 
 def fake_server(reply: bytes | None):
-    """Accept one agent, read its init, then send ``reply`` (None: close at once)."""
+    """Accept an agent, read its init, then send ``reply`` (None: close at once)."""
     srv = socket.socket()
     srv.bind(("127.0.0.1", 0))
     srv.listen(1)
 
     def serve():
-        conn, _ = srv.accept()
-        with conn:
-            n = struct.unpack(">I", conn.recv(4, socket.MSG_WAITALL))[0]
-            conn.recv(n, socket.MSG_WAITALL)
-            if reply is not None:
-                conn.sendall(reply)
-                conn.recv(1)  # wait for the agent to hang up
+        for _ in range(3):  # the CLI probes the address first with a connection that sends nothing
+            conn, _ = srv.accept()
+            with conn:
+                head = conn.recv(4, socket.MSG_WAITALL)
+                if len(head) < 4:
+                    continue
+                conn.recv(struct.unpack(">I", head)[0], socket.MSG_WAITALL)
+                if reply is not None:
+                    conn.sendall(reply)
+                    conn.recv(1)  # wait for the agent to hang up
+                break
         srv.close()
 
     threading.Thread(target=serve, daemon=True).start()
@@ -38,7 +42,7 @@ def fake_server(reply: bytes | None):
 
 @pytest.fixture(scope="module")
 def walk():
-    return constant_walk("nao-rcss3d", 0.06, 0.6, "fixed", 4.0)
+    return constant_walk("nao-rcss3d", 0.06, 0.6, "rule", 4.0)
 
 
 CFG = AgentConfig(feedforward=False)
@@ -75,7 +79,7 @@ def test_cli_errors_are_one_line_exit_2(capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "no league server" in err[0]
     assert main(["agent", "--port", str(fake_server(None)), "--step-length", "0.06",
-                 "--step-period", "0.6", "--feedback", "off"]) == 2
+                 "--step-period", "0.6", "--height", "rule", "--feedback", "off"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "not installed" in err[0]
     assert main(["agent", "--step-length", "0.5", "--step-period", "0.6"]) == 2

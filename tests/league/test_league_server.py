@@ -42,10 +42,12 @@ def server(install):
     assert stop_server(proc) == 0  # the server's own clean shutdown on SIGINT
 
 
-# Two grid speeds of the paper that walk in the league server (measured: docs/league/energy.json).
+# Two grid speeds of the paper that walk in the league server (measured: docs/league/energy.json),
+# at the reach rule's fixed height (there the baseline height that walks in our simulator is the
+# rule's, and the rule needs no MuJoCo scan).
 @pytest.mark.parametrize("L,T", [(0.06, 0.6), (0.10, 0.6)])
 def test_walks_ten_seconds_without_falling(server, L, T):
-    walk = constant_walk("nao-rcss3d", L, T, "fixed", 10.0)
+    walk = constant_walk("nao-rcss3d", L, T, "rule", 10.0)
     lw = league_walk("127.0.0.1", server, walk, cfg=AgentConfig())
     t = lw.terms
     assert not t["fallen"], t
@@ -61,20 +63,20 @@ def test_agent_cli_json_and_plot(server, tmp_path):
     png = tmp_path / "league.png"
     out = subprocess.run([sys.executable, "-m", "zmpwalk.cli.main", "agent", "--port", str(server),
                           "--step-length", "0.06", "--step-period", "0.6", "--duration", "4",
-                          "--json", "--plot", str(png)], capture_output=True, text=True, env=env,
+                          "--height", "rule", "--json", "--plot", str(png)], capture_output=True, text=True, env=env,
                          timeout=120)
     assert out.returncode == 0, out.stderr
     rep = json.loads(out.stdout)
     for key in ("sum_tau2", "joule_energy_J", "mech_work_J", "cot", "distance_m",
                 "commanded_distance_m", "fallen", "time_to_fall_s", "tracking_rms_rad"):
         assert key in rep
-    assert rep["status"] == "ok" and rep["height_rule"] == "fixed" and rep["duration_s"] == 4.0
+    assert rep["status"] == "ok" and rep["height_rule"] == "rule" and rep["duration_s"] == 4.0
     assert rep["files"]["plot"] == str(png) and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_robot_not_installed(server, monkeypatch):
     monkeypatch.setitem(league_run.LEAGUE_ROBOTS, "no-such-robot", "nao-rcss3d")
-    walk = constant_walk("nao-rcss3d", 0.06, 0.6, "fixed", 4.0)
+    walk = constant_walk("nao-rcss3d", 0.06, 0.6, "rule", 4.0)
     with pytest.raises(RobotNotInstalled, match="no-such-robot"):
         league_walk("127.0.0.1", server, walk, "no-such-robot",
                     AgentConfig(feedforward=False))

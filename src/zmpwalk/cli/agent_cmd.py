@@ -36,8 +36,10 @@ def register(subparsers) -> None:
     p.add_argument("--schedule", type=schedule_arg, default=None, metavar="T:L,P;...",
                    help="speed command changing at times T (as in `zmpwalk walk --schedule`)")
     p.add_argument("--height", type=height_arg, default=_UNSET,
-                   metavar="fixed|learned|C,b1,b2,a1,a2",
-                   help="CoM height as in `zmpwalk walk` (default fixed; learned with --schedule)")
+                   metavar="fixed|rule|learned|C,b1,b2,a1,a2",
+                   help="CoM height as in `zmpwalk walk`: fixed (the baseline height that walks "
+                   "in our simulator; default), rule (the reach rule), learned (default with "
+                   "--schedule) or Fourier terms [m]")
     p.add_argument("--duration", type=finite_float, default=10.0, metavar="S",
                    help="planned walk [s], 2..120 (default 10; ~1.5 s stand-up before it)")
     p.add_argument("--feedback", choices=("on", "off"), default="on",
@@ -75,15 +77,19 @@ def run(args: argparse.Namespace) -> int:
     from zmpwalk.league.balance import BalanceGains
     from zmpwalk.league.run import LEAGUE_ROBOTS, league_walk
     from zmpwalk.league.walk_targets import constant_walk, scheduled_walk
+    from zmpwalk.walking import WalkSpec
 
     if not 1 <= args.port <= 65535:
         raise InvalidParameter(f"--port {args.port} is out of range; expected 1..65535")
+    from zmpwalk.league.client import check_reachable
+
     robot = LEAGUE_ROBOTS[args.robot]
     if args.schedule is not None:
         if args.step_length is not None or args.step_period is not None:
             raise InvalidParameter("--schedule replaces --step-length and --step-period; "
                                    "expected one or the other")
         h = "learned" if args.height is _UNSET else ("fixed" if args.height is None else args.height)
+        check_reachable(args.host, args.port)
         walk = scheduled_walk(robot, args.schedule, args.duration, h)
     else:
         missing = [f for f, v in (("--step-length", args.step_length),
@@ -92,6 +98,8 @@ def run(args: argparse.Namespace) -> int:
             raise InvalidParameter(f"the following arguments are required: {', '.join(missing)} "
                                    "(or --schedule)")
         h = "fixed" if args.height in (_UNSET, None) else args.height
+        WalkSpec(robot, args.step_length, args.step_period, duration=args.duration)  # ranges
+        check_reachable(args.host, args.port)  # before planning: the fixed height is a search
         walk = constant_walk(robot, args.step_length, args.step_period, h, args.duration)
     cfg = AgentConfig()
     if args.feedback == "off":

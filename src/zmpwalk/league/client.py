@@ -71,3 +71,9 @@ class Connection:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+
+def check_reachable(host: str, port: int, timeout: float = 5.0) -> None:
+    """Raise :class:`ServerUnreachable` unless something accepts TCP connections at the address
+    (the league server drops a connection that closes before its init message)."""
+    Connection(host, port, timeout=timeout).close()

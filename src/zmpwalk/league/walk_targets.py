@@ -2,7 +2,8 @@
 
 A constant-speed walk is a :class:`zmpwalk.walking.WalkSpec` through
 :func:`zmpwalk.walking.prepare_walk`, the one chain every simulated walk takes, with the height
-``fixed`` (the fixed-height rule), ``learned`` (the learned-height model) or given Fourier terms;
+``fixed`` (the baseline fixed height), ``rule`` (the reach rule), ``learned`` (the learned-height
+model) or given Fourier terms;
 a schedule goes through :func:`zmpwalk.schedule.plan_schedule` (the CPG heights). The result is
 sampled at the planner's 5 ms; :meth:`WalkTargets.at` interpolates it at any time.
 """
@@ -26,7 +27,7 @@ class WalkTargets:
     Attributes:
         t: (N,) sample times [s] from the plan's start. ctrl: (N, J) joint targets [rad], joints
         in the robot's actuator order. plan: the planned walk. height_m: (5,) Fourier terms of
-        the (first) speed. height_rule: ``fixed``, ``learned`` or ``given``. height_model: the
+        the (first) speed. height_rule: ``fixed``, ``rule``, ``learned`` or ``given``. height_model: the
         learned model's spec or None. commanded_distance_m: planned travel of the feet midpoint.
         schedule: the scheduled plan (None for a constant speed). spec: the walk's
         description for the simulator (robot, duration). targets: the IK targets.
@@ -66,15 +67,25 @@ def _commanded(plan: WalkPlan) -> float:
 
 def constant_walk(robot_name: str, step_length: float, step_period: float, height="fixed",
                   duration: float = 10.0) -> WalkTargets:
-    """A straight walk at one speed; ``height`` is ``"fixed"``, ``"learned"`` or 5 values [m].
+    """A straight walk at one speed; ``height`` is ``"fixed"``, ``"rule"``, ``"learned"`` or 5
+    values [m], as in ``zmpwalk walk``: ``fixed`` is the baseline fixed height
+    (:func:`zmpwalk.sim.baseline_height.baseline_height`, the highest 2 mm step at or below the
+    reach rule whose walk stays up in our simulator), ``rule`` the reach rule itself.
 
-    Goes through :func:`zmpwalk.walking.prepare_walk`, the path of every simulated walk.
+    Goes through :func:`zmpwalk.walking.prepare_walk` (multi-body ZMP correction on, the
+    default), the path of every simulated walk.
     """
     WalkSpec(robot_name, step_length, step_period, duration=duration)  # ranges, named
     model = None
     try:
         if isinstance(height, str) and height == "fixed":
-            vec, rule = None, "fixed"
+            from zmpwalk.sim.baseline_height import baseline_height
+
+            base = baseline_height(WalkSpec(robot_name, step_length, step_period, None, duration),
+                                   nthread=2)
+            vec, rule = (base.height, 0.0, 0.0, 0.0, 0.0), "fixed"
+        elif isinstance(height, str) and height == "rule":
+            vec, rule = None, "rule"
         elif isinstance(height, str) and height == "learned":
             from zmpwalk.generalize import load_model
 
