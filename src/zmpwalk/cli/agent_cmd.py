@@ -1,6 +1,7 @@
 """``zmpwalk agent``: walk as a league agent in a running rcsssmj server and report the terms.
 
-Plans the walk as ``zmpwalk walk`` does (same planner, heights and whole-body IK), joins the server
+Plans the walk as ``zmpwalk walk`` does (same planner, height choices ``fixed`` / ``rule`` /
+``learned`` / Fourier terms, whole-body IK), joins the server
 at ``--host:--port`` as ``--robot``, beams, stands up into the walk's first posture and walks,
 sending every joint's target with PD gains each 20 ms cycle and damping the torso's attitude
 (:mod:`zmpwalk.league.balance`). ``--json`` prints the terms of ``zmpwalk walk`` under the same
