@@ -238,3 +238,17 @@ def test_rule_height_and_multibody_off(capsys):
     assert rc == 0 and rep["height_rule"] == "rule" and "baseline_height" not in rep
     assert rep["height_m"][0] == fixed_height("nao-v5", 0.06, 0.6, 4.0)
     assert rep["multibody"] is False and "multibody_zmp_max_error_m" not in rep
+
+
+def test_sim_dt_study_option(capsys):
+    from zmpwalk.sim.model import SIM_DT
+
+    assert main([*WALK, "--json"]) == 0
+    assert _strict_json(capsys.readouterr().out)["sim_dt_s"] == SIM_DT
+    assert main([*WALK, "--json", "--sim-dt", str(SIM_DT / 2)]) == 0
+    rep = _strict_json(capsys.readouterr().out)
+    assert rep["sim_dt_s"] == SIM_DT / 2 and rep["status"] == "ok"
+    assert main([*WALK, "--sim-dt", "0.002"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("zmpwalk: error: sim_dt = 0.002 s does not divide the control period")
+    assert err.count("\n") == 1

@@ -8,7 +8,7 @@ import pytest
 
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.gait import polygon_margin, support_polygon
-from zmpwalk.sim.episode import run_episode, run_episodes
+from zmpwalk.sim.episode import prepare, run_episode, run_episodes
 from zmpwalk.sim.model import load_sim_model
 from zmpwalk.walking import WalkSpec
 
@@ -82,18 +82,39 @@ def test_torques_match_inverse_dynamics(robot, walk):
     m = copy.copy(sm.model)
     m.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_INVDISCRETE)  # match the implicit step
     d = mujoco.MjData(m)
-    i0 = rec.n_prelude_steps + 1500
+    i0 = rec.n_prelude_steps + 1500 // sm.n_substeps * sm.n_substeps
+    n = int(round(0.8 / sm.sim_dt))  # 0.8 s of walking: single and double support, a touch-down
     inv = []
-    for i in range(i0, i0 + 800):  # 0.8 s of walking: single and double support, a touch-down
+    for i in range(i0, i0 + n):
         d.qpos[:], d.qvel[:] = rec.qpos_phys[i], rec.qvel_phys[i]
         d.qacc[:] = (rec.qvel_phys[i + 1] - rec.qvel_phys[i]) / sm.sim_dt
         mujoco.mj_inverse(m, d)
         inv.append(d.qfrc_inverse[sm.act_dof].copy())
     inv = np.array(inv)
-    tau = rec.tau_phys[i0:i0 + 800]
-    # qfrc_inverse = qfrc_actuator + qfrc_applied (= 0): equal up to round-off (measured 2e-12).
-    assert np.abs(inv - tau).max() < 1e-8
-    assert (inv**2).sum() == pytest.approx((tau**2).sum(), rel=1e-9)
+    tau = rec.tau_phys[i0:i0 + n]
+    # The discrete inverse returns the actuator force at the start-of-step velocity (what the
+    # actuatorfrc sensor reads); the torque that acted over the step has the servo damping at the
+    # end-of-step velocity: tau = inv - kv (qd_{n+1} - qd_n). Equal up to round-off (measured
+    # 1e-16) except at single steps where the discrete inverse's own soft-constraint force differs
+    # from the forward step's (measured: 1 step of 800, by 7.0e-3 N m on nao-rcss3d, 6.5e-4 on
+    # nao-v5); there the forward actuator force recomputed from the state and the servo input
+    # agrees with tau + kv dqd to round-off (checked below on every 10th step).
+    dqd = (rec.qvel_phys[i0 + 1:i0 + n + 1] - rec.qvel_phys[i0:i0 + n])[:, sm.act_dof]
+    free = np.abs(inv) < sm.torque_limit  # a clamped actuator has no implicit damping term
+    assert free.mean() > 0.99
+    err = np.where(free, inv - sm.kv * dqd - tau, inv - tau)
+    assert np.mean(np.abs(err).max(axis=1) < 1e-8) > 0.995
+    assert np.abs(err).max() < 1e-2
+    spec = walk.spec if robot == "nao-rcss3d" else WalkSpec(robot, 0.06, 0.8, duration=4.0)
+    u = prepare(spec).servo.u
+    d2 = mujoco.MjData(sm.model)
+    for k in range(0, n, 10):
+        d2.qpos[:], d2.qvel[:], d2.ctrl[:] = rec.qpos_phys[i0 + k], rec.qvel_phys[i0 + k], u[i0 + k]
+        mujoco.mj_forward(sm.model, d2)
+        applied = np.where(free[k], d2.actuator_force - sm.kv * dqd[k], d2.actuator_force)
+        assert np.abs(applied - tau[k]).max() < 1e-9
+    # The correction is not negligible: it is the O(h) bias of the sensor torque.
+    assert np.abs(sm.kv * dqd).max() > 0.01
 
 
 def test_deterministic_and_thread_independent():

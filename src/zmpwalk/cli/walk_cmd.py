@@ -7,7 +7,8 @@ object: every term the runner
 returns under its own name (``sum_tau2``, ``joule_energy_J``, ``mech_work_J``, ``cot``,
 ``distance_m``, ``fallen``, ``time_to_fall_s``, ``zmp_rms_error_m``, ``tracking_rms_rad``, ...),
 plus ``status``, ``message``, the walk (``robot``, ``step_length_m``, ``step_period_s``,
-``duration_s``), the height used (``height_m``: ``[C, b1, b2, a1, a2]``, ``height_rule``:
+``duration_s``), the physics step ``sim_dt_s`` [s] (``--sim-dt S``, a study option for
+convergence checks; default the project's), the height used (``height_m``: ``[C, b1, b2, a1, a2]``, ``height_rule``:
 ``"fixed"``, ``"rule"`` or ``"given"``) and the files written. JSON has no infinity or NaN: such a
 value is written as ``null`` (e.g. ``cot`` when the robot made no forward progress).
 
@@ -73,7 +74,7 @@ _UNSET = object()
 UNITS = {
     "sum_tau2": "N^2 m^2", "joule_energy_J": "J", "mech_work_J": "J", "cot": "",
     "distance_m": "m", "commanded_distance_m": "m", "time_to_fall_s": "s",
-    "zmp_rms_error_m": "m", "tracking_rms_rad": "rad", "com_residual_m": "m",
+    "zmp_rms_error_m": "m", "tracking_rms_rad": "rad", "com_residual_m": "m", "sim_dt_s": "s",
 }
 #: Keys of a constant-speed report that its table prints in the header, not as terms.
 _HEADER_KEYS = {"status", "message", "robot", "step_length_m", "step_period_s", "duration_s",
@@ -180,6 +181,11 @@ def register(subparsers) -> None:
     p.add_argument("--friction", type=finite_float, default=None, metavar="MU",
                    help="sole-floor sliding friction of the simulated robot, 0.05..2 (default: "
                    "the model's)")
+    p.add_argument("--sim-dt", type=finite_float, default=None, metavar="S",
+                   help="physics step [s], a study option for convergence checks (default: the "
+                   "project's, zmpwalk.sim.model.SIM_DT); it must divide the 5 ms control "
+                   "period, e.g. 0.0025, 0.000625; constant-speed walks only (the baseline "
+                   "height of --height fixed is still chosen at the default step)")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p.add_argument("--plot", default=None, type=output_file, metavar="PATH",
                    help="PNG plot to write")
@@ -316,6 +322,9 @@ def run(args: argparse.Namespace) -> int:
         if args.step_length is not None or args.step_period is not None:
             raise InvalidParameter("--schedule replaces --step-length and --step-period; "
                                    "expected one or the other")
+        if args.sim_dt is not None:
+            raise InvalidParameter("--sim-dt applies to constant-speed walks; expected no "
+                                   "--sim-dt with --schedule")
         return _run_schedule(args, "learned" if args.height is _UNSET else args.height)
     missing = [f for f, v in (("--step-length", args.step_length),
                               ("--step-period", args.step_period)) if v is None]
@@ -353,18 +362,23 @@ def run(args: argparse.Namespace) -> int:
         with cannot_plan(what):
             vec = model.predict(spec.step_length, spec.step_period, duration=spec.duration)
         spec, model_spec = replace(spec, height=tuple(float(v) for v in vec)), model.spec
+    extra = {}
+    if args.sim_dt is not None:
+        from zmpwalk.sim.model import check_sim_dt
+
+        extra["sim_dt"] = check_sim_dt(args.sim_dt)
     _check_video(args)
     with cannot_plan(what):
         if feedback or args.push or variant:
             from zmpwalk.sim.disturbance import model_variant
             from zmpwalk.sim.feedback import simulate_feedback
 
-            p = episode.prepare(spec)
+            p = episode.prepare(spec, extra.get("sim_dt"))
             models = [model_variant(p.sm, args.mass_scale, args.friction)] if variant else None
             result = simulate_feedback([p], feedback=feedback, pushes=[args.push], models=models,
                                        record=bool(args.plot or args.video))[0]
         else:
-            result = episode.run_episode(spec, record=bool(args.plot or args.video))
+            result = episode.run_episode(spec, record=bool(args.plot or args.video), **extra)
 
     def save_plot(path):
         from zmpwalk.viz.walk_plot import save_walk_plot

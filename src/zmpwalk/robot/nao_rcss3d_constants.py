@@ -10,8 +10,13 @@ other way the range is negated and :attr:`JointSpec.rsg_sign` is -1 (rsg angle =
   comparable across the two models.
 * Servo gains (assumption; rcssserver3d drives ODE velocity motors, the agent closes the position
   loop): kp 600 N m/rad, kv 6 N m s/rad on legs (kp 100 and 300 let an open-loop walk fall: tracking errors of 0.05-0.1 rad), 20 / 0.2 on head and arms.
-* Armature 0.002 kg m^2 on every joint: a numerical regulariser (ODE has no rotor inertia).
-  Damping 0.01 N m s/rad (ODE: none; the rsg drag of 0.01 on bodies is not modelled).
+* Armature: the reflected rotor inertia of the real NAO joint each joint stands for (rotor inertia
+  x gear ratio^2, as on ``nao-v5``: 0.0101 kg m^2 at the ratio-201.3 joints, 0.0043 at ratio
+  130.85, 0.0023 / 0.0030 at the head and arms), consistent with the NAO motors' R/Kt^2 used for
+  the energy. ODE has no rotor inertia; the 0.002 kg m^2 regulariser used before made the swing
+  ankle a 0.0026 kg m^2 joint under a 6 N m s/rad servo damping, whose implicit-step error made
+  the energy depend on the physics step (0.06 m / 0.6 s: +29 % at 1 ms against 0.25 ms; measured
+  in issue 12). Damping 0.01 N m s/rad (ODE: none; the rsg drag of 0.01 on bodies is not modelled).
 * The hip yaw-pitch joints are independent, with one actuator each (facts 5.3).
 """
 
@@ -74,15 +79,22 @@ _TABLE = {
     "RAnkleRoll": ("rlj6/rle6", 1, (-25, 45), 0.35, "leg"),
 }
 _GAINS = {"leg": (600.0, 6.0), "arm": (20.0, 0.2)}  # kp [N m/rad], kv [N m s/rad]
-ARMATURE = 0.002  #: [kg m^2], numerical regulariser
 DAMPING = 0.01  #: [N m s/rad]
+
+
+def _armature(name: str) -> float:
+    """Reflected rotor inertia [kg m^2] of the real NAO joint ``name`` stands for (nao-v5's
+    table; RHipYawPitch, passive on the real robot, takes LHipYawPitch's motor)."""
+    from zmpwalk.robot import nao_v5_constants as v5
+
+    return v5.JOINTS["LHipYawPitch" if name == "RHipYawPitch" else name].armature
 
 
 def _spec(name: str) -> JointSpec:
     rsg, sign, (lo, hi), rkt2, gains = _TABLE[name]
     kp, kv = _GAINS[gains]
     return JointSpec(
-        name, lo * _D, hi * _D, TORQUE_LIMIT, SPEED_LIMIT, rkt2, kp, kv, DAMPING, ARMATURE,
+        name, lo * _D, hi * _D, TORQUE_LIMIT, SPEED_LIMIT, rkt2, kp, kv, DAMPING, _armature(name),
         True, rsg, sign,
     )  # fmt: skip
 

@@ -5,12 +5,13 @@ from __future__ import annotations
 from zmpwalk.jsonsafe import json_safe
 from zmpwalk.schedule.parse import format_schedule
 from zmpwalk.schedule.walk import ScheduledPlan, segment_energy
+from zmpwalk.sim.model import SIM_DT
 
 
 def schedule_document(sp: ScheduledPlan, result, files: dict[str, str] | None = None) -> dict:
     """The strict-JSON document of a scheduled walk (``zmpwalk walk --schedule ... --json``).
 
-    Keys: ``status``, ``message``, ``robot``, ``schedule`` (its text), ``duration_s``,
+    Keys: ``status``, ``message``, ``robot``, ``schedule`` (its text), ``duration_s``, ``sim_dt_s`` [s],
     ``height_rule``, ``height_model``, ``guard_lowered_m``, ``commands`` (per command: ``t_s``,
     ``step_length_m``, ``step_period_s``, ``height_m``, ``first_step_s``, ``steps``), every term
     of ``result``, ``segments`` (:func:`segment_energy`; empty without a record) and ``files``.
@@ -18,6 +19,7 @@ def schedule_document(sp: ScheduledPlan, result, files: dict[str, str] | None = 
     return json_safe({
         "status": result.status, "message": result.message, "robot": sp.robot,
         "schedule": format_schedule(sp.commands), "duration_s": sp.duration,
+        "sim_dt_s": getattr(result, "sim_dt", None) or SIM_DT,
         "height_rule": sp.height_rule, "height_model": sp.model,
         "guard_lowered_m": sp.lowered_m,
         "commands": [{"t_s": c.t, "step_length_m": c.step_length, "step_period_s": c.step_period,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from zmpwalk.jsonsafe import json_safe
+from zmpwalk.sim.model import SIM_DT
 from zmpwalk.walking import WalkSpec, height_terms
 
 
@@ -11,7 +12,7 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
     """The strict-JSON document of one episode (``zmpwalk walk --json``).
 
     Keys: ``status``, ``message``, the walk (``robot``, ``step_length_m``, ``step_period_s``,
-    ``duration_s``), ``height_rule`` (``"fixed"``: the rule, ``"given"``: ``spec.height``,
+    ``duration_s``), ``sim_dt_s`` (the physics step used [s]), ``height_rule`` (``"fixed"``: the rule, ``"given"``: ``spec.height``,
     ``"learned"``: given by the model ``model_spec``), ``height_m`` ``[C, b1, b2, a1, a2]``,
     every term of ``result`` under its own name, ``files`` (what was written), and
     ``height_model`` when ``model_spec`` is given. Non-finite values are None.
@@ -23,6 +24,7 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
         "step_length_m": spec.step_length,
         "step_period_s": spec.step_period,
         "duration_s": spec.duration,
+        "sim_dt_s": getattr(result, "sim_dt", None) or SIM_DT,
         "height_rule": ("fixed" if spec.height is None else
                         "given" if model_spec is None else "learned"),
         "height_m": height_terms(spec).tolist(),

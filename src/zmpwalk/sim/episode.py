@@ -34,7 +34,7 @@ from zmpwalk.gait.segments import smoothstep5
 from zmpwalk.robot.sensor_names import TOUCH_SENSORS
 from zmpwalk.sim.cop_support import single_support_inside
 from zmpwalk.sim.measure import centre_of_pressure_batch, detect_fall, energy_terms, rms
-from zmpwalk.sim.model import SimModel, load_sim_model
+from zmpwalk.sim.model import SIM_DT, SimModel, check_sim_dt, load_sim_model
 from zmpwalk.sim.servo import ServoInput, servo_input
 from zmpwalk.walking import JointTargets, WalkSpec, prepare_walk, targets_for
 from zmpwalk.walking.multibody import MultibodyCorrection
@@ -92,6 +92,7 @@ class EpisodeResult:
     message: str = ""
     terms: dict = field(default_factory=dict)
     record: EpisodeRecord | None = None
+    sim_dt: float | None = None  #: physics step it ran at [s] (None: it did not run)
 
 
 @dataclass(frozen=True)
@@ -116,8 +117,8 @@ class PreparedEpisode:
 
 
 @functools.lru_cache(maxsize=8)
-def _initial_state(robot: str) -> np.ndarray:
-    sm = load_sim_model(robot)
+def _initial_state(robot: str, sim_dt: float = SIM_DT) -> np.ndarray:
+    sm = load_sim_model(robot, sim_dt)
     d = mujoco.MjData(sm.model)
     d.qpos[:] = sm.key_qpos
     d.ctrl[:] = sm.key_ctrl
@@ -129,9 +130,14 @@ def _initial_state(robot: str) -> np.ndarray:
 
 
 def prepare_targets(spec: WalkSpec, plan: WalkPlan, targets: JointTargets,
-                    correction: MultibodyCorrection | None = None) -> PreparedEpisode:
-    """Servo inputs (prelude from the keyframe included) for ``targets`` of ``plan``."""
-    sm = load_sim_model(spec.robot)
+                    correction: MultibodyCorrection | None = None,
+                    sim_dt: float | None = None) -> PreparedEpisode:
+    """Servo inputs (prelude from the keyframe included) for ``targets`` of ``plan``.
+
+    ``sim_dt`` [s]: the physics step (default :data:`zmpwalk.sim.model.SIM_DT`; a study option,
+    e.g. for convergence checks); it must divide the 5 ms control period.
+    """
+    sm = load_sim_model(spec.robot, SIM_DT if sim_dt is None else check_sim_dt(sim_dt))
     n_pre = int(round(PRELUDE_DURATION / sm.ctrl_dt))
     e = smoothstep5(np.linspace(0.0, 1.0, n_pre, endpoint=False))[0][:, None]
     prelude = (1.0 - e) * sm.key_ctrl + e * targets.ctrl[0]
@@ -140,22 +146,23 @@ def prepare_targets(spec: WalkSpec, plan: WalkPlan, targets: JointTargets,
     return PreparedEpisode(spec, sm, plan, targets, servo, n_pre, correction)
 
 
-def prepare_plan(spec: WalkSpec, plan: WalkPlan) -> PreparedEpisode:
+def prepare_plan(spec: WalkSpec, plan: WalkPlan, sim_dt: float | None = None) -> PreparedEpisode:
     """Targets and servo inputs for any planned walk (e.g. one whose speed changes), multi-body
-    corrected when ``spec.multibody`` (:func:`zmpwalk.walking.targets_for`).
+    corrected when ``spec.multibody`` (:func:`zmpwalk.walking.targets_for`); ``sim_dt`` as in
+    :func:`prepare_targets`.
 
     Raises:
         Unreachable, Infeasible: from the whole-body IK.
     """
     walk = targets_for(load_sim_model(spec.robot).robot, plan, spec.multibody)
-    return prepare_targets(spec, walk.plan, walk.targets, walk.correction)
+    return prepare_targets(spec, walk.plan, walk.targets, walk.correction, sim_dt)
 
 
-def prepare(spec: WalkSpec) -> PreparedEpisode:
+def prepare(spec: WalkSpec, sim_dt: float | None = None) -> PreparedEpisode:
     """Plan, IK (:func:`zmpwalk.walking.prepare_walk`) and servo inputs of a constant-speed episode
-    (raises Infeasible / Unreachable)."""
+    (raises Infeasible / Unreachable); ``sim_dt`` as in :func:`prepare_targets`."""
     walk = prepare_walk(spec)
-    return prepare_targets(spec, walk.plan, walk.targets, walk.correction)
+    return prepare_targets(spec, walk.plan, walk.targets, walk.correction, sim_dt)
 
 
 def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bool) -> EpisodeResult:
@@ -163,13 +170,15 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
     if not (np.isfinite(state).all() and np.isfinite(sens).all()):
         bad = int(np.argmax(~np.isfinite(state).all(axis=1)))
         return EpisodeResult(p.spec, "simulation_error",
-                             f"non-finite simulation state at t = {bad * sm.sim_dt:.3f} s")
+                             f"non-finite simulation state at t = {bad * sm.sim_dt:.3f} s",
+                             sim_dt=sm.sim_dt)
     K = sm.n_substeps
     p0 = p.n_pre * K  # physics index of the walk's start (sensordata[i] is at time i * sim_dt)
     nq = m.nq
-    qpos = np.vstack([_initial_state(p.spec.robot)[None, 1:1 + nq], state[:-1, 1:1 + nq]])
+    qpos = np.vstack([_initial_state(p.spec.robot, sm.sim_dt)[None, 1:1 + nq], state[:-1, 1:1 + nq]])
     qvel = np.vstack([np.zeros((1, m.nv)), state[:-1, 1 + nq:1 + nq + m.nv]])
-    tau = sens[:, sm.torque_slice]
+    tau = applied_torque(sm, sens[:, sm.torque_slice], qvel[:, sm.act_dof],
+                         state[:, 1 + nq:1 + nq + m.nv][:, sm.act_dof])
     walk = slice(p0, None)
     t_phys = np.arange(len(sens)) * sm.sim_dt - p0 * sm.sim_dt
     up_z = sm.sensor_data(sens, "torso_zaxis")[:, 2]
@@ -218,7 +227,23 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
             cop=cop, torso_pos=torso[idx], qpos_phys=qpos, qvel_phys=qvel, tau_phys=tau,
             sim_dt=sm.sim_dt, n_prelude_steps=p0, correction=p.correction,
         )
-    return EpisodeResult(p.spec, "ok", "", terms, rec)
+    return EpisodeResult(p.spec, "ok", "", terms, rec, sm.sim_dt)
+
+
+def applied_torque(sm: SimModel, tau_sensor: np.ndarray, qd: np.ndarray,
+                   qd_next: np.ndarray) -> np.ndarray:
+    """The actuator torque that acted over each physics step (T, U) [N m].
+
+    The implicit integrator applies the servo's damping at the *end-of-step* velocity,
+    ``tau = kp (u - q_n) - kv qd_{n+1}``, while the ``actuatorfrc`` sensor reports it at the
+    start, ``- kv qd_n``: the two differ by ``kv * h * qdd`` (0.35 N m at a swinging knee at a
+    1.25 ms step), a bias of order h in every torque. A clamped actuator has no implicit term
+    (MuJoCo skips its velocity derivative), so its sensor value is what acted.
+    """
+    corrected = tau_sensor - sm.kv * (qd_next - qd)
+    limit = sm.torque_limit
+    clamped = np.abs(tau_sensor) >= limit * (1.0 - 1e-9)
+    return np.where(clamped, tau_sensor, corrected)
 
 
 def _cop(sm: SimModel, sens: np.ndarray) -> np.ndarray:
@@ -262,7 +287,7 @@ def simulate(prepared: Sequence[PreparedEpisode], *, nthread: int = 1, record: b
         raise InvalidParameter("simulate() needs episodes of one robot and one length")
     m = sm.model if models is None else list(models)
     datas = [mujoco.MjData(sm.model) for _ in range(max(1, nthread))]
-    init = np.repeat(_initial_state(prepared[0].spec.robot)[None], len(prepared), axis=0)
+    init = np.repeat(_initial_state(prepared[0].spec.robot, sm.sim_dt)[None], len(prepared), axis=0)
     u = np.stack([p.servo.u for p in prepared])
     try:
         state, sens = rollout.rollout(m, datas if nthread > 1 else datas[0], init, u)
@@ -272,8 +297,8 @@ def simulate(prepared: Sequence[PreparedEpisode], *, nthread: int = 1, record: b
     return [_measure(p, state[b], sens[b], record) for b, p in enumerate(prepared)]
 
 
-def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1,
-                 record: bool = False) -> list[EpisodeResult]:
+def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1, record: bool = False,
+                 sim_dt: float | None = None) -> list[EpisodeResult]:
     """Simulate episodes (deterministic; per-episode failures become a status, never raise).
 
     Episodes of the same robot and duration share one ``mujoco.rollout`` call over ``nthread``
@@ -283,7 +308,7 @@ def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1,
     groups: dict[tuple, list[tuple[int, PreparedEpisode]]] = {}
     for i, spec in enumerate(specs):
         try:
-            p = prepare(spec)
+            p = prepare(spec, sim_dt)
         except ZmpWalkError as exc:
             results[i] = _failed(spec, exc)
             continue
@@ -295,16 +320,18 @@ def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1,
     return results  # type: ignore[return-value]
 
 
-def run_episode(spec: WalkSpec, *, record: bool = True, progress: bool | None = None) -> EpisodeResult:
+def run_episode(spec: WalkSpec, *, record: bool = True, progress: bool | None = None,
+                sim_dt: float | None = None) -> EpisodeResult:
     """One episode; raises the planning/IK error instead of returning a failed status.
 
     ``progress`` shows the two stages (plan + IK, simulation; a 120 s walk takes ~10 s each) as
-    a bar on stderr (None: when stderr is a terminal, see :mod:`zmpwalk.progress`).
+    a bar on stderr (None: when stderr is a terminal, see :mod:`zmpwalk.progress`). ``sim_dt``
+    as in :func:`prepare_targets`.
     """
     from zmpwalk import progress as bars
 
     with bars.bar(2, desc="walk: plan + IK", unit="stage", flag=progress) as bar:
-        prepared = prepare(spec)
+        prepared = prepare(spec, sim_dt)
         bar.update(1)
         bar.set_description("walk: simulate")
         result = simulate([prepared], record=record)[0]

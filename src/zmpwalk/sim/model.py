@@ -4,10 +4,23 @@ The MJCF of :mod:`zmpwalk.robot` is the source of truth for the robot; this modu
 physics step and appends the sensors the episode measurements need (the world pose of each foot
 frame, and the torso's), through ``mujoco.MjSpec``. Models are cached per (robot, physics step).
 
-Physics step: **1 ms** (5 physics steps per 5 ms control period). Measured on a 10 s open-loop walk
-(nao-rcss3d, 0.10 m, 0.4 s): sum_tau2 = 29.6e3 at 0.5 ms, 32.1e3 at 1 ms, 34.0e3 at 1.25 ms,
-38.2e3 at 1.67 ms, and the robot falls at 2.5 ms; 1 ms keeps the cost within ~8 % of the 0.5 ms
-value at half its price.
+Physics step: **1.25 ms** (4 physics steps per 5 ms control period), integrator ``implicitfast``
+(the MJCF's). Chosen with ``benchmarks/bench_convergence.py`` (issue 12): every grid cell at the
+default step against 4x finer. Two numerical artefacts made the energy depend on the step and
+are fixed where they arose: the servo input's first-order hold (a 200 Hz torque sawtooth,
+:mod:`zmpwalk.sim.servo`) and the torque measurement (the ``actuatorfrc`` sensor is off by the
+implicit damping term ``kv h qdd``, :func:`zmpwalk.sim.episode.applied_torque`). With both, the
+walking cells agree with the 4x finer step within 4.5 % at 1.25 ms (7 of 14 within 2 %; fall
+outcomes equal); 1 ms and 0.625 ms did no better (4.2 %, and 11 % in one cell, measured with the
+same settings on the legs). What is left is not a smooth O(h) error but the walk switching
+between contact modes of the sole (cells with two energy levels, e.g. nao-rcss3d 0.10 m / 0.6 s
+at 17.1e3 or 18.4e3 depending on the step), which no step removes. At 2.5 ms the stiff leg
+servos (kp 600, kv 6 against 0.004-0.01 kg m^2 of armature) make the implicit step's damping
+term ``kv h / I`` of order 1-4 and the energy is 10-70 % off; 2 ms does not divide the control
+period. Contact: ``solref = (0.005, 1)``: a 5 ms time constant is 4 physics steps (MuJoCo's
+guidance: at least 2), critically damped (a rubber sole does not bounce); a real rubber sole
+sinks a few micrometres under the robot's weight, stiffer than any contact a millisecond step
+resolves, so the contact is kept as stiff as a 2.5 ms step would still allow.
 """
 
 from __future__ import annotations
@@ -18,10 +31,12 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from zmpwalk.errors import InvalidParameter
 from zmpwalk.robot import Robot, get_robot
+from zmpwalk.validate import check_range
 
 #: Physics time step [s] (see the module docstring).
-SIM_DT = 0.001
+SIM_DT = 0.00125
 #: Control period [s] (the paper's dt).
 CTRL_DT = 0.005
 
@@ -39,6 +54,7 @@ class SimModel:
         kp, kv: (U,) servo gains [N m/rad], [N m s/rad].
         r_over_kt2: (U,) joint-level R/Kt^2 [W/(N m)^2] of each actuator's joint.
         speed_limit: (U,) joint speed limits [rad/s].
+        torque_limit: (U,) actuator force limits [N m] (the MJCF forcerange).
         sensor: name -> (address, dim) in sensordata.
         torque_slice: sensordata slice of the actuator torques (U values, ctrl order).
         leg_act: indices of the leg actuators.
@@ -57,6 +73,7 @@ class SimModel:
     kv: np.ndarray
     r_over_kt2: np.ndarray
     speed_limit: np.ndarray
+    torque_limit: np.ndarray
     sensor: dict[str, tuple[int, int]]
     torque_slice: slice
     leg_act: np.ndarray
@@ -76,9 +93,30 @@ def _add_pose_sensors(spec: mujoco.MjSpec, site: str, prefix: str) -> None:
                     objtype=mujoco.mjtObj.mjOBJ_SITE, objname=site)
 
 
-@functools.lru_cache(maxsize=8)
+#: Physics steps accepted by :func:`check_sim_dt` [s] (a study range: 0.05 ms .. the control period).
+SIM_DT_RANGE = (5e-5, CTRL_DT)
+
+
+def check_sim_dt(sim_dt: float, ctrl_dt: float = CTRL_DT) -> float:
+    """``sim_dt`` [s] if it lies in :data:`SIM_DT_RANGE` and divides ``ctrl_dt`` into a whole
+    number of physics steps (to 1e-9 relative); raises InvalidParameter naming the value."""
+    v = check_range("sim_dt", sim_dt, *SIM_DT_RANGE, "s")
+    n = ctrl_dt / v
+    if abs(n - round(n)) > 1e-9 * n:
+        raise InvalidParameter(
+            f"sim_dt = {v:g} s does not divide the control period {ctrl_dt:g} s into whole "
+            f"physics steps; use {ctrl_dt:g} s / n, e.g. {ctrl_dt / 2:g}, {ctrl_dt / 4:g}, {ctrl_dt / 8:g} s")
+    return ctrl_dt / round(n)
+
+
 def load_sim_model(robot_name: str, sim_dt: float = SIM_DT, ctrl_dt: float = CTRL_DT) -> SimModel:
-    """The compiled model of ``robot_name`` with measurement sensors (cached)."""
+    """The compiled model of ``robot_name`` with measurement sensors (cached per robot and steps:
+    the same call, with or without the default arguments, returns the same object)."""
+    return _load(robot_name, float(sim_dt), float(ctrl_dt))
+
+
+@functools.lru_cache(maxsize=16)
+def _load(robot_name: str, sim_dt: float, ctrl_dt: float) -> SimModel:
     robot = get_robot(robot_name)
     c = robot.constants
     spec = mujoco.MjSpec.from_file(str(robot.mjcf))
@@ -113,6 +151,7 @@ def load_sim_model(robot_name: str, sim_dt: float = SIM_DT, ctrl_dt: float = CTR
         kv=-model.actuator_biasprm[:, 2].copy(),
         r_over_kt2=np.array([c.JOINTS[j].r_over_kt2 for j in joint_names]),
         speed_limit=np.array([c.JOINTS[j].speed_limit for j in joint_names]),
+        torque_limit=model.actuator_forcerange[:, 1].copy(),
         sensor=sensor,
         torque_slice=slice(torque_adr[0], torque_adr[0] + model.nu),
         leg_act=np.array([i for i, j in enumerate(joint_names) if j in legs]),

@@ -29,47 +29,47 @@
       <site name="torso" pos="0 0 0" size="0.01"/>
       <site name="imu" pos="0 0 0" size="0.01"/>
       <body name="neck" pos="0 0 0.09">
-        <joint name="HeadYaw" class="arm" axis="0 0 1" range="-2.0943951 2.0943951" damping="0.01" armature="0.002"/>
+        <joint name="HeadYaw" class="arm" axis="0 0 1" range="-2.0943951 2.0943951" damping="0.01" armature="0.00225810729"/>
         <geom name="neck" type="capsule" size="0.015 0.04" mass="0.05"/>
         <body name="head" pos="0 0 0.06">
-          <joint name="HeadPitch" class="arm" axis="0 1 0" range="-0.785398163 0.785398163" damping="0.01" armature="0.002"/>
+          <joint name="HeadPitch" class="arm" axis="0 1 0" range="-0.785398163 0.785398163" damping="0.01" armature="0.00300051684"/>
           <geom name="head" type="sphere" pos="0 0 0.005" size="0.065" mass="0.35"/>
         </body>
       </body>
       <body name="lshoulder" pos="0 0.098 0.075">
-        <joint name="LShoulderPitch" class="arm" axis="0 1 0" range="-2.0943951 2.0943951" damping="0.01" armature="0.002"/>
+        <joint name="LShoulderPitch" class="arm" axis="0 1 0" range="-2.0943951 2.0943951" damping="0.01" armature="0.00225810729"/>
         <geom class="jointsphere" mass="0.07"/>
         <body name="lupperarm" pos="0 0 0">
-          <joint name="LShoulderRoll" class="arm" axis="0 0 1" range="-0.0174532925 1.65806279" damping="0.01" armature="0.002"/>
+          <joint name="LShoulderRoll" class="arm" axis="0 0 1" range="-0.0174532925 1.65806279" damping="0.01" armature="0.00300051684"/>
           <geom name="lupperarm" type="box" pos="0.02 0.01 0" size="0.04 0.035 0.03" mass="0.15"/>
           <body name="lelbow" pos="0.09 0 0.009">
-            <joint name="LElbowYaw" class="arm" axis="1 0 0" range="-2.0943951 2.0943951" damping="0.01" armature="0.002"/>
+            <joint name="LElbowYaw" class="arm" axis="1 0 0" range="-2.0943951 2.0943951" damping="0.01" armature="0.00225810729"/>
             <geom class="jointsphere" mass="0.035"/>
             <body name="llowerarm" pos="0 0 0">
-              <joint name="LElbowRoll" class="arm" axis="0 0 1" range="-1.57079633 0.0174532925" damping="0.01" armature="0.002"/>
+              <joint name="LElbowRoll" class="arm" axis="0 0 1" range="-1.57079633 0.0174532925" damping="0.01" armature="0.00300051684"/>
               <geom name="llowerarm" type="box" pos="0.05 0 0" size="0.055 0.025 0.025" mass="0.2"/>
             </body>
           </body>
         </body>
       </body>
       <body name="lhip1" pos="-0.01 0.055 -0.115">
-        <joint name="LHipYawPitch" class="leg" axis="0 0.707106781 -0.707106781" range="-1.57079633 0.0174532925" damping="0.01" armature="0.002"/>
+        <joint name="LHipYawPitch" class="leg" axis="0 0.707106781 -0.707106781" range="-1.57079633 0.0174532925" damping="0.01" armature="0.0101304225"/>
         <geom class="jointsphere" mass="0.09"/>
         <body name="lhip2" pos="0 0 0">
-          <joint name="LHipRoll" class="leg" axis="1 0 0" range="-0.436332313 0.785398163" damping="0.01" armature="0.002"/>
+          <joint name="LHipRoll" class="leg" axis="1 0 0" range="-0.436332313 0.785398163" damping="0.01" armature="0.0101304225"/>
           <geom class="jointsphere" mass="0.125"/>
           <body name="lthigh" pos="0 0 0">
-            <joint name="LHipPitch" class="leg" axis="0 1 0" range="-1.74532925 0.436332313" damping="0.01" armature="0.002"/>
+            <joint name="LHipPitch" class="leg" axis="0 1 0" range="-1.74532925 0.436332313" damping="0.01" armature="0.00428043062"/>
             <geom name="lthigh" type="box" pos="0.01 0 -0.04" size="0.035 0.035 0.07" mass="0.275"/>
             <body name="lshank" pos="0.005 0 -0.12">
-              <joint name="LKneePitch" class="leg" axis="0 1 0" range="-0.0174532925 2.26892803" damping="0.01" armature="0.002"/>
+              <joint name="LKneePitch" class="leg" axis="0 1 0" range="-0.0174532925 2.26892803" damping="0.01" armature="0.00428043062"/>
               <geom name="lshank" type="box" pos="0.01 0 -0.045" size="0.035 0.04 0.055" mass="0.225"/>
               <body name="lankle" pos="0 0 -0.1">
-                <joint name="LAnklePitch" class="leg" axis="0 1 0" range="-1.30899694 0.785398163" damping="0.01" armature="0.002"/>
+                <joint name="LAnklePitch" class="leg" axis="0 1 0" range="-1.30899694 0.785398163" damping="0.01" armature="0.00428043062"/>
                 <geom class="jointsphere" mass="0.125"/>
                 <body name="lfoot" pos="0 0 -0.005">
                   <!-- ankle-roll axis 5 mm below the ankle-pitch axis (facts 5.3) -->
-                  <joint name="LAnkleRoll" class="leg" axis="1 0 0" range="-0.785398163 0.436332313" damping="0.01" armature="0.002"/>
+                  <joint name="LAnkleRoll" class="leg" axis="1 0 0" range="-0.785398163 0.436332313" damping="0.01" armature="0.0101304225"/>
                   <geom name="lfoot" type="box" pos="0.03 0 -0.035" size="0.08 0.04 0.01" mass="0.2"/>
                   <site name="l_foot" pos="0 0 -0.045" size="0.005" rgba="1 0 0 1"/>
                   <site name="l_sole" pos="0.03 0 -0.045" size="0.005" rgba="0 1 0 1"/>
@@ -84,23 +84,23 @@
         </body>
       </body>
       <body name="rhip1" pos="-0.01 -0.055 -0.115">
-        <joint name="RHipYawPitch" class="leg" axis="0 0.707106781 0.707106781" range="-1.57079633 0.0174532925" damping="0.01" armature="0.002"/>
+        <joint name="RHipYawPitch" class="leg" axis="0 0.707106781 0.707106781" range="-1.57079633 0.0174532925" damping="0.01" armature="0.0101304225"/>
         <geom class="jointsphere" mass="0.09"/>
         <body name="rhip2" pos="0 0 0">
-          <joint name="RHipRoll" class="leg" axis="1 0 0" range="-0.785398163 0.436332313" damping="0.01" armature="0.002"/>
+          <joint name="RHipRoll" class="leg" axis="1 0 0" range="-0.785398163 0.436332313" damping="0.01" armature="0.0101304225"/>
           <geom class="jointsphere" mass="0.125"/>
           <body name="rthigh" pos="0 0 0">
-            <joint name="RHipPitch" class="leg" axis="0 1 0" range="-1.74532925 0.436332313" damping="0.01" armature="0.002"/>
+            <joint name="RHipPitch" class="leg" axis="0 1 0" range="-1.74532925 0.436332313" damping="0.01" armature="0.00428043062"/>
             <geom name="rthigh" type="box" pos="0.01 0 -0.04" size="0.035 0.035 0.07" mass="0.275"/>
             <body name="rshank" pos="0.005 0 -0.12">
-              <joint name="RKneePitch" class="leg" axis="0 1 0" range="-0.0174532925 2.26892803" damping="0.01" armature="0.002"/>
+              <joint name="RKneePitch" class="leg" axis="0 1 0" range="-0.0174532925 2.26892803" damping="0.01" armature="0.00428043062"/>
               <geom name="rshank" type="box" pos="0.01 0 -0.045" size="0.035 0.04 0.055" mass="0.225"/>
               <body name="rankle" pos="0 0 -0.1">
-                <joint name="RAnklePitch" class="leg" axis="0 1 0" range="-1.30899694 0.785398163" damping="0.01" armature="0.002"/>
+                <joint name="RAnklePitch" class="leg" axis="0 1 0" range="-1.30899694 0.785398163" damping="0.01" armature="0.00428043062"/>
                 <geom class="jointsphere" mass="0.125"/>
                 <body name="rfoot" pos="0 0 -0.005">
                   <!-- ankle-roll axis 5 mm below the ankle-pitch axis (facts 5.3) -->
-                  <joint name="RAnkleRoll" class="leg" axis="1 0 0" range="-0.436332313 0.785398163" damping="0.01" armature="0.002"/>
+                  <joint name="RAnkleRoll" class="leg" axis="1 0 0" range="-0.436332313 0.785398163" damping="0.01" armature="0.0101304225"/>
                   <geom name="rfoot" type="box" pos="0.03 0 -0.035" size="0.08 0.04 0.01" mass="0.2"/>
                   <site name="r_foot" pos="0 0 -0.045" size="0.005" rgba="1 0 0 1"/>
                   <site name="r_sole" pos="0.03 0 -0.045" size="0.005" rgba="0 1 0 1"/>
@@ -115,16 +115,16 @@
         </body>
       </body>
       <body name="rshoulder" pos="0 -0.098 0.075">
-        <joint name="RShoulderPitch" class="arm" axis="0 1 0" range="-2.0943951 2.0943951" damping="0.01" armature="0.002"/>
+        <joint name="RShoulderPitch" class="arm" axis="0 1 0" range="-2.0943951 2.0943951" damping="0.01" armature="0.00225810729"/>
         <geom class="jointsphere" mass="0.07"/>
         <body name="rupperarm" pos="0 0 0">
-          <joint name="RShoulderRoll" class="arm" axis="0 0 1" range="-1.65806279 0.0174532925" damping="0.01" armature="0.002"/>
+          <joint name="RShoulderRoll" class="arm" axis="0 0 1" range="-1.65806279 0.0174532925" damping="0.01" armature="0.00300051684"/>
           <geom name="rupperarm" type="box" pos="0.02 -0.01 0" size="0.04 0.035 0.03" mass="0.15"/>
           <body name="relbow" pos="0.09 0 0.009">
-            <joint name="RElbowYaw" class="arm" axis="1 0 0" range="-2.0943951 2.0943951" damping="0.01" armature="0.002"/>
+            <joint name="RElbowYaw" class="arm" axis="1 0 0" range="-2.0943951 2.0943951" damping="0.01" armature="0.00225810729"/>
             <geom class="jointsphere" mass="0.035"/>
             <body name="rlowerarm" pos="0 0 0">
-              <joint name="RElbowRoll" class="arm" axis="0 0 1" range="-0.0174532925 1.57079633" damping="0.01" armature="0.002"/>
+              <joint name="RElbowRoll" class="arm" axis="0 0 1" range="-0.0174532925 1.57079633" damping="0.01" armature="0.00300051684"/>
               <geom name="rlowerarm" type="box" pos="0.05 0 0" size="0.055 0.025 0.025" mass="0.2"/>
             </body>
           </body>
