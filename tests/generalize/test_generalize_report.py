@@ -81,3 +81,22 @@ def test_quick_runs_skip_the_step(tmp_path):
     assert gdoc["skipped"] == "2 walkable learned speeds; the generalisation step needs at least 4"
     assert lines[2] == "Skipped: 2 walkable learned speeds; the generalisation step needs at least 4."
     assert list(tmp_path.iterdir()) == []
+
+
+def test_heldout_off_runs_no_cma_and_says_so(tmp_path, monkeypatch):
+    monkeypatch.setattr(hm, "rule_height", fake_rule)
+    loo = LooResult("nao-v5", (), {"linear": _summary(), "gp": _summary(1)}, "linear")
+    monkeypatch.setattr(rp, "loo_energy", lambda table, nthread=2: loo)
+
+    def no_cma(*args, **kwargs):
+        raise AssertionError("held-out CMA-ES must not run with heldout=False")
+
+    monkeypatch.setattr(rp, "run_cma", no_cma)
+    monkeypatch.setattr(rp, "compare", no_cma)
+    doc, lines = rp.generalize_robot(fake_doc(), tmp_path / "out", speeds=((0.08, 0.5),),
+                                     heldout=False)
+    assert doc["heldout"] == {"skipped": "not run: 1 CMA-ES runs of 240 trials at the held-out "
+                              "speeds (zmpwalk reproduce --heldout runs them)",
+                              "speeds": [[0.08, 0.5]]}
+    assert "Held-out CMA-ES not run: 1 CMA-ES runs of 240 trials" in "\n".join(lines)
+    assert any(line.startswith("| linear (kept) |") for line in lines)  # the LOO still runs

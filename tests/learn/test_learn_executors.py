@@ -74,3 +74,19 @@ def test_bad_executor_arguments():
         SerialExecutor("zmpwalk.nothing:here")
     with pytest.raises(InvalidParameter, match="cannot be reached"):
         DaskExecutor("tcp://127.0.0.1:9", FAKE, connect_timeout_s=1.0)
+
+
+def test_repeated_trials_are_evaluated_once():
+    t1 = ("nao-v5", 0.1, 0.6, (0.25, 0.0, -0.002, 0.0, 0.0), 10.0)
+    t2 = ("nao-v5", 0.1, 0.6, None, 10.0)
+    seen = []
+    ex = SerialExecutor(FAKE)
+    real = ex._evaluate
+    ex._evaluate = lambda trials: (seen.append(list(trials)), real(trials))[1]
+    first = ex.evaluate([t1, t2, t1])
+    assert seen == [[t1, t2]] and first[0] == first[2] == fake_batch([t1])[0]
+    again = ex.evaluate([("nao-v5", 0.1, 0.6, [0.25, 0, -0.002, 0, 0], 10), t2])  # same trials
+    assert len(seen) == 1 and again == first[::2][:1] + first[1:2]
+    assert ex.cache_hits == 3
+    again[0]["terms"]["sum_tau2"] = -1.0  # callers get copies, the cache stays intact
+    assert ex.evaluate([t1])[0] == first[0]

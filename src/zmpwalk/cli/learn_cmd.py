@@ -63,6 +63,9 @@ def register(subparsers) -> None:
                    help="output folder (default out/reproduce)")
     r.add_argument("--quick", action="store_true",
                    help="small-budget demo: 2 scenarios x 2 iterations per robot")
+    r.add_argument("--heldout", action="store_true",
+                   help="also run the generalisation's held-out CMA-ES runs (one 240-trial run "
+                   "per held-out speed; off by default: it costs more than the learning grid)")
     r.add_argument("--ship-tables", action="store_true",
                    help="also write the learned tables into the package data (zmpwalk/data), "
                    "where walk --height learned and transition read them")
@@ -145,7 +148,8 @@ def run_reproduce(args: argparse.Namespace) -> int:
     try:
         for robot in robots:
             doc = reproduce(robot, args.out, config, executor, resume=args.resume, quick=args.quick,
-                            progress=_progress(args), ship_tables=args.ship_tables)
+                            progress=_progress(args), ship_tables=args.ship_tables,
+                            heldout=args.heldout)
             sm = doc["summary"]
             # A scenario out of the model's reach is a measurement; a learned gait that falls on
             # its re-walk is a failure of the experiment.

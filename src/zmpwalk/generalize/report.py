@@ -98,13 +98,17 @@ def heldout_table(robot: str, rows: list[dict], config: dict) -> list[str]:
 
 def generalize_robot(doc: dict, out, *, config=None, executor=None, data_dir=None,
                      speeds=HELDOUT_SPEEDS, results_path: str | None = None,
-                     nthread: int = 2, resume: bool = False) -> tuple[dict, list[str]]:
+                     nthread: int = 2, resume: bool = False,
+                     heldout: bool = True) -> tuple[dict, list[str]]:
     """The generalisation step for one robot's ``results.json`` document ``doc``.
 
     Writes ``out/learned_<robot>.json`` and ``.meta.json`` (and into ``data_dir`` too when
     given, e.g. :func:`package_data_dir`), runs the leave-one-out and the held-out CMA-ES
     (checkpoints in ``out/heldout/checkpoints/``; ``resume`` continues or reuses them), writes
     ``out/generalize.json``.
+
+    ``heldout=False`` skips the held-out CMA-ES runs and their comparison (the costliest part:
+    one 240-trial CMA-ES run per held-out speed); the document and the section say so.
 
     With fewer than :data:`MIN_SPEEDS` walkable learned speeds (e.g. ``reproduce --quick``)
     nothing is run or written: the document says ``skipped`` and why, the section one line.
@@ -130,14 +134,21 @@ def generalize_robot(doc: dict, out, *, config=None, executor=None, data_dir=Non
         write_table(table, folder, loo.best, extra)
     model = fit_height_model(table, loo.best)
     inside = [s for s in speeds if model.region.contains(*s)]
-    cma = run_cma(table.robot, inside, out / "heldout", config, executor, resume=resume)
-    rows = compare(model, cma, nthread=nthread)
-    gdoc = {"robot": table.robot, "loo": loo.as_dict(), "heldout": {
-        "config": config.as_dict(), "rows": rows, "summary": summarize(rows),
-        "skipped_outside_region": [s for s in speeds if s not in inside]},
-        "region": model.region.describe()}
+    if heldout:
+        cma = run_cma(table.robot, inside, out / "heldout", config, executor, resume=resume)
+        rows = compare(model, cma, nthread=nthread)
+        held = {"config": config.as_dict(), "rows": rows, "summary": summarize(rows),
+                "skipped_outside_region": [s for s in speeds if s not in inside]}
+        held_lines = heldout_table(table.robot, rows, config.as_dict())
+    else:
+        why = (f"not run: {len(inside)} CMA-ES runs of {config.trials} trials at the held-out "
+               "speeds (zmpwalk reproduce --heldout runs them)")
+        held = {"skipped": why, "speeds": [list(s) for s in inside]}
+        held_lines = ["### Held-out speeds against CMA-ES", "", f"Held-out CMA-ES {why}.", ""]
+    gdoc = {"robot": table.robot, "loo": loo.as_dict(), "heldout": held,
+            "region": model.region.describe()}
     atomic_write_json(out / "generalize.json", gdoc)
     lines = ["## Generalisation to any speed (issue 7)", "",
              f"Region of support: {model.region.describe()}.", "", *loo_table(loo), "",
-             *heldout_table(table.robot, rows, config.as_dict()), ""]
+             *held_lines, ""]
     return gdoc, lines

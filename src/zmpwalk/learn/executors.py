@@ -12,10 +12,16 @@ A batch is cut into contiguous chunks, each evaluated by one call of the evaluat
 ``CHUNKS_PER_WORKER`` chunks per worker so that a worker done early (falls end episodes early)
 takes another. Evaluators are deterministic per trial, so the results, hence everything learned,
 do not depend on the executor or the number of workers.
+
+Because of that, every executor keeps the results it has handed out by trial: a trial evaluated
+before and repeats within one batch are not planned, solved or simulated again
+(:attr:`SerialExecutor.cache_hits` counts them; in one learning run that is the learned gait's
+re-evaluation, 1 of 254 episodes).
 """
 
 from __future__ import annotations
 
+import copy
 import math
 import multiprocessing
 import os
@@ -37,6 +43,13 @@ def default_workers() -> int:
         return max(1, len(os.sched_getaffinity(0)))
     except AttributeError:  # pragma: no cover - not Linux
         return max(1, os.cpu_count() or 1)
+
+
+def _key(trial: Trial) -> tuple:
+    """A hashable identity of a trial: floats as floats, the height as a tuple (or None)."""
+    robot, step_length, step_period, height, duration = trial
+    h = None if height is None else tuple(float(v) for v in height)
+    return (str(robot), float(step_length), float(step_period), h, float(duration))
 
 
 def chunks(trials: Sequence[Trial], n_chunks: int) -> list[list[Trial]]:
@@ -72,8 +85,23 @@ class SerialExecutor:
         resolve(evaluator)
         self.evaluator = evaluator
         self.workers = 1
+        self._cache: dict[tuple, dict] = {}
+        self.cache_hits = 0
 
     def evaluate(self, trials: Sequence[Trial]) -> list[dict]:
+        """Results of ``trials`` in order; trials seen before (or twice here) run once."""
+        keys = [_key(t) for t in trials]
+        todo: dict[tuple, Trial] = {}
+        for k, t in zip(keys, trials, strict=True):
+            if k not in self._cache and k not in todo:
+                todo[k] = t
+        if todo:
+            fresh = self._evaluate(list(todo.values()))
+            self._cache.update(zip(todo, fresh, strict=True))
+        self.cache_hits += len(trials) - len(todo)
+        return [copy.deepcopy(self._cache[k]) for k in keys]
+
+    def _evaluate(self, trials: list[Trial]) -> list[dict]:
         return run_batch(self.evaluator, trials) if trials else []
 
     def close(self) -> None:
@@ -97,7 +125,7 @@ class ProcessExecutor(SerialExecutor):
         self.workers = check_int("workers", workers, *WORKERS)
         self._pool = None
 
-    def evaluate(self, trials: Sequence[Trial]) -> list[dict]:
+    def _evaluate(self, trials: list[Trial]) -> list[dict]:
         if not trials:
             return []
         if self._pool is None:
@@ -139,7 +167,7 @@ class DaskExecutor(SerialExecutor):
     def _threads(self) -> int:
         return sum(self.client.nthreads().values())
 
-    def evaluate(self, trials: Sequence[Trial]) -> list[dict]:
+    def _evaluate(self, trials: list[Trial]) -> list[dict]:
         if not trials:
             return []
         self.workers = max(1, self._threads())  # workers may join or leave

@@ -50,8 +50,11 @@ def learn_scenario(scenario: Scenario, config: CmaConfig, out, executor=None,
 def reproduce(robot: str, out, config: CmaConfig | None = None, executor=None,
               resume: bool = False, quick: bool = False, progress: bool | None = None,
               report: bool = True, video: bool = True, generalize: bool = True,
-              ship_tables: bool = False) -> dict:
-    """The paper's experiment for ``robot``: 12 scenarios (2 with ``quick``), results and report."""
+              ship_tables: bool = False, heldout: bool = False) -> dict:
+    """The paper's experiment for ``robot``: 12 scenarios (2 with ``quick``), results and report.
+
+    ``heldout``: also run the generalisation's held-out CMA-ES (one 240-trial run per held-out
+    speed, more than the whole learning grid costs); off by default, the report says so."""
     out = Path(out) / robot
     config = config or CmaConfig()
     if quick:
@@ -75,7 +78,8 @@ def reproduce(robot: str, out, config: CmaConfig | None = None, executor=None,
     if generalize:  # issue 7: learned table, leave-one-out model choice, held-out speeds
         _, extra = generalize_robot(doc, out, config=config, executor=executor,
                                     data_dir=package_data_dir() if ship_tables else None,
-                                    results_path=str(out / "results.json"), resume=resume)
+                                    results_path=str(out / "results.json"), resume=resume,
+                                    heldout=heldout)
     if report:
         write_report(doc, out, extra_lines=extra)
     return doc
