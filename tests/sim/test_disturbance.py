@@ -34,8 +34,10 @@ def test_push_wrench_rows_cover_the_push_exactly():
     w = push_wrenches(sm, [Push(0.1, (30.0, 0.0, 0.0), 0.05), Push(0.12, (0.0, 5.0, 0.0), 0.01)], 400, 100)
     b = torso_body(sm)
     on = np.flatnonzero(w[:, b, 0])
-    assert on[0] == 200 and len(on) == 50  # 0.1 s after the walk start (step 100), 50 steps of 1 ms
-    assert np.count_nonzero(w[:, b, 1]) == 10 and w.sum() == pytest.approx(30 * 50 + 5 * 10)
+    h = sm.sim_dt  # 1.25 ms: the push starts 80 steps after the walk start (step 100), 40 steps
+    n1, n2 = round(0.05 / h), round(0.01 / h)
+    assert on[0] == 100 + round(0.1 / h) and len(on) == n1
+    assert np.count_nonzero(w[:, b, 1]) == n2 and w.sum() == pytest.approx(30 * n1 + 5 * n2)
     assert np.count_nonzero(np.delete(w, b, axis=1)) == 0
 
 
