@@ -32,7 +32,7 @@ from zmpwalk.learn.grid import Scenario
 def batch(robot: str, L: float, T: float, n: int, duration: float) -> list[tuple]:
     """``n`` trials with heights on a deterministic spread inside the scenario's search box."""
     scenario = Scenario(robot, L, T, duration)
-    space = space_for(scenario)
+    space = space_for(robot, L, T, duration)
     rng = np.random.default_rng(7)
     x = 0.5 + 0.15 * rng.standard_normal((n, 5))
     heights = [space.to_params(np.clip(v, 0.0, 1.0)) for v in x]

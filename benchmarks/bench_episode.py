@@ -154,6 +154,7 @@ def main() -> None:
             "python_loop_mj_step": 1e6 * loop_s / total_steps,
         },
         "episodes_per_s": {str(n): n_batch / v for n, v in episodes.items()},
+        "episodes_per_s_per_core": n_batch / episodes[2] / 2,
         "split_s": {
             "prepare_plan_ik_servo": prepare_s,
             "simulate_nthread1": simulate_s[1],

@@ -134,3 +134,19 @@ def test_failures_become_statuses():
     assert res[0].status == "infeasible" and res[0].message.startswith("no fixed height between")
     assert res[1].status == "unreachable" and "out of reach by" in res[1].message
     assert res[2].status == "infeasible" and "g + zdd" in res[2].message
+
+
+def test_early_exit_stops_a_fallen_walk_and_keeps_a_walking_one():
+    # nao-v5 0.14 m / 0.4 s at the fixed-height rule falls (measured at 2.59 s of 10 s).
+    specs = [WalkSpec("nao-v5", 0.14, 0.4, duration=4.0), WalkSpec("nao-v5", 0.06, 0.8, duration=4.0)]
+    full = run_episodes(specs, nthread=2)
+    early = run_episodes(specs, nthread=2, early_exit_s=1.0)
+    fell, walked = full[0].terms, full[1].terms
+    assert fell["fallen"] and not walked["fallen"]
+    assert early[0].terms["fallen"] and early[0].terms["time_to_fall_s"] == fell["time_to_fall_s"]
+    # stopped at the end of the 1 s chunk of the fall: less energy, the same fall
+    assert early[0].terms["sum_tau2"] < fell["sum_tau2"]
+    # a walk that stays up: the same to the solver's warm-start restarts (measured 2e-15)
+    for key in ("sum_tau2", "joule_energy_J", "distance_m", "zmp_rms_error_m"):
+        assert early[1].terms[key] == pytest.approx(walked[key], rel=1e-9, abs=1e-12)
+    assert early[1].terms["fallen"] is False

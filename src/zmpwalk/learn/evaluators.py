@@ -9,7 +9,10 @@ cheaply to worker processes and Dask workers.
 Evaluators are named ``"module:function"`` so that a worker imports them itself:
 
 * :data:`MUJOCO` (the default): builds :class:`~zmpwalk.walking.WalkSpec` objects and calls
-  :func:`~zmpwalk.sim.episode.run_episodes` once per batch (one thread per worker).
+  :func:`~zmpwalk.sim.episode.run_episodes` once per batch (one thread per worker), with early
+  exit (:data:`EARLY_EXIT_S`): a trial that fell stops at the end of the second in which it fell
+  (its cost depends only on the fall time, :mod:`zmpwalk.learn.objective`; its recorded energy
+  and distance stop there). A trial out of reach never reaches the physics (the IK raises).
 * :data:`FAKE`: a cheap, deterministic synthetic landscape with the same outcomes (falls, IK
   failures, short walks); for tests and for trying the machinery without MuJoCo.
 * :data:`SLOW_FAKE`: the same with 20 ms per trial, so a test can kill a run mid-way.
@@ -30,6 +33,8 @@ Trial = tuple  # (robot, step_length, step_period, height | None, duration)
 MUJOCO = "zmpwalk.learn.evaluators:mujoco_batch"
 FAKE = "zmpwalk.learn.evaluators:fake_batch"
 SLOW_FAKE = "zmpwalk.learn.evaluators:slow_fake_batch"
+#: Chunk of the early exit of :func:`mujoco_batch` [s]: 200 control periods per rollout call.
+EARLY_EXIT_S = 1.0
 
 
 @functools.lru_cache(maxsize=16)
@@ -56,7 +61,7 @@ def run_batch(name: str, trials: Sequence[Trial]) -> list[dict]:
 
 
 def mujoco_batch(trials: Sequence[Trial]) -> list[dict]:
-    """MuJoCo episodes for ``trials`` (one :func:`run_episodes` call, ``nthread=1``)."""
+    """MuJoCo episodes for ``trials`` (one :func:`run_episodes` call, ``nthread=1``, early exit)."""
     from zmpwalk.sim.episode import run_episodes
 
     specs = [
@@ -66,7 +71,7 @@ def mujoco_batch(trials: Sequence[Trial]) -> list[dict]:
     ]
     return [
         {"status": str(res.status), "message": str(res.message), "terms": _plain(res.terms)}
-        for res in run_episodes(specs, nthread=1)
+        for res in run_episodes(specs, nthread=1, early_exit_s=EARLY_EXIT_S)
     ]
 
 

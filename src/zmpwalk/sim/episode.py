@@ -32,10 +32,12 @@ from zmpwalk.errors import Infeasible, InvalidParameter, SimulationError, Unreac
 from zmpwalk.gait import WalkPlan
 from zmpwalk.gait.segments import smoothstep5
 from zmpwalk.robot.sensor_names import TOUCH_SENSORS
+from zmpwalk.sim import stepper
 from zmpwalk.sim.cop_support import single_support_inside
 from zmpwalk.sim.measure import centre_of_pressure_batch, detect_fall, energy_terms, rms
 from zmpwalk.sim.model import SIM_DT, SimModel, check_sim_dt, load_sim_model
 from zmpwalk.sim.servo import ServoInput, servo_input
+from zmpwalk.validate import check_range
 from zmpwalk.walking import JointTargets, WalkSpec, prepare_walk, targets_for
 from zmpwalk.walking.multibody import MultibodyCorrection
 
@@ -270,7 +272,8 @@ def _failed(spec: WalkSpec, exc: ZmpWalkError) -> EpisodeResult:
 
 
 def simulate(prepared: Sequence[PreparedEpisode], *, nthread: int = 1, record: bool = False,
-             models: Sequence[mujoco.MjModel] | None = None) -> list[EpisodeResult]:
+             models: Sequence[mujoco.MjModel] | None = None,
+             early_exit_s: float | None = None) -> list[EpisodeResult]:
     """Simulate prepared episodes of one robot and length in one ``mujoco.rollout`` call.
 
     Args:
@@ -279,6 +282,13 @@ def simulate(prepared: Sequence[PreparedEpisode], *, nthread: int = 1, record: b
         record: keep the trajectories (:class:`EpisodeRecord`).
         models: optional per-episode variants of the compiled model (same sizes), e.g. with
             perturbed masses or friction; default the robot's model for all.
+        early_exit_s: if given, step in chunks of this many seconds
+            (:func:`zmpwalk.sim.stepper.run_batch`, state carried over) and stop an episode after
+            the chunk in which it fell: its terms then cover the walk up to the end of that
+            chunk (``fallen`` and ``time_to_fall_s`` are the same, energies and distance stop
+            there). A walk that does not fall differs from the single call only by the
+            constraint solver's warm start restarting at every chunk (1e-9 relative in
+            ``sum_tau2``, measured).
     """
     if not prepared:
         return []
@@ -286,9 +296,11 @@ def simulate(prepared: Sequence[PreparedEpisode], *, nthread: int = 1, record: b
     if any(p.sm is not sm or p.servo.u.shape != prepared[0].servo.u.shape for p in prepared):
         raise InvalidParameter("simulate() needs episodes of one robot and one length")
     m = sm.model if models is None else list(models)
-    datas = [mujoco.MjData(sm.model) for _ in range(max(1, nthread))]
     init = np.repeat(_initial_state(prepared[0].spec.robot, sm.sim_dt)[None], len(prepared), axis=0)
     u = np.stack([p.servo.u for p in prepared])
+    if early_exit_s is not None:
+        return _simulate_chunked(prepared, m, init, u, nthread, record, early_exit_s)
+    datas = [mujoco.MjData(sm.model) for _ in range(max(1, nthread))]
     try:
         state, sens = rollout.rollout(m, datas if nthread > 1 else datas[0], init, u)
     except Exception as exc:  # mujoco raises plain errors on bad inputs or divergence
@@ -297,9 +309,36 @@ def simulate(prepared: Sequence[PreparedEpisode], *, nthread: int = 1, record: b
     return [_measure(p, state[b], sens[b], record) for b, p in enumerate(prepared)]
 
 
+def _simulate_chunked(prepared, m, init, u, nthread, record, chunk_s) -> list[EpisodeResult]:
+
+
+    sm = prepared[0].sm
+    K = sm.n_substeps
+    n_periods = u.shape[1] // K
+    extra = stepper.control_size(sm.model) - sm.model.nu  # xfrc_applied columns, zero here
+
+    def controller(obs, n):
+        i0 = obs.period * K
+        part = u[obs.active, i0:i0 + n * K]
+        return np.concatenate([part, np.zeros(part.shape[:2] + (extra,))], axis=2)
+
+    check_range("early_exit_s", chunk_s, sm.ctrl_dt, None, "s")
+    try:
+        trace = stepper.run_batch(m, init, controller, n_periods, K, nthread=nthread,
+                                  chunk_periods=max(1, int(round(chunk_s / sm.ctrl_dt))),
+                                  stop=stepper.fall_stop(sm.sensor, 0.6, FALL_HEIGHT))
+    except SimulationError as exc:
+        return [_failed(p.spec, exc) for p in prepared]
+    return [_measure(p, trace.state[b, :n], trace.sensordata[b, :n], record)
+            for b, (p, n) in enumerate(zip(prepared, trace.n_steps, strict=True))]
+
+
 def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1, record: bool = False,
-                 sim_dt: float | None = None) -> list[EpisodeResult]:
+                 sim_dt: float | None = None,
+                 early_exit_s: float | None = None) -> list[EpisodeResult]:
     """Simulate episodes (deterministic; per-episode failures become a status, never raise).
+
+    ``early_exit_s``: see :func:`simulate` (a fallen walk stops at the end of its chunk).
 
     Episodes of the same robot and duration share one ``mujoco.rollout`` call over ``nthread``
     threads (results do not depend on ``nthread``).
@@ -315,7 +354,8 @@ def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1, record: bool = 
         groups.setdefault((spec.robot, p.servo.u.shape[0]), []).append((i, p))
     for items in groups.values():
         for (i, _), res in zip(items, simulate([p for _, p in items], nthread=nthread,
-                                               record=record), strict=True):
+                                               record=record, early_exit_s=early_exit_s),
+                               strict=True):
             results[i] = res
     return results  # type: ignore[return-value]
 
