@@ -91,7 +91,7 @@ def test_a_push_in_the_controls_moves_the_torso(batch):
 
 def test_bad_controller_shape_is_named(batch):
     sm, c, init = batch
-    with pytest.raises(InvalidParameter, match=r"^controller returned shape \(3, 4, 5\); expected \(3, 5, "):
+    with pytest.raises(InvalidParameter, match=rf"^controller returned shape \(3, 4, 5\); expected \(3, {sm.n_substeps}, "):
         run_batch(sm.model, init, lambda obs, n: np.zeros((3, 4, 5)), 2, sm.n_substeps)
     with pytest.raises(InvalidParameter, match=r"^2 models for 3 episodes; expected one or 3$"):
         run_batch([sm.model] * 2, init, open_loop(c, 5), 2, 5)
