@@ -1,7 +1,8 @@
 """Convergence of the energy measure in the physics step: every grid cell at the default step vs 4x finer.
 
-For each robot and each of the paper's 12 cells (4 step lengths x 3 periods, fixed-height rule,
-10 s walks) the episode runs at the project's physics step ``SIM_DT`` and at ``SIM_DT / 4``.
+For each robot and each of the paper's 12 cells (4 step lengths x 3 periods, at the reach rule's
+fixed height, ``WalkSpec`` defaults: multi-body correction on, 10 s walks) the episode runs at
+the project's physics step ``SIM_DT`` and at ``SIM_DT / 4``.
 Prints JSON with, per cell: the status, ``fallen`` at both steps, ``sum_tau2`` and
 ``joule_energy_J`` at both steps and their relative differences (default / finer - 1). A cell
 *walks* when it does not fall at the finer step; the summary gives the largest relative
