@@ -10,17 +10,18 @@ default step against 4x finer. Two numerical artefacts made the energy depend on
 are fixed where they arose: the servo input's first-order hold (a 200 Hz torque sawtooth,
 :mod:`zmpwalk.sim.servo`) and the torque measurement (the ``actuatorfrc`` sensor is off by the
 implicit damping term ``kv h qdd``, :func:`zmpwalk.sim.episode.applied_torque`). With both, the
-walking cells agree with the 4x finer step within 4.5 % at 1.25 ms (7 of 14 within 2 %; fall
-outcomes equal); 1 ms and 0.625 ms did no better (4.2 %, and 11 % in one cell, measured with the
-same settings on the legs). What is left is not a smooth O(h) error but the walk switching
-between contact modes of the sole (cells with two energy levels, e.g. nao-rcss3d 0.10 m / 0.6 s
-at 17.1e3 or 18.4e3 depending on the step), which no step removes. At 2.5 ms the stiff leg
-servos (kp 600, kv 6 against 0.004-0.01 kg m^2 of armature) make the implicit step's damping
-term ``kv h / I`` of order 1-4 and the energy is 10-70 % off; 2 ms does not divide the control
-period. Contact: ``solref = (0.005, 1)``: a 5 ms time constant is 4 physics steps (MuJoCo's
-guidance: at least 2), critically damped (a rubber sole does not bounce); a real rubber sole
-sinks a few micrometres under the robot's weight, stiffer than any contact a millisecond step
-resolves, so the contact is kept as stiff as a 2.5 ms step would still allow.
+walking cells agree with the 4x finer step within 4.4 % at 1.25 ms (9 of 15 within 2 %; the fall
+outcome differs in one cell that falls); 1 ms and 0.625 ms did no better (4.2 %, and 11 % in one
+cell, measured before the multi-body correction). What is left is not a smooth O(h) error but the
+walk switching between contact modes of the sole (cells with two energy levels, e.g. nao-rcss3d
+0.10 m / 0.6 s at 17.1e3 or 18.4e3 depending on the step, before the multi-body correction), which
+no step removes. At 2.5 ms the stiff leg servos (kp 600, kv 6 against 0.004-0.01 kg m^2 of
+armature) make the implicit step's damping term ``kv h / I`` of order 1-4 and the energy is
+10-70 % off; 2 ms does not divide the control period. Contact: ``solref = (0.005, 1)``: a 5 ms
+time constant is 4 physics steps (MuJoCo's guidance: at least 2), critically damped (a rubber
+sole does not bounce); a real rubber sole sinks a few micrometres under the robot's weight,
+stiffer than any contact a millisecond step resolves, so the contact is kept as stiff as a
+2.5 ms step would still allow.
 """
 
 from __future__ import annotations
