@@ -76,3 +76,11 @@ def test_resume_with_another_setup_is_refused(tmp_path, capsys):
     assert main([*base, "--iterations", "1"]) == 0
     assert main([*base, "--iterations", "2", "--resume"]) == 2
     assert "was written for" in capsys.readouterr().err
+
+
+def test_summary_terms_of_a_fallen_baseline_print_as_n_a():
+    # learn's summary line formatted sum_tau2_fixed_offset = None (the offset baseline fell) with
+    # :.4g and exited 3 after a full run (measured on nao-v5 0.10/0.6 at the 1.25 ms physics)
+    from zmpwalk.cli.learn_cmd import _g, _pct
+
+    assert _g(None) == "n/a" and _g(15369.99) == "1.537e+04" and _pct(None) == "n/a"

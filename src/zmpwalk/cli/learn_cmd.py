@@ -123,11 +123,16 @@ def run_learn(args: argparse.Namespace) -> int:
         return 1
     p = s["params"]
     print(f"{scenario.key}: C={p['C']:.4f} b1={p['b1']:+.4f} b2={p['b2']:+.4f} a1={p['a1']:+.4f} "
-          f"a2={p['a2']:+.4f} m; sum_tau2 {s['sum_tau2_learned']:.4g} vs {s['sum_tau2_fixed_offset']:.4g} "
+          f"a2={p['a2']:+.4f} m; sum_tau2 {_g(s['sum_tau2_learned'])} vs {_g(s['sum_tau2_fixed_offset'])} "
           f"at offset ({_pct(s['reduction_vs_offset'])}), {_pct(s['reduction_vs_best_fixed'])} vs best "
           f"fixed; {'FELL' if s['fallen_learned'] else 'walked 10 s'}; {s['trials']} trials in "
           f"{doc['session_wall_time_s']:.1f} s -> {args.out}/results.json")
     return 0
+
+
+def _g(v) -> str:
+    """A term of the summary line; None (a baseline that fell has no energy to compare) -> n/a."""
+    return "n/a" if v is None else f"{v:.4g}"
 
 
 def _pct(v) -> str:
