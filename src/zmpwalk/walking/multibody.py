@@ -22,7 +22,8 @@ pendulum solve therefore corrects only about 2/3 of the error per iteration (mea
 3.5 -> 1.0 mm at nao-v5 0.10 m / 0.6 s). The solve here uses the height ``kappa z`` per axis:
 ``kappa`` starts at the Jacobian's diagonal and, after the first iteration, is the least-squares fit
 of the measured response ``p_mb(c + dc) - p_mb(c) = dc - kappa z ddc / (g + zdd)`` (a secant
-step); the error then shrinks 20-40x per iteration (measured: 29 -> 0.4 -> 0.013 mm).
+step). Measured on the paper's grid: the first iteration shrinks the max error 5-17x, the next
+ones 12-27x (nao-v5 0.10 m / 0.6 s: 29.0 -> 3.6 -> 0.14 mm), 2-3 iterations to 0.5 mm.
 
 The iteration stops when ``max |e_k|`` is below ``tol`` (default :data:`ZMP_TOLERANCE`) or after
 ``max_iter`` corrections, or when an iteration fails to reduce the error (``converged`` False).
