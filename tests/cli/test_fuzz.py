@@ -58,6 +58,10 @@ BASES = {
     "transition": ["transition", "--robot", "nao-v5", "--from", "0.06,0.6", "--to", "0.1,0.6",
                    "--at", "4", "--trials", "1"],
     "robot info": ["robot", "info"],
+    # league: every fuzzed value is refused before a connection or a server starts
+    # (`league setup` installs a venv and keeps the --bogus-only treatment)
+    "agent": ["agent", "--step-length", "0.1", "--step-period", "0.6", "--duration", "4"],
+    "league server": ["league", "server"],
 }
 
 FLOATS = ["nan", "inf", "-inf", "1e308", "-1e308", "abc", "", "1,2", "0.1.2", "1e999", " "]
