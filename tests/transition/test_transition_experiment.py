@@ -51,3 +51,30 @@ def test_deterministic_for_a_seed(result):
     a.pop("wall_s")
     b.pop("wall_s")
     assert a == b
+
+
+def test_a_trial_out_of_the_joint_range_is_a_failed_trial_not_an_error(monkeypatch):
+    """The paper's change on nao-v5 once exited 2 ("cpg trial 0: RHipPitch = 0.558278 rad is out
+    of range"); such a trial is now measured as a failure of that trial only."""
+    from zmpwalk.robot.ik import JointLimitError
+    from zmpwalk.transition import experiment
+
+    real = experiment.prepare_plan
+    calls = []
+
+    def failing(espec, plan):
+        calls.append(plan)
+        if len(calls) == 6:  # the cpg method's second trial (2 trials x abrupt, latched, cpg)
+            raise JointLimitError("RHipPitch = 0.558278 rad is out of range", 0.01, "RHipPitch",
+                                  0.558278, -1.53589, 0.48398, 0)
+        return real(espec, plan)
+
+    monkeypatch.setattr(experiment, "prepare_plan", failing)
+    doc = run_transition(SPEC, methods=METHODS).doc
+    cpg = doc["methods"]["cpg"]
+    assert cpg["unreachable"] == 1 and cpg["failures"] >= 1 and cpg["sim_errors"] == 0
+    bad = cpg["outcomes"][1]
+    assert bad["status"] == "unreachable" and not bad["fallen"] and bad["sum_tau2"] is None
+    assert bad["message"].startswith("cpg trial 1: RHipPitch = 0.558278 rad is out of range")
+    assert cpg["outcomes"][0]["status"] == "ok"
+    json.dumps(doc, allow_nan=False)

@@ -88,9 +88,10 @@ def run(args: argparse.Namespace) -> int:
     print(f"{doc['robot']}: {args.before} -> {args.after} at {args.at:g} s, {doc['trials']} "
           f"trials, heights {doc['from']['height_source']}/{doc['to']['height_source']}, "
           f"{doc['wall_s']:.1f} s")
-    print(f"{'method':8} {'falls':>5} {'peak_zdd':>9} {'sum_tau2':>9} {'walked':>9} {'t_fall':>6}")
+    print(f"{'method':8} {'falls':>5} {'unreach':>7} {'peak_zdd':>9} {'sum_tau2':>9} {'walked':>9} "
+          f"{'t_fall':>6}")
     for m, s in doc["methods"].items():
-        print(f"{m:8} {s['falls']:>5} {_fmt(s['peak_zdd'], '.3g', 9)} "
+        print(f"{m:8} {s['falls']:>5} {s['unreachable']:>7} {_fmt(s['peak_zdd'], '.3g', 9)} "
               f"{_fmt(s['mean_sum_tau2'], '.4g', 9)} {_fmt(s['mean_sum_tau2_walked'], '.4g', 9)} "
               f"{_fmt(s['mean_time_to_fall_s'], '.2f', 6)}")
     return 0

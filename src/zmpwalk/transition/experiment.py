@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from zmpwalk.errors import InvalidParameter, ZmpWalkError
+from zmpwalk.errors import InvalidParameter, Unreachable, ZmpWalkError
 from zmpwalk.gait import FourierHeight, StepSequence, WalkPlan, build_timeline, plan_walk
 from zmpwalk.gait.params import StepCommand
 from zmpwalk.limits import EPISODE_DURATION, SEED, THREADS, TRIALS
@@ -182,9 +182,12 @@ class TransitionResult:
 def _summary(outcomes: list[dict]) -> dict:
     walked = [o for o in outcomes if o["status"] == "ok" and not o["fallen"]]
     fell = [o for o in outcomes if o["fallen"]]
+    unreachable = sum(o["status"] == "unreachable" for o in outcomes)
     return {
         "falls": len(fell),
-        "sim_errors": sum(o["status"] != "ok" for o in outcomes),
+        "unreachable": unreachable,
+        "failures": len(outcomes) - len(walked),
+        "sim_errors": sum(o["status"] not in ("ok", "unreachable") for o in outcomes),
         "peak_zdd": max(o["peak_zdd"] for o in outcomes),
         "peak_zdd_mean": mean_or_none(o["peak_zdd"] for o in outcomes),
         "peak_zdd_analytic": max(o["peak_zdd_analytic"] for o in outcomes),
@@ -204,14 +207,17 @@ def run_transition(spec: TransitionSpec, *, nthread: int = 2,
     """Plan, simulate and measure every trial of every method.
 
     Returns the document ``{"trials": N, "methods": {m: {"falls", "peak_zdd", ...}}, ...}``:
-    per method the falls, the largest ``peak_zdd`` over the trials (and its mean, see
+    per method the falls, the trials whose joint targets leave the reach or a joint range
+    (``unreachable``: measured failures of those trials, not simulated), ``failures`` (every
+    trial that did not walk: falls, unreachable, simulation errors), the largest ``peak_zdd`` over the trials (and its mean, see
     :mod:`zmpwalk.transition.metrics`), mean ``sum_tau2`` over all trials and over those that
     did not fall, mean Joule energy, mean time to fall over the trials that fell (None if none),
     and each trial's outcome.
 
     Raises:
         InvalidParameter: ``at`` outside the walk.
-        ZmpWalkError: a trial's plan or IK cannot be built (the message names method and trial).
+        ZmpWalkError: a trial's plan cannot be built (the message names method and trial); a
+            trial whose IK leaves the reach or a joint range is a failed trial, not an error.
 
     ``progress`` draws a bar on stderr over planning and simulating the episodes (None: when
     stderr is a terminal, see :mod:`zmpwalk.progress`). The episodes are simulated in chunks of
@@ -229,42 +235,52 @@ def run_transition(spec: TransitionSpec, *, nthread: int = 2,
     sm = load_sim_model(spec.robot)
     espec = WalkSpec(spec.robot, *spec.after, duration=spec.duration)
     plans: dict[str, list[TrialPlan]] = {m: [] for m in methods}
-    prepared, models, keys = [], [], []
+    prepared, models, keys, unreachable = [], [], [], {}
     n = len(methods) * len(draws)
     with progress_mod.bar(2 * n, desc="transition: plan", unit="episode", flag=progress) as bar:
         for m in methods:
             for k, p in enumerate(draws):
                 try:
                     tp = plan_trial(spec, m, k, p)
-                    prepared.append(prepare_plan(espec, tp.plan))
                 except ZmpWalkError as exc:
                     exc.args = (f"{m} trial {k}: {exc}", *exc.args[1:])
                     raise
                 plans[m].append(tp)
+                bar.update(1)
+                try:
+                    prepared.append(prepare_plan(espec, tp.plan))
+                except Unreachable as exc:  # the trial's targets leave the reach or a joint range
+                    unreachable[(m, k)] = f"{m} trial {k}: {exc}"
+                    bar.update(1)  # nothing to simulate
+                    continue
                 models.append(perturb.perturbed_model(sm, p))
                 keys.append((m, k))
-                bar.update(1)
         bar.set_description("transition: simulate")
-        results = []
+        sims = []
         chunk = CHUNK_PER_THREAD * nthread
-        for i in range(0, n, chunk):
-            results += simulate(prepared[i:i + chunk], nthread=nthread, models=models[i:i + chunk])
+        for i in range(0, len(prepared), chunk):
+            sims += simulate(prepared[i:i + chunk], nthread=nthread, models=models[i:i + chunk])
             bar.update(len(prepared[i:i + chunk]))
+    results = dict(zip(keys, sims, strict=True))
     outcomes: dict[str, list[dict]] = {m: [] for m in methods}
-    for (m, k), res in zip(keys, results, strict=True):
-        tp = plans[m][k]
-        terms = res.terms
-        outcomes[m].append({
-            "trial": k, "status": res.status, "message": res.message,
-            "switch_time_s": tp.t_command, "step_boundary_s": tp.t_boundary,
-            **tp.perturbation.as_dict(),
-            "fallen": bool(terms.get("fallen", False)),
-            "time_to_fall_s": terms.get("time_to_fall_s") if terms.get("fallen") else None,
-            "sum_tau2": terms.get("sum_tau2"),
-            "joule_energy_J": terms.get("joule_energy_J"),
-            "distance_m": terms.get("distance_m"),
-            **switch_metrics(tp.plan, tp.t_command, tp.t_boundary),
-        })
+    for m in methods:
+        for k in range(len(draws)):
+            tp = plans[m][k]
+            res = results.get((m, k))
+            terms = res.terms if res is not None else {}
+            outcomes[m].append({
+                "trial": k,
+                "status": res.status if res is not None else "unreachable",
+                "message": res.message if res is not None else unreachable[(m, k)],
+                "switch_time_s": tp.t_command, "step_boundary_s": tp.t_boundary,
+                **tp.perturbation.as_dict(),
+                "fallen": bool(terms.get("fallen", False)),
+                "time_to_fall_s": terms.get("time_to_fall_s") if terms.get("fallen") else None,
+                "sum_tau2": terms.get("sum_tau2"),
+                "joule_energy_J": terms.get("joule_energy_J"),
+                "distance_m": terms.get("distance_m"),
+                **switch_metrics(tp.plan, tp.t_command, tp.t_boundary),
+            })
     learn = learned_cpg(plans[methods[0]][0].heights[0]) if "cpg" in methods else None
     doc = {
         "robot": spec.robot,
