@@ -7,10 +7,24 @@ bounded, see ``tests/cpg/test_modulation.py``). The planner re-solves at each st
 ``predict(t_now, t) -> (z, zd, zdd)``: times up to the current state time come from the recorded
 executed output, later ones from integrating a *copy* of the network with the teaching schedule
 known at ``t_now``. The real state moves only through :meth:`CpgModulator.advance_to`.
+
+**Frequency re-seed** (``command(..., retune=k)``; an addition to DESIGN 3.4, which stays the
+base): at the switch time every intrinsic frequency ``omega_i`` is multiplied by ``k`` (for a
+new step period: ``k = L_old / L_new``). The frequency adaptation ``domega = -eps F y / r``
+alone re-locks to a new period in many seconds (measured, 0.8 s -> 0.4 s steps: omega still
+within 0.2 rad/s of the old values 5 s after the command), so without the re-seed oscillator i
+keeps the old (i+1)-th harmonic and the new terms are only picked up by oscillators that happen
+to sit on them. Scaling every omega by the same factor keeps the ratios ``omega_i / omega_0`` in
+the phase coupling, so the learned shape (alpha, phi) carries over, time-compressed; x, y are
+not touched, so z stays continuous and the output's velocity changes only through the phase
+rate. Re-seeded at a step boundary of the old speed (a whole number of steps after its origin),
+the stride phase ``pi k`` of the old series equals that of a new series phase-locked to that
+boundary, so the re-seeded output meets the new steps at the phase they are planned for.
 """
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -47,6 +61,7 @@ class CpgModulator:
         self._state = state
         self._t_start = state.t
         self.schedule = TeachingSchedule((state.t,), (signal,), blend_duration)
+        self._retunes: tuple[tuple[float, float], ...] = ()
         traj = integrate(state, signal, 0.0, self.params)
         self._hist = [np.array([[state.t, traj.z[0], traj.zd[0], traj.zdd[0]]])]
 
@@ -65,17 +80,48 @@ class CpgModulator:
         last = self._hist[-1][-1]
         return float(last[1]), float(last[2]), float(last[3])
 
-    def command(self, signal: Any, t_switch: float | None = None) -> None:
-        """Teach ``signal`` from ``t_switch`` [s] on (default: now); replaces later commands.
+    @property
+    def retunes(self) -> tuple[tuple[float, float], ...]:
+        """Scheduled frequency re-seeds ``((t [s], factor [-]), ...)``, executed ones included."""
+        return self._retunes
+
+    def command(self, signal: Any, t_switch: float | None = None, *,
+                retune: float | None = None, retune_duration: float = 0.0) -> None:
+        """Teach ``signal`` from ``t_switch`` [s] on (default: now); replaces later commands
+        (and their re-seeds).
+
+        Args:
+            retune: multiply every intrinsic frequency by this factor [-] from ``t_switch`` on
+                (module docstring; None or 1: no re-seed). For a new step period
+                ``L_old / L_new``, see :func:`period_ratio`.
+            retune_duration: spread the re-seed over this time [s]: ``log omega`` moves along
+                the quintic ``s(u)`` of :class:`TeachingSchedule`, one factor per RK4 step. With
+                0 the phase rate steps, so the output's velocity jumps (by about ``(k - 1) zd``)
+                and its 5 ms finite-difference acceleration spikes (4.5-10 m/s^2 measured in the
+                0.8 s -> 0.4 s change); over 0.2 s each RK4 step's share is small.
 
         Raises:
-            InvalidParameter: ``t_switch`` is before the current state time.
+            InvalidParameter: ``t_switch`` is before the current state time, ``retune`` is
+                not in (0, 10] or would put a frequency above ``params.max_omega``, or
+                ``retune_duration`` < 0.
         """
         t_switch = self.t if t_switch is None else check_finite("t_switch", t_switch, "s")
         if t_switch < self.t - _T_TOL:
             raise InvalidParameter(
                 f"t_switch = {t_switch:g} s is in the past; expected >= {self.t:g} s")
-        self.schedule = self.schedule.then(max(t_switch, self.t), signal)
+        t_switch = max(t_switch, self.t)
+        d = check_range("retune_duration", retune_duration, 0.0, None, "s")
+        kept = tuple(r for r in self._retunes if r[0] < t_switch - _T_TOL)
+        if retune is not None and retune != 1.0:
+            k = check_range("retune", retune, 0.0, 10.0, "", lo_open=True)
+            top = float(np.max(self._state.omega)) * k * float(np.prod([f for _, f in kept]))
+            if top > self.params.max_omega:
+                raise InvalidParameter(
+                    f"retune = {k:g} puts omega at {top:g} rad/s; expected <= max_omega = "
+                    f"{self.params.max_omega:g} rad/s")
+            kept = (*kept, *_ramp(t_switch, k, d, self.params.step))
+        self._retunes = kept
+        self.schedule = self.schedule.then(t_switch, signal)
 
     def advance_to(self, t_target: float) -> None:
         """Integrate the real state to ``t_target`` [s] and record the executed output."""
@@ -123,11 +169,16 @@ class CpgModulator:
 
     def _run(self, state: CpgState, t_target: float) -> tuple[CpgState, np.ndarray | None]:
         """Integrate ``state`` to ``t_target`` segment by segment of the schedule (so every
-        switch and blend end falls on a step boundary). Returns the state and rows
+        switch, blend end and re-seed falls on a step boundary; a re-seed at ``tk`` acts on the
+        state at ``tk`` before the segment that starts there, so a state integrated up to ``tk``
+        is re-seeded once, when it is integrated on). Returns the state and rows
         (t, z, zd, zdd)."""
-        cuts = [tk for tk in self.schedule.breakpoints if state.t + _T_TOL < tk < t_target - _T_TOL]
+        retune_at = {tk: f for tk, f in self._retunes}
+        cuts = sorted({tk for tk in (*self.schedule.breakpoints, *retune_at)
+                       if state.t + _T_TOL < tk < t_target - _T_TOL})
         rows = []
         for t_b in [*cuts, t_target]:
+            state = _retuned(state, retune_at)
             if t_b - state.t <= _T_TOL:
                 continue
             traj = integrate(state, self.schedule, t_b - state.t, self.params)
@@ -160,6 +211,34 @@ class CpgHeightSource:
         if t_now > self.cpg.t:
             self.cpg.advance_to(t_now)
         return self.cpg.predict(t_now, t)
+
+
+def period_ratio(old: Any, new: Any) -> float:
+    """``old.period / new.period`` [-]: the frequency re-seed for a change of step period."""
+    return float(old.period) / float(new.period)
+
+
+def _ramp(t0: float, k: float, duration: float, h: float) -> tuple[tuple[float, float], ...]:
+    """Re-seed factors ``((t_j, f_j), ...)`` whose product is ``k``, one per step ``h`` over
+    ``duration`` (quintic in ``log omega``); a single ``(t0, k)`` for ``duration`` 0."""
+    n = int(math.ceil(duration / h - 1e-9))
+    if n <= 1:
+        return ((t0, k),)
+    u = np.arange(n + 1) / n
+    s = u**3 * (10 - 15 * u + 6 * u**2)
+    f = np.exp(math.log(k) * np.diff(s))
+    return tuple((t0 + j * duration / n, float(f[j])) for j in range(n))
+
+
+def _retuned(state: CpgState, retune_at: dict[float, float]) -> CpgState:
+    """``state`` with its frequencies scaled when a re-seed is due exactly at its time."""
+    for tk, f in retune_at.items():
+        if abs(state.t - tk) <= _T_TOL:
+            n = state.n
+            v = np.array(state.vector)
+            v[2 * n:3 * n] *= f
+            return CpgState(v, state.t)
+    return state
 
 
 def _interp(tq: np.ndarray, hist: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -163,7 +163,7 @@ def plan_trial(spec: TransitionSpec, method: str, trial: int = 0,
     f1 = FourierHeight.from_vector(v1, T1, t0=gait.first_step_time)
     f2 = FourierHeight.from_vector(v2, T2, t0=t_b - (k_b % 2) * T2)
     if method == "cpg":
-        src = cpg_source(f1, f2, t_cmd)[0]
+        src = cpg_source(f1, f2, t_cmd, t_boundary=t_b)[0]
     else:
         src = SwitchedFourier(f1, f2, t_cmd if method == "abrupt" else t_b)
     height = faded(src, v1[0], v2[0], gait.first_step_time, last_landing)

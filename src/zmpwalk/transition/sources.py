@@ -26,6 +26,8 @@ from typing import Any
 import numpy as np
 
 from zmpwalk.cpg import CpgHeightSource, CpgModulator, HopfParams, LearnResult, learn
+from zmpwalk.cpg.modulation import period_ratio
+from zmpwalk.errors import InvalidParameter
 from zmpwalk.gait import FourierHeight
 from zmpwalk.gait.envelope import FadedHeight
 from zmpwalk.walking.targets import HEIGHT_FADE_DURATION
@@ -115,10 +117,28 @@ def learned_cpg(signal: FourierHeight, params: HopfParams | None = None) -> Lear
 
 def cpg_source(before: FourierHeight, after: FourierHeight, t_command: float,
                params: HopfParams | None = None, *, online_eta_bias: float | None = ONLINE_ETA_BIAS,
-               blend_duration: float = CPG_BLEND_DURATION) -> tuple[CpgHeightSource, LearnResult]:
+               blend_duration: float = CPG_BLEND_DURATION,
+               t_boundary: float | None = None,
+               retune: bool = True) -> tuple[CpgHeightSource, LearnResult]:
     """A fresh planner height source: the CPG taught ``before`` with ``params``, then run online
-    with ``eta_bias = online_eta_bias`` [1/s] (None: keep ``params``') and commanded ``after`` at
-    ``t_command`` [s]. Returns the source (stateful: one per plan) and the learning record."""
+    with ``eta_bias = online_eta_bias`` [1/s] (None: keep ``params``') and commanded ``after``.
+    Returns the source (stateful: one per plan) and the learning record.
+
+    Without ``t_boundary`` the teaching signal switches to ``after`` at ``t_command`` [s] and
+    the frequencies adapt by DESIGN 3.4 alone. With ``t_boundary`` [s] (the first step of the new
+    speed, a whole number of old steps after ``before.t0``; ``after`` phase-locked to it):
+
+    1. from ``t_command`` the CPG is taught ``before``'s shape at ``after``'s offset C: the
+       offset has until the new steps to settle (``eta_bias`` 4/s: time constant 0.25 s). Lower
+       is where the longer steps of a change need the CoM; measured (0.10, 0.8) -> (0.14, 0.4),
+       the CPG output was still 8 mm above the new height 0.45 s into the new steps and nao-v5's
+       legs ran out of reach by up to 0.28 mm;
+    2. from ``t_boundary`` it is taught ``after`` and every oscillator frequency is re-seeded by
+       ``before.period / after.period`` over the blend (:meth:`zmpwalk.cpg.CpgModulator.command`,
+       ``retune``, ``retune_duration``):
+       without it the oscillators stay within 0.2 rad/s of the old frequencies 5 s on
+       (``retune=False``: no re-seed).
+    """
     params = params or HopfParams()
     res = learned_cpg(before, params)
     if online_eta_bias is not None:
@@ -129,5 +149,14 @@ def cpg_source(before: FourierHeight, after: FourierHeight, t_command: float,
         raise RuntimeError(f"learned CPG time {res.state.t:g} s is not a whole number of strides")
     state = res.state.retimed(0.0)  # a whole number of strides earlier: same phase
     cpg = CpgModulator(state, before, params, blend_duration=blend_duration)
-    cpg.command(after, t_switch=t_command)
+    if t_boundary is None:
+        cpg.command(after, t_switch=t_command)
+        return CpgHeightSource(cpg), res
+    if t_boundary < t_command:
+        raise InvalidParameter(f"t_boundary = {t_boundary:g} s is before t_command = {t_command:g} s")
+    if t_boundary - t_command > 1e-9:
+        cpg.command(dataclasses.replace(before, C=after.C), t_switch=t_command)
+    cpg.command(after, t_switch=t_boundary,
+                retune=period_ratio(before, after) if retune else None,
+                retune_duration=blend_duration)
     return CpgHeightSource(cpg), res
