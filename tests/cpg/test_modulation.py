@@ -135,3 +135,73 @@ def test_height_source_adapter_fits_the_planner_protocol(learned):
     np.testing.assert_allclose(z, ref.predict(t_now, t)[0], atol=1e-12)
     np.testing.assert_allclose(zd, np.gradient(z, t), atol=2e-3)  # rate consistent with z
     assert z.shape == zd.shape == zdd.shape == t.shape
+
+
+# --- frequency re-seed on a command (an addition to DESIGN 3.4, see zmpwalk.cpg.modulation) ---
+
+def _reseeded(learned, retune):
+    from zmpwalk.cpg.modulation import period_ratio
+
+    t_sw = learned.t + 3.2  # two strides of SLOW: its phase there is that of FAST from t_sw
+    fast = FourierSignal(*list(FAST.__dict__.values())[:6], t0=t_sw)
+    cpg = CpgModulator(learned, SLOW, blend_duration=0.2)
+    k = period_ratio(SLOW, fast) if retune else None
+    cpg.command(fast, t_sw, retune=k, retune_duration=0.2)
+    return cpg, t_sw, fast
+
+
+@pytest.mark.parametrize("retune", [False, True])
+def test_reseed_puts_the_oscillators_on_the_new_period(learned, retune):
+    # 0.8 s -> 0.4 s steps. DESIGN 3.4's frequency adaptation alone leaves oscillator 0 at the
+    # old stride harmonic pi/0.8 (measured 50-59 % below the new pi/0.4 over 4 s = 10 new steps);
+    # re-seeded, oscillators 0 and 1 sit within 7 % of pi/0.4 and 2 pi/0.4 from the end of the
+    # 0.2 s ramp on (measured <= 6.9 % while the shape re-learns): 10 % bound.
+    cpg, t_sw, fast = _reseeded(learned, retune)
+    cpg.advance_to(t_sw - 0.1)
+    om = []
+    for j in range(2, 41):
+        cpg.advance_to(t_sw + 0.1 * j)
+        om.append(cpg.state.omega[:2] / fast.harmonics - 1.0)
+    err = np.abs(np.array(om))
+    if retune:
+        assert err.max() < 0.10
+    else:
+        assert err[:, 0].min() > 0.4
+
+
+def test_reseed_ramp_keeps_the_output_smooth_and_predict_exact(learned):
+    from zmpwalk.cpg.modulation import _ramp
+
+    f = np.array([fk for _, fk in _ramp(1.0, 2.0, 0.2, 1e-3)])
+    assert f.size == 200 and np.prod(f) == pytest.approx(2.0, rel=1e-12) and np.all(f >= 1.0)
+    assert _ramp(1.0, 2.0, 0.0, 1e-3) == ((1.0, 2.0),)
+    cpg, t_sw, fast = _reseeded(learned, True)
+    cpg.advance_to(t_sw - 0.1)
+    t_now = cpg.t
+    t = t_now + np.arange(0.0, 1.2, DT)
+    z_pred = cpg.predict(t_now, t)[0]  # integrated across the ramp in one copy
+    for k in range(6):
+        cpg.advance_to(t_now + 0.2 * (k + 1))  # executed in chunks, as the planner does
+    np.testing.assert_allclose(cpg.predict(cpg.t, t)[0], z_pred, atol=1e-9)
+    h = np.concatenate(cpg._hist)
+    h = h[h[:, 0] >= t_sw - 0.1]
+    assert np.abs(np.diff(h[:, 1])).max() < 2e-4  # no jump: < 0.2 mm per 1 ms sample
+    # the re-seeded shape re-learns: peak |zdd| 4.5 m/s^2 measured, 2.1x FAST's own 2.15;
+    # an unspread re-seed steps the velocity instead (tested through the experiment's metrics)
+    assert np.abs(h[:, 3]).max() < 3.0 * np.abs(fast.acc(t)).max()
+
+
+def test_reseed_is_replaced_by_a_later_command_and_validated(learned):
+    cpg = CpgModulator(learned, SLOW)
+    t0 = cpg.t
+    cpg.command(FAST, t0 + 2.0, retune=2.0)
+    assert cpg.retunes == ((t0 + 2.0, 2.0),)
+    cpg.command(SLOW, t0 + 1.0)  # replaces the later command and its re-seed
+    assert cpg.retunes == ()
+    with pytest.raises(InvalidParameter, match=r"^retune = 0 is out of range"):
+        cpg.command(FAST, t0 + 1.0, retune=0.0)
+    low = CpgModulator(learned, SLOW, HopfParams(max_omega=50.0))  # learned omega up to 15.4
+    with pytest.raises(InvalidParameter, match=r"^retune = 4 puts omega at .* rad/s; expected <="):
+        low.command(FAST, t0 + 1.0, retune=4.0)
+    with pytest.raises(InvalidParameter, match=r"^retune_duration = -1 s is out of range"):
+        cpg.command(FAST, t0 + 1.0, retune=2.0, retune_duration=-1.0)

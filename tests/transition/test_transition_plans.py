@@ -91,3 +91,27 @@ def test_spec_validation(kw, message):
     with pytest.raises(InvalidParameter) as info:
         TransitionSpec(**args)
     assert message in str(info.value)
+
+
+def test_paper_change_cpg_stays_in_reach_with_the_offset_first_and_the_reseed():
+    # The paper's change (0.10, 0.8) -> (0.14, 0.4) on nao-v5 with the heights the measurement
+    # used (shipped table's (0.10, 0.8), rule C at 0.14/0.4 + b2 = -3 mm; written out so that a
+    # new table or rule does not move the test). Before the two-part command the CPG's output
+    # was still 8 mm above the new height 0.45 s into the new steps and the right leg ran out of
+    # reach (RHipPitch 0.558 rad > 0.484, trial 0); now the plan's IK is in reach and the
+    # change stays smooth: peak |zdd| 2.3 m/s^2 measured (abrupt 879, latched 365), bound 4.
+    from zmpwalk.sim.episode import prepare_plan
+    from zmpwalk.walking import WalkSpec
+
+    table = {(0.1, 0.8): [0.26360, -0.00007, -0.00625, -0.00031, -0.00047],
+             (0.14, 0.4): [0.25120, 0.0, -0.003, 0.0, 0.0]}
+    spec = TransitionSpec("nao-v5", (0.10, 0.8), (0.14, 0.4), at=4.0, trials=1, table=table)
+    tp = plan_trial(spec, "cpg", 0, Perturbation(switch_jitter=0.027))
+    assert tp.t_boundary == pytest.approx(4.5)
+    prepare_plan(WalkSpec("nao-v5", 0.14, 0.4, duration=10.0), tp.plan)  # raises if out of reach
+    m = switch_metrics(tp.plan, tp.t_command, tp.t_boundary)
+    assert m["peak_zdd"] < 4.0 and m["max_dz_step"] < 1e-3  # 0.61 mm measured; abrupt ~12 mm
+    s = tp.plan.samples()
+    err = s.com_pos[:, 2] - tp.heights[1].pos(s.t)
+    late = (s.t >= tp.t_boundary + 2.0) & (s.t < tp.plan.timeline.footsteps[-1].t_land)
+    assert np.sqrt(np.mean(err[late] ** 2)) < 2e-3  # measured 1.3 mm RMS (old CPG 0.8 mm)

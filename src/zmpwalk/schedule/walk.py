@@ -7,8 +7,10 @@ learned-height model (:mod:`zmpwalk.generalize`, ``heights="learned"``) or the f
 (``"fixed"``: rule C, no oscillation). Each series is phase-locked to its own steps (time origin
 ``b_k``, one stride earlier when that step swings the other foot than the walk's first step), as
 in :mod:`zmpwalk.transition.experiment`. The CPG is taught the first command's series before the
-walk (:func:`zmpwalk.transition.cpg_source`) and commanded each later series at ``t_k``; its
-output, faded in before the first step and out after the last landing, is the planner's height.
+walk (:func:`zmpwalk.transition.cpg_source`) and commanded each later series as in the
+speed-change experiment (:func:`zmpwalk.transition.command_change`): its C from ``t_k``, its
+shape, with the oscillators' frequencies re-seeded to the new period, from ``b_k``; its output,
+faded in before the first step and out after the last landing, is the planner's height.
 
 Every command must get :data:`MIN_STEPS` steps before the next command (or the stop), else the
 schedule is refused with a message naming the command.
@@ -106,7 +108,7 @@ def plan_schedule(robot: str, commands, duration: float, heights: str = "learned
         Unreachable: out of reach even with every C lowered by ``GUARD_DEPTH`` (or at all,
             with ``guard=False``: then the IK runs later, in ``prepare_plan``).
     """
-    from zmpwalk.transition import cpg_source, faded  # the package imports mujoco
+    from zmpwalk.transition import command_change, cpg_source, faded  # imports mujoco
 
     commands = tuple(commands)
     if not commands:
@@ -136,10 +138,12 @@ def plan_schedule(robot: str, commands, duration: float, heights: str = "learned
         for k in range(1, len(commands)):
             T = commands[k].step_period
             series.append(FourierHeight.from_vector(v[k], T, t0=t_b[k] - (first[k] % 2) * T))
-        src = cpg_source(series[0], series[min(1, len(series) - 1)],
-                         commands[1].t if len(commands) > 1 else 0.0)[0]
+        if len(commands) == 1:
+            src = cpg_source(series[0], series[0], 0.0)[0]
+        else:
+            src = cpg_source(series[0], series[1], commands[1].t, t_boundary=t_b[1])[0]
         for k in range(2, len(commands)):
-            src.cpg.command(series[k], t_switch=commands[k].t)
+            command_change(src.cpg, series[k - 1], series[k], commands[k].t, t_b[k])
         height = faded(src, v[0][0], v[-1][0], gait.first_step_time, last_landing)
         return plan_walk(seq, height, duration)
 

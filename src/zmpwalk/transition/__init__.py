@@ -23,7 +23,13 @@ from zmpwalk.transition.experiment import (
 from zmpwalk.transition.heights import DEFAULT_B2, default_height, load_table, speed_height
 from zmpwalk.transition.metrics import switch_metrics
 from zmpwalk.transition.perturb import Perturbation, draw, perturbed_model
-from zmpwalk.transition.sources import Faded, SwitchedFourier, cpg_source, faded
+from zmpwalk.transition.sources import (
+    Faded,
+    SwitchedFourier,
+    command_change,
+    cpg_source,
+    faded,
+)
 
 __all__ = [
     "DEFAULT_B2",
@@ -36,6 +42,7 @@ __all__ = [
     "TrialPlan",
     "change_range",
     "check_change_time",
+    "command_change",
     "cpg_source",
     "default_height",
     "draw",

@@ -151,12 +151,27 @@ def cpg_source(before: FourierHeight, after: FourierHeight, t_command: float,
     cpg = CpgModulator(state, before, params, blend_duration=blend_duration)
     if t_boundary is None:
         cpg.command(after, t_switch=t_command)
-        return CpgHeightSource(cpg), res
-    if t_boundary < t_command:
-        raise InvalidParameter(f"t_boundary = {t_boundary:g} s is before t_command = {t_command:g} s")
+    else:
+        command_change(cpg, before, after, t_command, t_boundary, retune=retune)
+    return CpgHeightSource(cpg), res
+
+
+def command_change(cpg: CpgModulator, before: FourierHeight, after: FourierHeight,
+                   t_command: float, t_boundary: float, *, retune: bool = True) -> None:
+    """Command ``cpg`` (running ``before``) to ``after`` in two parts (see :func:`cpg_source`):
+    ``before``'s shape at ``after``'s C from ``t_command`` [s], ``after`` with the frequencies
+    re-seeded by ``before.period / after.period`` over the blend from ``t_boundary`` [s].
+    Later commands of ``cpg`` are replaced, so a schedule is commanded in time order.
+
+    Raises:
+        InvalidParameter: ``t_boundary`` before ``t_command``, or either in the CPG's past.
+    """
+    if t_boundary < t_command - 1e-9:
+        raise InvalidParameter(
+            f"t_boundary = {t_boundary:g} s is before t_command = {t_command:g} s; expected "
+            "the first step of the new speed at or after its command")
     if t_boundary - t_command > 1e-9:
         cpg.command(dataclasses.replace(before, C=after.C), t_switch=t_command)
+    blend = cpg.schedule.blend_duration
     cpg.command(after, t_switch=t_boundary,
-                retune=period_ratio(before, after) if retune else None,
-                retune_duration=blend_duration)
-    return CpgHeightSource(cpg), res
+                retune=period_ratio(before, after) if retune else None, retune_duration=blend)
