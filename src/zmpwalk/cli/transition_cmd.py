@@ -58,6 +58,9 @@ def register(subparsers) -> None:
     p.add_argument("--threads", type=int_in("threads", THREADS), default=2, metavar="N",
                    help=f"simulation threads, {describe(THREADS)} (results do not depend on it; "
                    "default 2)")
+    p.add_argument("--feedback", choices=("on", "off"), default="off",
+                   help="balance feedback from the robot's sensors in every trial (default off: "
+                   "open loop, as the paper)")
     p.add_argument("--json", action="store_true", help="print the full result as JSON")
     p.add_argument("--plot", default=None, type=output_file, metavar="PATH",
                    help="PNG figure to write (trial 0)")
@@ -75,7 +78,8 @@ def run(args: argparse.Namespace) -> int:
 
     table, _ = load_table(args.table, args.robot)
     spec = TransitionSpec(args.robot, args.before, args.after, args.at, trials=args.trials,
-                          duration=args.duration, seed=args.seed, table=table)
+                          duration=args.duration, seed=args.seed, table=table,
+                          feedback=args.feedback == "on")
     result = run_transition(spec, nthread=args.threads, progress=None if not args.quiet else False)
     if args.plot:
         from zmpwalk.transition.figure import save_transition_plot

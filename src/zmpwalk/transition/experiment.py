@@ -69,6 +69,8 @@ class TransitionSpec:
         duration: walk length [s].
         seed: seed of the perturbations.
         table: learned heights ``{(L, T): (C, b1, b2, a1, a2)}`` [m]; missing speeds get the default.
+        feedback: simulate with the balance feedback (:func:`zmpwalk.sim.feedback.simulate_feedback`,
+            the robot's own sensors) instead of open loop; the same for every method.
     """
 
     robot: str
@@ -79,6 +81,7 @@ class TransitionSpec:
     duration: float = 10.0
     seed: int = 0
     table: HeightTable = field(default_factory=dict)
+    feedback: bool = False
 
     def __post_init__(self) -> None:
         check_choice("robot", self.robot, ROBOT_NAMES)
@@ -201,6 +204,16 @@ def _summary(outcomes: list[dict]) -> dict:
     }
 
 
+def _simulate(spec: TransitionSpec, prepared, nthread: int, models):
+    if not prepared:
+        return []
+    if spec.feedback:
+        from zmpwalk.sim.feedback import simulate_feedback
+
+        return simulate_feedback(prepared, feedback=True, models=models, nthread=nthread)
+    return simulate(prepared, nthread=nthread, models=models)
+
+
 def run_transition(spec: TransitionSpec, *, nthread: int = 2,
                    methods: tuple[str, ...] = METHODS,
                    progress: bool | None = None) -> TransitionResult:
@@ -259,7 +272,7 @@ def run_transition(spec: TransitionSpec, *, nthread: int = 2,
         sims = []
         chunk = CHUNK_PER_THREAD * nthread
         for i in range(0, len(prepared), chunk):
-            sims += simulate(prepared[i:i + chunk], nthread=nthread, models=models[i:i + chunk])
+            sims += _simulate(spec, prepared[i:i + chunk], nthread, models[i:i + chunk])
             bar.update(len(prepared[i:i + chunk]))
     results = dict(zip(keys, sims, strict=True))
     outcomes: dict[str, list[dict]] = {m: [] for m in methods}
@@ -289,6 +302,7 @@ def run_transition(spec: TransitionSpec, *, nthread: int = 2,
         "to": {"step_length_m": spec.after[0], "step_period_s": spec.after[1],
                "height": v2.tolist(), "height_source": src2},
         "at_s": spec.at, "duration_s": spec.duration, "seed": spec.seed,
+        "feedback": spec.feedback,
         "trials": spec.trials,
         "perturbations": {"switch_jitter_s": perturb.SWITCH_JITTER,
                           "torso_mass_spread": perturb.MASS_SPREAD,
