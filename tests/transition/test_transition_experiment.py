@@ -78,3 +78,22 @@ def test_a_trial_out_of_the_joint_range_is_a_failed_trial_not_an_error(monkeypat
     assert bad["message"].startswith("cpg trial 1: RHipPitch = 0.558278 rad is out of range")
     assert cpg["outcomes"][0]["status"] == "ok"
     json.dumps(doc, allow_nan=False)
+
+
+def test_feedback_runs_every_trial_through_the_balance_controller(monkeypatch):
+    import dataclasses
+
+    from zmpwalk.sim import feedback as fb
+
+    real, seen = fb.simulate_feedback, []
+
+    def spy(prepared, **kw):
+        seen.append((len(prepared), kw.get("feedback"), len(kw.get("models") or ())))
+        return real(prepared, **kw)
+
+    monkeypatch.setattr(fb, "simulate_feedback", spy)
+    spec = dataclasses.replace(SPEC, trials=1, feedback=True)
+    doc = run_transition(spec, methods=("cpg",)).doc
+    assert seen == [(1, True, 1)] and doc["feedback"] is True
+    out = doc["methods"]["cpg"]["outcomes"][0]
+    assert out["status"] == "ok" and out["sum_tau2"] > 0
