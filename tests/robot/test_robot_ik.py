@@ -149,3 +149,68 @@ def test_nan_hip_yaw_pitch_is_rejected():
     leg = get_robot("nao-v5").legs["left"]
     with pytest.raises(InvalidParameter, match=r"^hip_yaw_pitch\[0\] = nan is not finite$"):
         solve_leg(leg, leg.hip + [0, 0, -0.25], np.eye(3), hip_yaw_pitch=np.nan)
+
+
+def _pitched_walking_targets(leg, rng, n):
+    """Foot targets of a walk with toe-off / heel-strike: the foot pitched -0.35..0.45 rad (toe up
+    .. toe down), ahead/behind and beside the hip, the leg leaning sideways, in reach."""
+    pitch = rng.uniform(-0.35, 0.45, n)
+    c, s = np.cos(pitch), np.sin(pitch)
+    R = np.zeros((n, 3, 3))
+    R[:, 0, 0], R[:, 0, 2], R[:, 1, 1], R[:, 2, 0], R[:, 2, 2] = c, s, 1.0, -s, c
+    p = leg.hip + np.column_stack([rng.uniform(-0.09, 0.09, n), rng.uniform(-0.03, 0.03, n),
+                                   -rng.uniform(0.17, 0.20, n)])
+    return p, R
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+@pytest.mark.parametrize("side", ["left", "right"])
+def test_pitched_foot_round_trip(name, side):
+    """Full 6-D targets with pitched feet: IK then FK gives the pose back (10 nm, 1 nrad)."""
+    robot = get_robot(name)
+    leg = robot.legs[side]
+    p, R = _pitched_walking_targets(leg, np.random.default_rng(11), 2000)
+    sol = solve_leg(leg, p, R, check_limits=False)
+    p2, R2 = _leg_fk(robot, leg, sol.q)
+    assert np.linalg.norm(p2 - p, axis=1).max() < 1e-8
+    assert rotation_angle(R, R2).max() < 1e-9
+    # a pitched foot under a leg leaning sideways needs some hip yaw: Rx(hr) Ry(phi) Rx(-hr) is
+    # no pure pitch, so this is not a trivial zero
+    assert np.abs(sol.q[:, 0]).max() > 0.01
+
+
+@pytest.mark.parametrize("side", ["left", "right"])
+def test_pitched_foot_with_the_shared_hip_motor_at_zero(side):
+    """nao-v5 walks with HipYawPitch = 0: position and sole normal exact, yaw error reported."""
+    robot = get_robot("nao-v5")
+    leg = robot.legs[side]
+    p, R = _pitched_walking_targets(leg, np.random.default_rng(12), 2000)
+    sol = solve_leg(leg, p, R, hip_yaw_pitch=0.0, check_limits=False)
+    p2, R2 = _leg_fk(robot, leg, sol.q)
+    assert np.linalg.norm(p2 - p, axis=1).max() < 1e-9
+    np.testing.assert_allclose(R2[:, :, 2], R[:, :, 2], atol=1e-9)
+    np.testing.assert_allclose(rotation_angle(R, R2), np.abs(sol.foot_yaw_error), atol=1e-9)
+
+
+@pytest.mark.parametrize("side", ["left", "right"])
+def test_yaw_free_solution_keeps_hip_yaw_pitch_in_range(side):
+    """nao-rcss3d's HipYawPitch range ends 1 deg past 0: where the exact solution leaves it, the
+    foot yaw is freed; position and sole normal stay exact and the turn is reported."""
+    from zmpwalk.robot.ik import solve_leg_yaw_free
+
+    robot = get_robot("nao-rcss3d")
+    leg = robot.legs[side]
+    p, R = _pitched_walking_targets(leg, np.random.default_rng(13), 2000)
+    exact = solve_leg(leg, p, R, check_limits=False)
+    out = (exact.q[:, 0] > leg.upper[0]) | (exact.q[:, 0] < leg.lower[0])
+    assert out.sum() > 100  # the case is common, not contrived
+    sol = solve_leg_yaw_free(leg, p, R, check_limits=False)
+    assert np.all(sol.q[:, 0] <= leg.upper[0] + 1e-9) and np.all(sol.q[:, 0] >= leg.lower[0] - 1e-9)
+    np.testing.assert_allclose(sol.q[out, 0], np.clip(exact.q[out, 0], leg.lower[0], leg.upper[0]),
+                               atol=1e-9)
+    np.testing.assert_allclose(sol.q[~out], exact.q[~out], atol=0)  # untouched where in range
+    p2, R2 = _leg_fk(robot, leg, sol.q)
+    assert np.linalg.norm(p2 - p, axis=1).max() < 1e-9
+    np.testing.assert_allclose(R2[:, :, 2], R[:, :, 2], atol=1e-9)
+    np.testing.assert_allclose(rotation_angle(R, R2), np.abs(sol.foot_yaw_error), atol=1e-9)
+    assert np.abs(sol.foot_yaw_error).max() < 0.2  # a small turn, not a different foot pose

@@ -31,7 +31,8 @@ from enum import IntEnum
 import numpy as np
 
 from zmpwalk.errors import InvalidParameter
-from zmpwalk.gait.params import StepSequence
+from zmpwalk.gait.footroll import REAR_FRONT_TOLERANCE, FootRolls
+from zmpwalk.gait.params import GaitParams, StepSequence
 from zmpwalk.gait.segments import Segments
 
 SIDES = ("left", "right")
@@ -77,6 +78,9 @@ class Timeline:
         support: support-phase segments (``code`` is a :class:`Support`).
         feet: per side, horizontal foot segments ``(d = 2)`` [m]; ``code`` 1 marks a swing.
         tail_period: step period used to extend the window past the end of the walk [s].
+        rolls: per side, the toe-off / heel-strike table aligned with ``feet`` (all zero for
+            flat feet).
+        params: the walk's shared settings (swing height, sole outline, foot roll).
     """
 
     footsteps: tuple[Footstep, ...]
@@ -86,6 +90,8 @@ class Timeline:
     support: Segments
     feet: dict[str, Segments]
     tail_period: float
+    rolls: dict[str, FootRolls]
+    params: GaitParams
 
     @property
     def n_walking_steps(self) -> int:
@@ -107,6 +113,7 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
         )
     half = 0.5 * p.foot_spacing
     off = np.array([p.zmp_offset_x, 0.0])
+    travel = np.array([0.5 * p.zmp_travel_x, 0.0])
     inward = {"left": np.array([0.0, -p.zmp_inward_y]), "right": np.array([0.0, p.zmp_inward_y])}
     lateral = {"left": half, "right": -half}
     pos = {"left": np.array([0.0, half]), "right": np.array([0.0, -half])}
@@ -116,51 +123,79 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
     def mid():
         return 0.5 * (pos["left"] + pos["right"]) + off
 
+    def heel_zmp(side):  # where the ZMP enters a support foot (behind its point when it travels)
+        return pos[side] + off + inward[side] - travel
+
+    def toe_zmp(side):  # where it leaves it
+        return pos[side] + off + inward[side] + travel
+
     swing = p.first_swing
     support = "right" if swing == "left" else "left"
     t_hold, t_first = p.start_hold_duration, p.first_step_time
-    zmp = [(0.0, t_hold, mid(), mid(), dbl), (t_hold, t_first, mid(), pos[support] + off + inward[support], dbl)]
+    zmp = [(0.0, t_hold, mid(), mid(), dbl), (t_hold, t_first, mid(), heel_zmp(support), dbl)]
     sup = [(0.0, t_first, 0, 0, dbl)]
     feet: dict[str, list] = {s: [] for s in SIDES}
+    rolls: dict[str, list] = {s: [] for s in SIDES}  # (lift, land, lift_time, land_time) per row
+    heel_in: dict[str, tuple[float, float]] = {s: (0.0, 0.0) for s in SIDES}  # pending heel roll
     last = {s: 0.0 for s in SIDES}
     footsteps = [Footstep("right", 0.0, -half, 0.0, 0.0), Footstep("left", 0.0, half, 0.0, 0.0)]
     boundaries = [0.0]
+    other = {"left": "right", "right": "left"}
 
-    def swing_to(target, t0, t1):
+    def swing_to(target, t0, t1, ds_before, ds_after):
+        tol = REAR_FRONT_TOLERANCE
+        rear = pos[swing][0] < pos[other[swing]][0] - tol and ds_before > 0.0
+        front = target[0] > pos[other[swing]][0] + tol and ds_after > 0.0
+        toe = p.toe_off_angle if rear else 0.0
+        heel = p.heel_strike_angle if front else 0.0
+        land_angle, land_time = heel_in[swing]
         feet[swing].append((last[swing], t0, pos[swing], pos[swing], 0))
+        rolls[swing].append((toe, land_angle, p.toe_off_fraction * ds_before if toe else 0.0, land_time))
         feet[swing].append((t0, t1, pos[swing], target, 1))
+        rolls[swing].append((toe, -heel, 0.0, 0.0))
+        heel_in[swing] = (-heel, p.heel_strike_fraction * ds_after if heel else 0.0)
         last[swing] = t1
         footsteps.append(Footstep(swing, float(target[0]), float(target[1]), t0, t1))
         pos[swing] = target
 
-    t, x_front = t_first, 0.0
+    # The ZMP moves to the front foot once it is flat and before the rear heel rises.
+    t, x_front, ds_prev = t_first, 0.0, 0.0
     for st in seq.steps:
         boundaries.append(t)
         T = st.step_period
         t_ss = t + (1.0 - p.double_support_ratio) * T
+        ds = p.double_support_ratio * T
         x_front += st.step_length
         target = np.array([x_front, lateral[swing]])
-        zmp.append((t, t_ss, pos[support] + off + inward[support], pos[support] + off + inward[support], code_of[support]))
-        zmp.append((t_ss, t + T, pos[support] + off + inward[support], target + off + inward[swing], dbl))
+        ahead = target[0] > pos[support][0] + REAR_FRONT_TOLERANCE
+        heel_time = p.heel_strike_fraction * ds if ahead and p.heel_strike_angle > 0 else 0.0
+        toe_time = p.toe_off_fraction * ds if ahead and p.toe_off_angle > 0 else 0.0
+        zmp.append((t, t_ss, heel_zmp(support), toe_zmp(support), code_of[support]))
+        start = toe_zmp(support)
         sup += [(t, t_ss, 0, 0, code_of[support]), (t_ss, t + T, 0, 0, dbl)]
-        swing_to(target, t, t_ss)
+        swing_to(target, t, t_ss, ds_prev, ds)
+        zmp.append((t_ss, t_ss + heel_time, start, start, dbl))
+        zmp.append((t_ss + heel_time, t + T - toe_time, start, heel_zmp(swing), dbl))
+        zmp.append((t + T - toe_time, t + T, heel_zmp(swing), heel_zmp(swing), dbl))
         swing, support = support, swing
         t += T
+        ds_prev = ds
     # Closing step: the rear foot comes beside the front one.
     boundaries.append(t)
     T_last = seq.steps[-1].step_period
     t_ss = t + (1.0 - p.double_support_ratio) * T_last
-    zmp.append((t, t_ss, pos[support] + off + inward[support], pos[support] + off + inward[support], code_of[support]))
+    zmp.append((t, t_ss, heel_zmp(support), toe_zmp(support), code_of[support]))
     sup.append((t, t_ss, 0, 0, code_of[support]))
-    swing_to(np.array([x_front, lateral[swing]]), t, t_ss)
+    swing_to(np.array([x_front, lateral[swing]]), t, t_ss, ds_prev, 0.0)
     # Stop: ZMP back between the feet, then stand.
     boundaries.append(t_ss)
     t_stop = t_ss + p.stop_shift_duration
-    zmp.append((t_ss, t_stop, pos[support] + off + inward[support], mid(), dbl))
+    zmp.append((t_ss, t_stop, toe_zmp(support), mid(), dbl))
     zmp.append((t_stop, np.inf, mid(), mid(), dbl))
     sup.append((t_ss, np.inf, 0, 0, dbl))
     for s in SIDES:
         feet[s].append((last[s], np.inf, pos[s], pos[s], 0))
+        rolls[s].append((0.0, heel_in[s][0], 0.0, heel_in[s][1]))
     need = t_stop + p.stop_hold_duration
     if need > duration + 1e-9:
         raise InvalidParameter(
@@ -176,7 +211,15 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
         support=Segments.from_rows([(a, b, (0.0,), (0.0,), c) for a, b, _, _, c in sup]),
         feet={s: Segments.from_rows([r for r in feet[s] if r[1] > r[0]]) for s in SIDES},
         tail_period=T_last,
+        rolls={s: _rolls([rl for r, rl in zip(feet[s], rolls[s], strict=True) if r[1] > r[0]])
+               for s in SIDES},
+        params=p,
     )
+
+
+def _rolls(rows: list[tuple[float, float, float, float]]) -> FootRolls:
+    a = np.asarray(rows, float).reshape(-1, 4)
+    return FootRolls(a[:, 0], a[:, 1], a[:, 2], a[:, 3])
 
 
 def _min_duration(seq: StepSequence) -> float:

@@ -16,6 +16,9 @@ from zmpwalk.validate import check_choice, check_range
 STEP_LENGTH_RANGE = (0.0, 0.30)
 #: Accepted step periods [s] (one step; a stride is two).
 STEP_PERIOD_RANGE = (0.2, 2.0)
+#: The toe-off and heel-strike rolls share at most this fraction of a double support; the rest
+#: is the ZMP transfer between the feet.
+MAX_ROLL_FRACTION = 0.8
 
 
 @dataclass(frozen=True)
@@ -73,6 +76,18 @@ class GaitParams:
         stop_hold_duration: minimum standing time at the end of the walk [s].
         first_swing: which foot swings first, ``"left"`` or ``"right"``.
         g: gravity [m/s^2].
+        toe_off_angle: foot pitch about the toe line at lift-off [rad], 0 <= . <= 0.6 (0: the
+            rear foot lifts flat); see :mod:`zmpwalk.gait.footroll`.
+        heel_strike_angle: toe-up pitch about the heel line at touch-down [rad], 0 <= . <= 0.6
+            (0: the swing foot lands flat).
+        toe_off_fraction: the toe-off roll takes this last fraction of the double support before
+            lift-off [-], 0 < . <= 1.
+        heel_strike_fraction: the heel-strike roll to flat takes this first fraction of the double
+            support after touch-down [-], 0 < . <= 1; with ``toe_off_fraction`` at most
+            :data:`MAX_ROLL_FRACTION` in all: the ZMP moves from the rear foot to the front one
+            between the two rolls (front foot flat, rear heel still down).
+        zmp_travel_x: in single support the ZMP reference travels this far forward along the
+            support foot [m], centred on ``zmp_offset_x`` (heel-to-toe travel; 0: it stays put).
     """
 
     step_length: float = 0.10
@@ -94,6 +109,11 @@ class GaitParams:
     stop_hold_duration: float = 0.3
     first_swing: str = "left"
     g: float = 9.81
+    toe_off_angle: float = 0.0
+    heel_strike_angle: float = 0.0
+    toe_off_fraction: float = 0.3
+    heel_strike_fraction: float = 0.3
+    zmp_travel_x: float = 0.0
 
     def __post_init__(self) -> None:
         s = object.__setattr__
@@ -128,6 +148,38 @@ class GaitParams:
             check_range(name, getattr(self, name), 2 * self.dt, None, "s")
         check_choice("first_swing", self.first_swing, ("left", "right"))
         s(self, "g", check_range("g", self.g, 0.0, 100.0, "m/s^2", lo_open=True))
+        for name in ("toe_off_angle", "heel_strike_angle"):
+            s(self, name, check_range(name, getattr(self, name), 0.0, 0.6, "rad"))
+        for name in ("toe_off_fraction", "heel_strike_fraction"):
+            s(self, name, check_range(name, getattr(self, name), 0.0, 1.0, lo_open=True))
+        if self.toe_off_fraction + self.heel_strike_fraction > MAX_ROLL_FRACTION + 1e-12:
+            raise InvalidParameter(
+                f"toe_off_fraction + heel_strike_fraction = "
+                f"{self.toe_off_fraction + self.heel_strike_fraction:g}; expected <= "
+                f"{MAX_ROLL_FRACTION:g} (the ZMP moves to the front foot between the two rolls)")
+        lo_zmp = self.zmp_offset_x - 0.5 * self.zmp_travel_x
+        s(self, "zmp_travel_x", check_range("zmp_travel_x", self.zmp_travel_x, 0.0,
+                                             self.sole_length, "m"))
+        if not (self.sole_center_x - half < lo_zmp
+                and self.zmp_offset_x + 0.5 * self.zmp_travel_x < self.sole_center_x + half):
+            raise InvalidParameter(
+                f"zmp_travel_x = {self.zmp_travel_x:g} m around zmp_offset_x = {self.zmp_offset_x:g} m "
+                f"leaves the sole ({self.sole_center_x - half:g} .. {self.sole_center_x + half:g} m)")
+
+    @property
+    def x_toe(self) -> float:
+        """Toe line (front edge of the sole) ahead of the foot-frame origin [m]."""
+        return self.sole_center_x + 0.5 * self.sole_length
+
+    @property
+    def x_heel(self) -> float:
+        """Heel line (rear edge of the sole) ahead of the foot-frame origin [m] (negative)."""
+        return self.sole_center_x - 0.5 * self.sole_length
+
+    @property
+    def foot_roll(self) -> bool:
+        """True when toe-off or heel-strike is on."""
+        return self.toe_off_angle > 0.0 or self.heel_strike_angle > 0.0
 
     @property
     def command(self) -> StepCommand:

@@ -26,8 +26,7 @@ from zmpwalk.gait.footsteps import build_timeline
 from zmpwalk.gait.height import HeightSource, check_height
 from zmpwalk.gait.params import GaitParams, StepSequence
 from zmpwalk.gait.pendulum import solve_com
-from zmpwalk.gait.swing import foot_trajectory
-from zmpwalk.gait.walkplan import ResolveLog, WalkPlan, WalkSamples
+from zmpwalk.gait.walkplan import ResolveLog, WalkPlan, WalkSamples, plan_foot_motion
 from zmpwalk.gait.zmp import zmp_reference
 from zmpwalk.validate import check_choice, check_range
 
@@ -80,7 +79,8 @@ def plan_walk(
     n_tot = sample(ends[-1]) + 1
     t_all = np.arange(n_tot) * dt
     P = zmp_reference(tl, t_all)
-    feet = {s: foot_trajectory(tl.feet[s], p.swing_height, t_all)[0] for s in ("left", "right")}
+    motion = {s: plan_foot_motion(tl, s, t_all) for s in ("left", "right")}
+    feet = {s: m.pos for s, m in motion.items()}
     mid = 0.5 * (feet["left"][:, :2] + feet["right"][:, :2]) + np.array([p.zmp_offset_x, 0.0])
 
     X = np.empty((n_tot, 2))
@@ -126,6 +126,8 @@ def plan_walk(
         left_yaw=np.zeros(n_out),
         right_yaw=np.zeros(n_out),
         support=tl.support.code[tl.support.locate(t_all[:n_out])[0]],
+        left_pitch=motion["left"].pitch[:n_out],
+        right_pitch=motion["right"].pitch[:n_out],
     )
     log = ResolveLog(np.asarray(res_t), np.reshape(res_dx, (-1, 2)), np.reshape(res_dv, (-1, 2)))
     return WalkPlan(seq, tl, samples, log)

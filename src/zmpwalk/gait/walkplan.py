@@ -16,7 +16,7 @@ import numpy as np
 
 from zmpwalk.gait.footsteps import SIDES, Footstep, Timeline
 from zmpwalk.gait.params import StepSequence
-from zmpwalk.gait.swing import foot_trajectory
+from zmpwalk.gait.swing import FootMotion, foot_motion
 from zmpwalk.gait.zmp import zmp_reference
 from zmpwalk.validate import check_choice
 
@@ -31,6 +31,8 @@ class WalkSamples:
         zmp: ZMP reference ``(N, 2)`` [m].
         left_pos, right_pos: foot-frame origins ``(N, 3)`` [m].
         left_yaw, right_yaw: foot yaw ``(N,)`` [rad] (0: straight walking).
+        left_pitch, right_pitch: foot pitch ``(N,)`` [rad] (> 0 toe down; 0 for flat feet;
+            see :mod:`zmpwalk.gait.footroll`).
         support: support phase ``(N,)`` (:class:`~zmpwalk.gait.footsteps.Support` codes).
     """
 
@@ -44,6 +46,8 @@ class WalkSamples:
     left_yaw: np.ndarray
     right_yaw: np.ndarray
     support: np.ndarray
+    left_pitch: np.ndarray
+    right_pitch: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -59,6 +63,12 @@ class ResolveLog:
     t: np.ndarray
     pos_jump: np.ndarray
     vel_jump: np.ndarray
+
+
+def plan_foot_motion(timeline: Timeline, side: str, t) -> FootMotion:
+    """The planned motion of one foot from the timeline (swing profile, clearance, foot roll)."""
+    p = timeline.params
+    return foot_motion(timeline.feet[side], p.swing_height, t, timeline.rolls[side], p.x_toe, p.x_heel)
 
 
 class WalkPlan:
@@ -107,15 +117,22 @@ class WalkPlan:
         """ZMP reference ``(..., 2)`` [m]."""
         return zmp_reference(self.timeline, t)
 
-    def foot_pos(self, side: str, t) -> np.ndarray:
-        """Foot-frame origin of ``side`` (``"left"``/``"right"``) ``(..., 3)`` [m]."""
+    def foot_motion(self, side: str, t) -> FootMotion:
+        """Pose and rates of the foot ``side`` (``"left"``/``"right"``) at times ``t``."""
         check_choice("side", side, SIDES)
-        return foot_trajectory(self.timeline.feet[side], self.params.swing_height, t)[0]
+        return plan_foot_motion(self.timeline, side, t)
+
+    def foot_pos(self, side: str, t) -> np.ndarray:
+        """Foot-frame origin of ``side`` ``(..., 3)`` [m]."""
+        return self.foot_motion(side, t).pos
 
     def foot_vel(self, side: str, t) -> np.ndarray:
         """Foot-frame origin velocity ``(..., 3)`` [m/s]."""
-        check_choice("side", side, SIDES)
-        return foot_trajectory(self.timeline.feet[side], self.params.swing_height, t)[1]
+        return self.foot_motion(side, t).vel
+
+    def foot_pitch(self, side: str, t) -> np.ndarray:
+        """Foot pitch ``(...)`` [rad] (> 0 toe down)."""
+        return self.foot_motion(side, t).pitch
 
     def foot_yaw(self, side: str, t) -> np.ndarray:
         """Foot yaw ``(...)`` [rad]; 0 for straight walking."""

@@ -211,6 +211,48 @@ def solve_leg_unchecked(
     return LegSolution(q, yaw_err)
 
 
+#: Newton iterations of :func:`solve_leg_yaw_free` (each gains orders of magnitude; 6 reach 1e-12 rad).
+YAW_FREE_ITERATIONS = 6
+
+
+def solve_leg_yaw_free(leg: LegGeometry, p: np.ndarray, R: np.ndarray, check_limits: bool = True) -> LegSolution:
+    """Exact 6-DOF solution, but where its HipYawPitch would leave the joint range the foot yaw
+    about the sole normal is freed: the target is turned about its own z axis by the angle that
+    puts HipYawPitch on the limit (Newton on that angle, a 1-D root, vectorised). Position and
+    sole normal stay exact; ``foot_yaw_error`` reports the turn [rad].
+
+    A pitched foot (toe-off, heel-strike) under a leg leaning sideways needs a little hip yaw
+    (``Rx(hr) Ry(phi) Rx(-hr)`` is no pure pitch); nao-rcss3d's yaw-pitch range ends 1 deg past 0,
+    so this is how it walks on its toes. Arrays as in :func:`solve_leg_unchecked`.
+    """
+    A = p - np.einsum("nij,j->ni", R, leg.sole)
+    q = _solve_exact(leg, A, R)
+    lo, hi = leg.lower[0], leg.upper[0]
+    goal = np.clip(q[:, 0], lo, hi)
+    yaw = np.zeros(len(q))
+    bad = np.flatnonzero(np.abs(q[:, 0] - goal) > LIMIT_TOLERANCE)
+    if bad.size:
+        Rb, Ab, gb = R[bad], A[bad], goal[bad]
+        psi = np.zeros(bad.size)
+        h = 1e-6
+        for _ in range(YAW_FREE_ITERATIONS):
+            f = _solve_exact(leg, Ab, Rb @ _rz(psi))[:, 0] - gb
+            df = (_solve_exact(leg, Ab, Rb @ _rz(psi + h))[:, 0] - gb - f) / h
+            psi = psi - f / np.where(np.abs(df) > 1e-9, df, 1e-9)
+        q[bad] = _solve_exact(leg, Ab, Rb @ _rz(psi))
+        yaw[bad] = psi
+    if check_limits:
+        q = _check_limits(leg, q)
+    return LegSolution(q, yaw)
+
+
+def _rz(psi: np.ndarray) -> np.ndarray:
+    c, s = np.cos(psi), np.sin(psi)
+    out = np.zeros((len(psi), 3, 3))
+    out[:, 0, 0], out[:, 0, 1], out[:, 1, 0], out[:, 1, 1], out[:, 2, 2] = c, -s, s, c, 1.0
+    return out
+
+
 def _rotate(a: np.ndarray, c: np.ndarray, s: np.ndarray, x: np.ndarray) -> np.ndarray:
     """Rodrigues: ``x (N, 3)`` rotated about the unit axis ``a (3,)`` by the angle of ``(c, s) (N,)``."""
     cross = np.stack([a[1] * x[:, 2] - a[2] * x[:, 1], a[2] * x[:, 0] - a[0] * x[:, 2],

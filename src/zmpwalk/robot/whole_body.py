@@ -9,7 +9,10 @@ exactly (6 DOF), takes the **mean** of the two HipYawPitch angles (or the ``hip_
 impose, e.g. 0 for straight walking), and re-solves both legs with that angle: each foot then
 reaches its position and sole normal exactly, and what remains is a foot yaw error about the sole
 normal, returned in ``foot_yaw_error`` (zero when both legs ask for the same angle, as in straight
-walking with the feet parallel to the torso). nao-rcss3d has two motors: each leg is solved exactly.
+walking with the feet parallel to the torso). nao-rcss3d has two motors: each leg is solved exactly,
+except where its HipYawPitch would leave the joint range (a pitched foot under a leg leaning
+sideways): there the foot yaw is freed (:func:`~zmpwalk.robot.ik.solve_leg_yaw_free`) and its
+error returned in ``foot_yaw_error``.
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from zmpwalk.errors import Infeasible, InvalidParameter
-from zmpwalk.robot.ik import as_points, as_rotations, solve_leg_unchecked
+from zmpwalk.robot.ik import as_points, as_rotations, solve_leg_unchecked, solve_leg_yaw_free
 from zmpwalk.robot.kinematics import com_sum
 from zmpwalk.robot.leg_com import leg_com_sum
 from zmpwalk.robot.registry import SIDES, Robot
@@ -84,7 +87,7 @@ def _solve_torso_frame(robot: Robot, feet_t, q: np.ndarray, hip_yaw_pitch) -> Le
     else:
         if hip_yaw_pitch is not None:
             raise InvalidParameter(f"{robot.name} has independent HipYawPitch joints; hip_yaw_pitch must be None")
-        sols = [solve_leg_unchecked(leg, p, R, None) for leg, (p, R) in zip(legs, feet_t, strict=True)]
+        sols = [solve_leg_yaw_free(leg, p, R) for leg, (p, R) in zip(legs, feet_t, strict=True)]
     for leg, sol in zip(legs, sols, strict=True):
         q[:, leg.joint_index] = sol.q
     return LegsSolution(

@@ -2,8 +2,10 @@
 
 For every control sample the planner gives the whole-body CoM and both foot poses; the robot
 package finds the torso position that puts the model's real CoM there (torso upright, head and arms
-in the fixed pose) and the leg angles that put the feet on their targets. Straight walking keeps
-the feet parallel to the torso, so the shared HipYawPitch motor of the NAO V5 is held at 0.
+in the fixed pose) and the leg angles that put the feet on their targets (full foot pose: position,
+yaw and the toe-off / heel-strike pitch). Straight walking keeps the feet parallel to the torso in
+yaw, so the shared HipYawPitch motor of the NAO V5 is held at 0; a pitched foot changes only the
+sole normal, which the fixed-yaw-pitch IK reaches exactly.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import numpy as np
 from zmpwalk.gait import FourierHeight, WalkPlan
 from zmpwalk.gait.envelope import FadedHeight
 from zmpwalk.robot import Robot, place_com, rot_z
+from zmpwalk.robot.kinematics import axis_rotation
 
 #: Fade-in of the height oscillation before the first step, and fade-out after the last [s].
 HEIGHT_FADE_DURATION = 0.5
@@ -52,8 +55,9 @@ def walk_height(vec, step_period: float, first_step_time: float, last_step_time:
                        last_step_time + f)
 
 
-def _yaw_rotations(yaw: np.ndarray) -> np.ndarray:
-    return rot_z(np.asarray(yaw, float))
+def foot_rotations(yaw: np.ndarray, pitch: np.ndarray) -> np.ndarray:
+    """Foot orientations ``Rz(yaw) Ry(pitch)`` (N, 3, 3) from yaw and pitch (N,) [rad]."""
+    return rot_z(np.asarray(yaw, float)) @ axis_rotation(np.array([0.0, 1.0, 0.0]), np.asarray(pitch, float))
 
 
 def joint_targets(robot: Robot, plan: WalkPlan, com_tol: float = 1e-5) -> JointTargets:
@@ -69,8 +73,8 @@ def joint_targets(robot: Robot, plan: WalkPlan, com_tol: float = 1e-5) -> JointT
     """
     s = plan.samples()
     n = len(s.t)
-    R_l = _yaw_rotations(s.left_yaw)
-    R_r = _yaw_rotations(s.right_yaw)
+    R_l = foot_rotations(s.left_yaw, s.left_pitch)
+    R_r = foot_rotations(s.right_yaw, s.right_pitch)
     hyp = np.zeros(n) if robot.shared_hip_yaw_pitch else None
     pl = place_com(robot, s.com_pos, s.left_pos, R_l, s.right_pos, R_r, hip_yaw_pitch=hyp, tol=com_tol)
     return JointTargets(
