@@ -10,12 +10,8 @@ from zmpwalk.outpaths import check_distinct, check_output_dir, check_output_file
 
 
 @pytest.fixture()
-def here(tmp_path, monkeypatch):
-    (tmp_path / "D").mkdir()
-    (tmp_path / "F").write_text("x")
-    os.mkfifo(tmp_path / "P")
-    monkeypatch.chdir(tmp_path)
-    return tmp_path
+def here(arena):
+    return arena
 
 
 @pytest.mark.parametrize("path, message", [

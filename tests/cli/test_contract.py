@@ -5,7 +5,6 @@ a fresh interpreter."""
 from __future__ import annotations
 
 import errno
-import os
 import re
 
 import pytest
@@ -25,13 +24,8 @@ TRANS = ["transition", "--robot", "nao-v5", "--from", "0.06,0.6", "--to", "0.1,0
 
 
 @pytest.fixture()
-def here(tmp_path, monkeypatch):
-    (tmp_path / "D").mkdir()
-    (tmp_path / "F").write_text("a file\n")
-    os.mkfifo(tmp_path / "P")
-    monkeypatch.chdir(tmp_path)
-    monkeypatch.setenv("ZMPWALK_QUIET", "1")
-    return tmp_path
+def here(arena):
+    return arena
 
 
 def one_line(capsys, rc, code=2, pattern=""):

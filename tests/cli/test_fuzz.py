@@ -254,14 +254,6 @@ def violations_of(rc, out: str, err: str, before, after, outside_before, outside
     return v
 
 
-@pytest.fixture()
-def arena(tmp_path, monkeypatch):
-    (tmp_path / "D").mkdir()
-    (tmp_path / "F").write_text("not json\n")
-    os.mkfifo(tmp_path / "P")
-    monkeypatch.chdir(tmp_path)
-    monkeypatch.setenv("ZMPWALK_QUIET", "1")
-    return tmp_path
 
 
 def test_fuzz_corpus_gives_one_line_and_exit_2(arena, capsys):
