@@ -122,7 +122,7 @@ def test_contact_polygon_follows_the_rolled_feet():
 
 def test_roll_fractions_validated():
     with pytest.raises(InvalidParameter, match="toe_off_fraction \\+ heel_strike_fraction"):
-        GaitParams(toe_off_fraction=0.5, heel_strike_fraction=0.5)
+        GaitParams(toe_off_fraction=0.5, heel_strike_fraction=0.5, toe_off_angle=0.1, heel_strike_angle=0.1)
     with pytest.raises(InvalidParameter, match="toe_off_angle"):
         GaitParams(toe_off_angle=0.7)
     with pytest.raises(InvalidParameter, match="zmp_travel_x"):

@@ -9,7 +9,9 @@ returns under its own name (``sum_tau2``, ``joule_energy_J``, ``mech_work_J``, `
 plus ``status``, ``message``, the walk (``robot``, ``step_length_m``, ``step_period_s``,
 ``duration_s``), the physics step ``sim_dt_s`` [s] (``--sim-dt S``, a study option for
 convergence checks; default the project's), the height used (``height_m``: ``[C, b1, b2, a1, a2]``, ``height_rule``:
-``"fixed"``, ``"rule"`` or ``"given"``) and the files written. JSON has no infinity or NaN: such a
+``"fixed"``, ``"rule"`` or ``"given"``), ``foot_roll`` (toe-off and heel-strike used;
+``--foot-roll``), ``gait`` (``--gait``), ``peak_target_speed_ratio`` (the fastest joint target over its motor's speed
+limit, before the servo clips it) and the files written. JSON has no infinity or NaN: such a
 value is written as ``null`` (e.g. ``cot`` when the robot made no forward progress).
 
 ``--height fixed`` (the default) is the baseline fixed height of
@@ -186,6 +188,14 @@ def register(subparsers) -> None:
                    "project's, zmpwalk.sim.model.SIM_DT); it must divide the 5 ms control "
                    "period, e.g. 0.0025, 0.000625; constant-speed walks only (the baseline "
                    "height of --height fixed is still chosen at the default step)")
+    p.add_argument("--foot-roll", choices=("auto", "on", "off"), default="auto",
+                   help="toe-off and heel-strike: 'on', 'off', or 'auto' (default: the robot's "
+                   "default for the speed, zmpwalk.walking.gait_setup.foot_roll_default)")
+    p.add_argument("--gait", choices=("default", "motor-safe"), default="default",
+                   help="'motor-safe': cruise swing profile (zmpwalk.walking.gait_setup.SWING_RAMP) "
+                   "and a fixed-height rule that also keeps every joint target within its motor's "
+                   "speed limit where a height can (opt-in; default: the quintic swing and the "
+                   "knee-only rule every documented number uses)")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p.add_argument("--plot", default=None, type=output_file, metavar="PATH",
                    help="PNG plot to write")
@@ -335,7 +345,9 @@ def run(args: argparse.Namespace) -> int:
     rule = "fixed" if height is None else height if height in ("rule", "learned") else "given"
     spec = WalkSpec(args.robot, args.step_length, args.step_period,
                     height if rule == "given" else None, args.duration,
-                    multibody=args.multibody == "on")
+                    multibody=args.multibody == "on",
+                    foot_roll={"auto": None, "on": True, "off": False}[args.foot_roll],
+                    motor_safe=args.gait == "motor-safe")
     what = f"{spec.robot} at {spec.step_length:g} m / {spec.step_period:g} s"
     for q in args.push:
         if q.t >= spec.duration:

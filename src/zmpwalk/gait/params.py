@@ -84,10 +84,14 @@ class GaitParams:
             lift-off [-], 0 < . <= 1.
         heel_strike_fraction: the heel-strike roll to flat takes this first fraction of the double
             support after touch-down [-], 0 < . <= 1; with ``toe_off_fraction`` at most
-            :data:`MAX_ROLL_FRACTION` in all: the ZMP moves from the rear foot to the front one
+            :data:`MAX_ROLL_FRACTION` in all when both rolls are on: the ZMP moves from the rear foot to the front one
             between the two rolls (front foot flat, rear heel still down).
         zmp_travel_x: in single support the ZMP reference travels this far forward along the
             support foot [m], centred on ``zmp_offset_x`` (heel-to-toe travel; 0: it stays put).
+        swing_ramp: 0 (default): the swing foot moves forward along the quintic smoothstep
+            (peak speed 1.875 x the mean); 0 < . <= 0.5: along the cruise profile whose speed
+            ramps up and down over this fraction of the swing (peak ``1 / (1 - ramp)`` x the
+            mean), which lowers the peak joint speeds of the swing leg [-].
     """
 
     step_length: float = 0.10
@@ -114,6 +118,7 @@ class GaitParams:
     toe_off_fraction: float = 0.3
     heel_strike_fraction: float = 0.3
     zmp_travel_x: float = 0.0
+    swing_ramp: float = 0.0
 
     def __post_init__(self) -> None:
         s = object.__setattr__
@@ -152,11 +157,13 @@ class GaitParams:
             s(self, name, check_range(name, getattr(self, name), 0.0, 0.6, "rad"))
         for name in ("toe_off_fraction", "heel_strike_fraction"):
             s(self, name, check_range(name, getattr(self, name), 0.0, 1.0, lo_open=True))
-        if self.toe_off_fraction + self.heel_strike_fraction > MAX_ROLL_FRACTION + 1e-12:
+        used = ((self.toe_off_fraction if self.toe_off_angle > 0 else 0.0)
+                + (self.heel_strike_fraction if self.heel_strike_angle > 0 else 0.0))
+        if used > MAX_ROLL_FRACTION + 1e-12:
             raise InvalidParameter(
-                f"toe_off_fraction + heel_strike_fraction = "
-                f"{self.toe_off_fraction + self.heel_strike_fraction:g}; expected <= "
-                f"{MAX_ROLL_FRACTION:g} (the ZMP moves to the front foot between the two rolls)")
+                f"toe_off_fraction + heel_strike_fraction = {used:g} with both rolls on; expected "
+                f"<= {MAX_ROLL_FRACTION:g} (the ZMP moves to the front foot between the two rolls)")
+        s(self, "swing_ramp", check_range("swing_ramp", self.swing_ramp, 0.0, 0.5))
         lo_zmp = self.zmp_offset_x - 0.5 * self.zmp_travel_x
         s(self, "zmp_travel_x", check_range("zmp_travel_x", self.zmp_travel_x, 0.0,
                                              self.sole_length, "m"))

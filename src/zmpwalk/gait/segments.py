@@ -28,6 +28,31 @@ def smoothstep5(s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return f, df, ddf
 
 
+def cruise_profile(s: np.ndarray, ramp: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Blend 0 -> 1 with a constant-speed middle: lower peak speed than :func:`smoothstep5`.
+
+    The speed ramps up over ``[0, ramp]`` along a quintic smoothstep, stays at its peak
+    ``V = 1 / (1 - ramp)`` and ramps down over ``[1 - ramp, 1]`` (0 < ramp <= 1/2; the
+    smoothstep's peak speed is 1.875). Position, speed and acceleration are continuous, and speed
+    and acceleration vanish at ``s = 0`` and ``s = 1``. ``ramp = 1/2`` has no cruise (peak 2).
+
+    Returns:
+        ``(P, dP/ds, d2P/ds2)``, each shaped like ``s`` (``s`` clipped to [0, 1]).
+    """
+    s = np.clip(np.asarray(s, float), 0.0, 1.0)
+    V = 1.0 / (1.0 - ramp)
+    back = s > 0.5
+    w = np.where(back, 1.0 - s, s)  # distance from the nearer end
+    u = np.clip(w / ramp, 0.0, 1.0)
+    f, df, _ = smoothstep5(u)
+    in_ramp = w < ramp
+    integral = u**4 * (2.5 + u * (-3.0 + u))  # int_0^u smoothstep5
+    p = np.where(in_ramp, V * ramp * integral, V * (w - 0.5 * ramp))
+    v = np.where(in_ramp, V * f, V)
+    a = np.where(in_ramp, V * df / ramp, 0.0)
+    return np.where(back, 1.0 - p, p), v, np.where(back, -a, a)
+
+
 def bump6(s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Lift profile ``b(s) = 64 s^3 (1 - s)^3``: 0 at both ends, 1 at ``s = 1/2``.
 

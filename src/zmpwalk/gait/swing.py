@@ -2,7 +2,9 @@
 
 During a swing of duration ``T_ss`` with phase ``s = (t - t_lift) / T_ss``:
 
-* horizontal: ``p(s) = A + (B - A) f(s)``, ``f(s) = 10 s^3 - 15 s^4 + 6 s^5``;
+* horizontal: ``p(s) = A + (B - A) f(s)``, ``f(s) = 10 s^3 - 15 s^4 + 6 s^5`` (peak speed 1.875
+  times the mean), or with ``swing_ramp > 0`` the cruise profile (speed ramps up and down over
+  that fraction of the swing, peak ``1 / (1 - ramp)`` times the mean; :func:`cruise_profile`);
 * vertical: ``z(s) = A_z + (B_z - A_z) f(s) + h * 64 s^3 (1 - s)^3``, apex ``h = swing_height``
   above the straight line at mid-swing;
 * pitch: ``theta(s) = theta_lift + (theta_land - theta_lift) f(s)``.
@@ -22,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from zmpwalk.gait.footroll import FootRolls, pivot_x, roll_offset
-from zmpwalk.gait.segments import Segments, bump6, smoothstep5
+from zmpwalk.gait.segments import Segments, bump6, cruise_profile, smoothstep5
 
 
 @dataclass(frozen=True)
@@ -43,7 +45,7 @@ class FootMotion:
 
 
 def foot_motion(feet: Segments, swing_height: float, t: np.ndarray, rolls: FootRolls | None = None,
-                x_toe: float = 0.0, x_heel: float = 0.0) -> FootMotion:
+                x_toe: float = 0.0, x_heel: float = 0.0, ramp: float = 0.0) -> FootMotion:
     """Foot pose and its rates at times ``t``.
 
     Args:
@@ -52,14 +54,18 @@ def foot_motion(feet: Segments, swing_height: float, t: np.ndarray, rolls: FootR
         t: query times, any shape ``S`` [s].
         rolls: the foot's roll table (None: flat feet).
         x_toe, x_heel: toe and heel lines ahead of the foot-frame origin [m] (``x_heel`` < 0).
+        ramp: 0 for the quintic swing profile ``f``; else the ramp fraction of
+            :func:`~zmpwalk.gait.segments.cruise_profile` (horizontal and pitch; lower peak speed).
     """
     t = np.asarray(t, float)
-    if rolls is None or not (np.any(rolls.lift) or np.any(rolls.land)):
+    if ramp == 0.0 and (rolls is None or not (np.any(rolls.lift) or np.any(rolls.land))):
         return _flat_motion(feet, swing_height, t)
+    if rolls is None:
+        rolls = FootRolls.flat(len(feet.t0))
     j, s = feet.locate(t)
     swinging = feet.code[j] == 1
     dur = np.where(np.isfinite(feet.t1[j] - feet.t0[j]), feet.t1[j] - feet.t0[j], 1.0)
-    f, df, ddf = smoothstep5(s)
+    f, df, ddf = cruise_profile(s, ramp) if ramp > 0.0 else smoothstep5(s)
     b, db, ddb = bump6(s)
     # pitch: along the swing profile in a swing; toe-off / heel-strike windows on the ground
     th_a, th_b = rolls.lift[j], rolls.land[j]

@@ -68,7 +68,8 @@ class ResolveLog:
 def plan_foot_motion(timeline: Timeline, side: str, t) -> FootMotion:
     """The planned motion of one foot from the timeline (swing profile, clearance, foot roll)."""
     p = timeline.params
-    return foot_motion(timeline.feet[side], p.swing_height, t, timeline.rolls[side], p.x_toe, p.x_heel)
+    return foot_motion(timeline.feet[side], p.swing_height, t, timeline.rolls[side], p.x_toe, p.x_heel,
+                       p.swing_ramp)
 
 
 class WalkPlan:

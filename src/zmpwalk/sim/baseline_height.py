@@ -28,7 +28,8 @@ def _stays_up(specs, nthread: int) -> list[bool]:
 def _search(spec, nthread: int) -> BaselineHeight:
     from zmpwalk.walking import fixed_height
 
-    rule = float(fixed_height(spec.robot, spec.step_length, spec.step_period, spec.duration))
+    rule = float(fixed_height(spec.robot, spec.step_length, spec.step_period, spec.duration,
+                              foot_roll=spec.foot_roll, motor_safe=spec.motor_safe))
     return scan_baseline(rule, lambda hs: _stays_up([replace(spec, height=(h, 0.0, 0.0, 0.0, 0.0))
                                                      for h in hs], nthread))
 

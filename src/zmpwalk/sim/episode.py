@@ -40,6 +40,7 @@ from zmpwalk.sim.servo import ServoInput, servo_input
 from zmpwalk.validate import check_range
 from zmpwalk.walking import JointTargets, WalkSpec, prepare_walk, targets_for
 from zmpwalk.walking.multibody import MultibodyCorrection
+from zmpwalk.walking.speed import target_speed_report
 
 #: Blend from the keyframe to the walk's first posture [s] (not measured).
 PRELUDE_DURATION = 0.5
@@ -216,6 +217,7 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
         "tracking_rms_rad": float(rms(q_tgt[:, legs] - q_act[:, legs]) / np.sqrt(len(legs))),
         "peak_torque_ratio": float(np.max(np.abs(tau[walk]) / limits)),
         "speed_clipped_samples": int(p.servo.speed_clipped),
+        "peak_target_speed_ratio": target_speed_report(sm.robot, p.targets.t, p.targets.ctrl).peak_ratio,
         "com_residual_m": p.targets.com_residual,
         "multibody": p.correction is not None,
     }

@@ -44,15 +44,16 @@ def targets_for(robot: Robot, plan: WalkPlan, multibody: bool) -> PlannedWalk:
 
 
 def plan_speed(robot: Robot, step_length: float, step_period: float, terms,
-               duration: float) -> WalkPlan:
+               duration: float, foot_roll: bool | None = None, motor_safe: bool = False) -> WalkPlan:
     """The planned walk of ``robot`` at ``step_length`` [m] per ``step_period`` [s] with the
-    Fourier height ``terms = (C, b1, b2, a1, a2)`` [m], from standing to standing in ``duration`` [s].
+    Fourier height ``terms = (C, b1, b2, a1, a2)`` [m], from standing to standing in ``duration`` [s];
+    ``foot_roll`` and ``motor_safe`` as in :func:`~zmpwalk.walking.gait_setup.robot_gait`.
 
     Raises:
         InvalidParameter: a malformed walk (e.g. too short for one step).
         Infeasible: a height with ``z <= 0`` or ``g + zdd <= 0``.
     """
-    gait = robot_gait(robot, step_length, step_period)
+    gait = robot_gait(robot, step_length, step_period, foot_roll, motor_safe)
     seq = gait.steps_for(duration)
     last_landing = build_timeline(seq, duration).footsteps[-1].t_land
     height = walk_height(np.asarray(terms, float), step_period, gait.first_step_time, last_landing)
@@ -60,18 +61,21 @@ def plan_speed(robot: Robot, step_length: float, step_period: float, terms,
 
 
 def plan_and_targets(robot: Robot, step_length: float, step_period: float, terms,
-                     duration: float, multibody: bool = False) -> PlannedWalk:
+                     duration: float, multibody: bool = False,
+                     foot_roll: bool | None = None, motor_safe: bool = False) -> PlannedWalk:
     """:func:`plan_speed` and the whole-body IK of every control sample (:func:`targets_for`).
 
     ``multibody`` False (the default here) is the pendulum plan: the reach checks (the
     fixed-height rule, :func:`in_reach`) use it; a walk's episode follows
     :attr:`~zmpwalk.walking.WalkSpec.multibody` (:func:`~zmpwalk.walking.prepare_walk`).
+    ``foot_roll`` and ``motor_safe`` as in :func:`~zmpwalk.walking.gait_setup.robot_gait`.
 
     Raises:
         Unreachable: a foot target out of reach or a joint limit violated.
         Infeasible: an infeasible height or a CoM placement that did not converge.
     """
-    return targets_for(robot, plan_speed(robot, step_length, step_period, terms, duration), multibody)
+    return targets_for(robot, plan_speed(robot, step_length, step_period, terms, duration, foot_roll,
+                                         motor_safe), multibody)
 
 
 def in_reach(robot: Robot, step_length: float, step_period: float, terms,

@@ -16,9 +16,36 @@ DOUBLE_SUPPORT_RATIO = 0.1
 ZMP_OFFSET_X = 0.015
 #: ZMP reference offset towards the other foot in single support [m] (narrows the lateral sway).
 ZMP_INWARD_Y = 0.01
+#: Swing profile ramp per robot of the opt-in ``motor_safe`` gait (GaitParams.swing_ramp; the
+#: default gait keeps 0, the quintic smoothstep). With the speed-keeping fixed-height rule, before
+#: issue 12's 1.25 ms physics step, 10 s walks of the 12 grid cells (benchmarks/bench_grid.py,
+#: walks = no fall and >= 95 % of the distance / targets within the speed limits) measured
+#: nao-v5: ramp 0 -> 8/5, 0.2 -> 8/8, 0.3 -> 6/6; nao-rcss3d: 0 -> 6/6, 0.1 -> 0/9, 0.2 -> 6/8,
+#: 0.3 -> 8/8, 0.4 -> 6/6. The open-loop walks are that sensitive to the swing's accelerations
+#: (peak 1.875 / ramp / (1 - ramp) times mean speed / swing time: 11.7 at 0.2, 20.8 at 0.1).
+SWING_RAMP = {"nao-v5": 0.2, "nao-rcss3d": 0.3}
+#: The gait fields that foot roll (``foot_roll=True``) sets: toe-off and heel-strike angles [rad],
+#: the fractions of the double support the rolls take, and a double support long enough for them.
+#: The rolls happen in double support, so their pitch rate is about 1.875 angle / (fraction x
+#: ratio x period): 0.15 rad over 0.35 x 0.2 x 0.6 s asks 6.7 rad/s of the ankle on top of the
+#: leg's own motion, which is why foot roll is off at 0.4 s per step (see foot_roll_default).
+FOOT_ROLL = {"toe_off_angle": 0.15, "heel_strike_angle": 0.15, "toe_off_fraction": 0.35,
+             "heel_strike_fraction": 0.35, "double_support_ratio": 0.2}
 
 
-def robot_gait(robot: Robot, step_length: float, step_period: float, **overrides) -> GaitParams:
+def foot_roll_default(robot: Robot | str, step_length: float, step_period: float) -> bool:
+    """Whether a walk uses toe-off and heel-strike when not told (``foot_roll=None``).
+
+    Off everywhere: on the 24 grid cells (``benchmarks/bench_grid.py``) foot roll walked no cell
+    that flat feet do not, the 0.18 m steps stay out of reach with it (the front leg at touch-down
+    and the ankle dorsiflexion limit bind), and at 0.4 s per step the rolls push the knee and
+    ankle targets to 3-4 x their speed limits (issue 11 note).
+    """
+    return False
+
+
+def robot_gait(robot: Robot, step_length: float, step_period: float, foot_roll: bool | None = None,
+               motor_safe: bool = False, **overrides) -> GaitParams:
     """A :class:`GaitParams` for ``robot`` walking ``step_length`` [m] per ``step_period`` [s].
 
     * ``foot_spacing`` = the lateral distance of the two hip points (NAO V5: 0.100 m,
@@ -35,6 +62,13 @@ def robot_gait(robot: Robot, step_length: float, step_period: float, **overrides
       under its speed limit;
     * ``zmp_inward_y`` = :data:`ZMP_INWARD_Y`: narrows the lateral sway (at 0.8 s per step the
       CoM would otherwise swing within 3 mm of the foot line and the ankle-roll limit binds).
+
+    * ``swing_ramp`` = 0 (the quintic swing) or, with ``motor_safe``, :data:`SWING_RAMP` of the
+      robot (opt-in, off by default so that every documented number stays): the swing foot cruises at a lower peak
+      speed than the quintic smoothstep's (1.25 / 1.43 x its mean instead of 1.875 x), which
+      lowers the swing leg's peak joint speeds;
+    * ``foot_roll``: True sets the :data:`FOOT_ROLL` fields (toe-off, heel-strike and their
+      double support), False keeps flat feet, None asks :func:`foot_roll_default`.
 
     ``overrides`` replace any field (``dataclasses.replace`` semantics, validated).
     """
@@ -53,5 +87,9 @@ def robot_gait(robot: Robot, step_length: float, step_period: float, **overrides
         zmp_inward_y=ZMP_INWARD_Y,
         swing_height=SWING_HEIGHT,
         double_support_ratio=DOUBLE_SUPPORT_RATIO,
+        swing_ramp=SWING_RAMP.get(robot.name, 0.0) if motor_safe else 0.0,
     )
-    return replace(gait, **overrides) if overrides else gait
+    if foot_roll is None:
+        foot_roll = foot_roll_default(robot, step_length, step_period)
+    fields = {**(FOOT_ROLL if foot_roll else {}), **overrides}
+    return replace(gait, **fields) if fields else gait

@@ -1,7 +1,15 @@
 """The fixed walking height of the baseline walk (the rule every fixed-height number uses).
 
 Rule: **the highest constant CoM height at which the planned walk keeps both knees flexed by at
-least** :data:`FIXED_HEIGHT_KNEE_MARGIN` **at every control sample**. Higher is cheaper (straighter
+least** :data:`FIXED_HEIGHT_KNEE_MARGIN` **at every control sample**. The opt-in ``motor_safe``
+gait (off by default: every documented number uses the knee rule) adds **and no joint target
+faster than its motor** (:data:`SPEED_LIMIT_FRACTION` of the speed limit; a lower walk bends the
+knees more, where a given change of leg length needs less knee motion). Where no height in the
+search keeps the speeds, the rule takes the probed height (every :data:`SCAN_STEP` of the search) with
+the knee margin and the lowest peak speed, the closest the walk comes to its motors (nao-v5 at
+0.14 m / 0.4 s: 1.30 x at 234 mm instead of the knee rule's 2.19 x at 253 mm); the speed excess shows in
+:func:`zmpwalk.walking.speed.target_speed_report`.
+Higher is cheaper (straighter
 legs carry the weight with less knee torque) until the legs approach full extension, where the IK
 is singular, small CoM errors need large joint motions, and the swing/trailing leg runs out of
 reach. Unlike a static rule, this one sees the whole planned walk: the lateral sway and the
@@ -14,15 +22,20 @@ results are cached per (robot, step length, step period, duration).
 from __future__ import annotations
 
 import functools
+import math
 
 import numpy as np
 
 from zmpwalk.errors import Infeasible, Unreachable
 from zmpwalk.robot import Robot, get_robot, static_com_height
 from zmpwalk.walking.chain import plan_and_targets
+from zmpwalk.walking.gait_setup import foot_roll_default
+from zmpwalk.walking.speed import target_speed_report
 
 #: Minimum knee flexion over the walk of the fixed-height rule [rad] (~17 deg).
 FIXED_HEIGHT_KNEE_MARGIN = 0.3
+#: Largest joint-target speed over its limit the rule accepts [-].
+SPEED_LIMIT_FRACTION = 1.0
 #: Bisection stops when the bracket is this narrow [m].
 HEIGHT_TOLERANCE = 2e-4
 #: The scan starts SCAN_START_ABOVE [m] above the static double-support height with the knees at
@@ -41,44 +54,79 @@ def min_knee_flexion(robot: Robot, q: np.ndarray) -> float:
     return float(np.min(q[:, idx]))
 
 
-def _knee_margin_at(robot: Robot, step_length: float, step_period: float, height: float,
-                    duration: float) -> float:
+def _probe(robot: Robot, step_length: float, step_period: float, height: float,
+           duration: float, foot_roll: bool, motor_safe: bool) -> tuple[float, float]:
+    """(smallest knee flexion [rad], peak joint-target speed over its limit [-]) of the walk at
+    ``height``; (-1, inf) when it cannot be planned."""
     try:
         walk = plan_and_targets(robot, step_length, step_period, (height, 0.0, 0.0, 0.0, 0.0),
-                                duration)
+                                duration, foot_roll=foot_roll, motor_safe=motor_safe)
     except (Unreachable, Infeasible):
-        return -1.0
-    return min_knee_flexion(robot, walk.targets.q)
+        return -1.0, float("inf")
+    tg = walk.targets
+    return min_knee_flexion(robot, tg.q), target_speed_report(robot, tg.t, tg.ctrl).peak_ratio
 
 
-@functools.lru_cache(maxsize=256)
-def _fixed_height(name: str, step_length: float, step_period: float, duration: float,
-                  margin: float) -> float:
-    robot = get_robot(name)
-    hi = float(static_com_height(robot, step_length, SCAN_START_KNEE)) + SCAN_START_ABOVE
-    top = hi
-    lo = hi - SCAN_STEP
-    # Scan down in SCAN_STEP steps (too low a crouch violates the ankle limits, so the margin is
-    # not monotone over the whole range), then bisect the bracket found.
-    while _knee_margin_at(robot, step_length, step_period, lo, duration) < margin:
+def _search(ok, top: float, what: str) -> float:
+    """Highest height below ``top`` where ``ok(h)``: scan down in SCAN_STEP steps (the
+    conditions are not monotone over the whole range: too low a crouch violates the ankle
+    limits), then bisect the bracket found. Raises Infeasible with ``what`` when none is."""
+    hi, lo = top, top - SCAN_STEP
+    while not ok(lo):
         hi, lo = lo, lo - SCAN_STEP
         if lo < top - SCAN_DEPTH:
-            raise Infeasible(
-                f"no fixed height between {top - SCAN_DEPTH:.3f} and {top:.3f} m keeps the walk in reach, "
-                f"within the joint limits and the knees flexed by {margin:g} rad at step length {step_length:g} m, period {step_period:g} s"
-            )
+            raise Infeasible(f"no fixed height between {top - SCAN_DEPTH:.3f} and {top:.3f} m {what}")
     while hi - lo > HEIGHT_TOLERANCE:
         mid = 0.5 * (lo + hi)
-        if _knee_margin_at(robot, step_length, step_period, mid, duration) >= margin:
+        if ok(mid):
             lo = mid
         else:
             hi = mid
     return lo
 
 
+@functools.lru_cache(maxsize=256)
+def _fixed_height(name: str, step_length: float, step_period: float, duration: float,
+                  margin: float, speed: float, foot_roll: bool, motor_safe: bool) -> float:
+    robot = get_robot(name)
+    top = float(static_com_height(robot, step_length, SCAN_START_KNEE)) + SCAN_START_ABOVE
+    cache: dict[float, tuple[float, float]] = {}
+
+    def probe(h):
+        if h not in cache:
+            cache[h] = _probe(robot, step_length, step_period, h, duration, foot_roll, motor_safe)
+        return cache[h]
+
+    knee_what = (f"keeps the walk in reach, within the joint limits and the knees flexed by {margin:g} rad "
+                 f"at step length {step_length:g} m, period {step_period:g} s")
+    if math.isfinite(speed):
+        try:
+            return _search(lambda h: probe(h)[0] >= margin and probe(h)[1] <= speed, top, knee_what)
+        except Infeasible:
+            # No height keeps the motors' speeds; the search probed every SCAN_STEP of the range.
+            # Take the one closest to the limits among those with the knee margin.
+            kept = [(v[1], -h) for h, v in cache.items() if v[0] >= margin]
+            if kept:
+                return -min(kept)[1]
+    return _search(lambda h: probe(h)[0] >= margin, top, knee_what)
+
+
 def fixed_height(robot: Robot | str, step_length: float, step_period: float,
-                 duration: float = 10.0, knee_margin: float = FIXED_HEIGHT_KNEE_MARGIN) -> float:
-    """The fixed walking CoM height [m] of the rule in the module docstring (within 0.2 mm)."""
+                 duration: float = 10.0, knee_margin: float = FIXED_HEIGHT_KNEE_MARGIN,
+                 speed_limit_fraction: float | None = None,
+                 foot_roll: bool | None = None, motor_safe: bool = False) -> float:
+    """The fixed walking CoM height [m] of the rule in the module docstring (within 0.2 mm).
+
+    ``speed_limit_fraction``: None takes :data:`SPEED_LIMIT_FRACTION` with ``motor_safe`` and
+    ``inf`` (the motors' speeds ignored: the knee margin alone, the default rule) without;
+    ``foot_roll`` and ``motor_safe`` (cruise swing) as in
+    :func:`~zmpwalk.walking.gait_setup.robot_gait`.
+    """
     name = robot if isinstance(robot, str) else robot.name
+    if speed_limit_fraction is None:
+        speed_limit_fraction = SPEED_LIMIT_FRACTION if motor_safe else math.inf
+    if foot_roll is None:
+        foot_roll = foot_roll_default(name, step_length, step_period)
     return _fixed_height(name, float(step_length), float(step_period), float(duration),
-                         float(knee_margin))
+                         float(knee_margin), float(speed_limit_fraction), bool(foot_roll),
+                         bool(motor_safe))

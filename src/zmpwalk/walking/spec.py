@@ -39,6 +39,12 @@ class WalkSpec:
         multibody: correct the plan so that the ZMP of the whole-body motion (legs, arms, angular
             momentum) follows the reference (:mod:`zmpwalk.walking.multibody`); False: the plain
             pendulum plan of before issue 10.
+        foot_roll: toe-off and heel-strike on (True) or off (False); None: the default of
+            :func:`zmpwalk.walking.gait_setup.foot_roll_default`.
+        motor_safe: opt-in gait that keeps joint targets within the motors' speed limits where it
+            can: the cruise swing profile (:data:`~zmpwalk.walking.gait_setup.SWING_RAMP`) and the
+            fixed-height rule's speed condition; False (default): the quintic swing and the
+            knee-only rule every documented number was measured with.
     """
 
     robot: str
@@ -47,6 +53,8 @@ class WalkSpec:
     height: tuple[float, float, float, float, float] | None = None
     duration: float = 10.0
     multibody: bool = True
+    foot_roll: bool | None = None
+    motor_safe: bool = False
 
     def __post_init__(self) -> None:
         check_choice("robot", self.robot, ROBOT_NAMES)
@@ -66,3 +74,10 @@ class WalkSpec:
                 check_finite(name, v, "m")
             check_height_terms(h)  # physical ranges (C <= 1 m, amplitudes within 0.5 m)
             s(self, "height", h)
+        if self.foot_roll is not None and not isinstance(self.foot_roll, bool | np.bool_):
+            raise InvalidParameter(f"foot_roll = {self.foot_roll!r}; expected True, False or None")
+        if self.foot_roll is not None:
+            s(self, "foot_roll", bool(self.foot_roll))
+        if not isinstance(self.motor_safe, bool | np.bool_):
+            raise InvalidParameter(f"motor_safe = {self.motor_safe!r}; expected True or False")
+        s(self, "motor_safe", bool(self.motor_safe))

@@ -49,14 +49,15 @@ def height_terms(spec: WalkSpec) -> np.ndarray:
     """
     if spec.height is not None:
         return np.array(spec.height)
-    C = fixed_height(spec.robot, spec.step_length, spec.step_period, spec.duration)
+    C = fixed_height(spec.robot, spec.step_length, spec.step_period, spec.duration,
+                     foot_roll=spec.foot_roll, motor_safe=spec.motor_safe)
     return np.array([C, 0.0, 0.0, 0.0, 0.0])
 
 
 def plan_spec(spec: WalkSpec) -> WalkPlan:
     """The planned walk of ``spec`` (no IK; raises InvalidParameter / Infeasible)."""
     return plan_speed(get_robot(spec.robot), spec.step_length, spec.step_period,
-                      height_terms(spec), spec.duration)
+                      height_terms(spec), spec.duration, spec.foot_roll, spec.motor_safe)
 
 
 def prepare_walk(spec: WalkSpec) -> PreparedWalk:
@@ -68,5 +69,5 @@ def prepare_walk(spec: WalkSpec) -> PreparedWalk:
     """
     height = height_terms(spec)
     walk = plan_and_targets(get_robot(spec.robot), spec.step_length, spec.step_period, height,
-                            spec.duration, spec.multibody)
+                            spec.duration, spec.multibody, spec.foot_roll, spec.motor_safe)
     return PreparedWalk(spec, height, walk.plan, walk.targets, walk.correction)

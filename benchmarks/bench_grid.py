@@ -1,0 +1,137 @@
+"""The whole paper grid at fixed height: 4 step lengths x 3 periods x 2 robots, one 10 s walk each.
+
+Each cell is the walk ``zmpwalk walk --json`` makes by default: the baseline fixed height
+(:func:`zmpwalk.sim.baseline_height.baseline_height`: the reach rule, lowered in 2 mm steps until
+the simulated walk stays up, open loop) and the walk's default options (multi-body correction,
+foot roll default, balance feedback on: :func:`zmpwalk.sim.feedback.simulate_feedback`);
+``--height rule`` walks at the reach rule itself, ``--feedback off`` open loop, ``--gait
+motor-safe`` with the opt-in motor-safe gait (cruise swing + the speed-keeping height rule,
+``zmpwalk walk --gait motor-safe``; default: the default gait).
+
+Prints one JSON object: ``cells`` (one row per robot and speed) and ``summary`` per robot. A row has
+
+* ``walks``: the walk was planned, did not fall and covered >= ``--min-ratio`` (0.95) of the
+  commanded distance (the issue-11 criterion, as ``zmpwalk walk --json`` measures it);
+* ``distance_ratio``: torso travel / commanded travel of the feet midpoint;
+* ``peak_speed_ratio``, ``peak_speed_joint``: the fastest joint target over its motor's speed
+  limit, before the servo's clip (:func:`zmpwalk.walking.speed.target_speed_report`);
+* ``sum_tau2`` [N^2 m^2], ``zmp_rms_error_m``, ``time_to_fall_s``, ``height_m`` (the fixed height),
+  ``rule_height_m`` (the reach rule's);
+* ``status``/``message``: a walk that cannot be planned names the binding limit (reach or the
+  joint and its range) instead of a walk's numbers.
+
+Usage: ``python benchmarks/bench_grid.py [--robot nao-v5] [--duration 10] [--nthread 2]
+[--foot-roll auto|on|off] [--gait default|motor-safe] [--height fixed|rule] [--feedback on|off]
+[--out grid.json]``. Deterministic: the same code gives the same numbers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import time
+from dataclasses import replace
+
+from zmpwalk.atomic import atomic_write_text
+from zmpwalk.errors import ZmpWalkError
+from zmpwalk.robot import ROBOT_NAMES
+from zmpwalk.sim.baseline_height import baseline_height
+from zmpwalk.sim.episode import prepare, simulate
+from zmpwalk.walking import WalkSpec, height_terms
+from zmpwalk.walking.speed import target_speed_report
+
+STEP_LENGTHS = (0.06, 0.10, 0.14, 0.18)
+STEP_PERIODS = (0.4, 0.6, 0.8)
+
+
+def _finite(v):
+    return v if not isinstance(v, float) or math.isfinite(v) else None
+
+
+def grid(robots, duration: float, nthread: int, min_ratio: float, foot_roll: bool | None = None,
+         height: str = "fixed", feedback: bool = True, motor_safe: bool = False) -> dict:
+    rows = []
+    for robot in robots:
+        prepared, pending = [], []
+        for L in STEP_LENGTHS:
+            for T in STEP_PERIODS:
+                spec = WalkSpec(robot, L, T, duration=duration, foot_roll=foot_roll,
+                                motor_safe=motor_safe)
+                row = {"robot": robot, "step_length_m": L, "step_period_s": T}
+                try:
+                    row["rule_height_m"] = float(height_terms(spec)[0])
+                    if height == "fixed":
+                        spec = replace(spec, height=(baseline_height(spec, nthread=nthread).height,
+                                                     0.0, 0.0, 0.0, 0.0))
+                    p = prepare(spec)
+                except ZmpWalkError as exc:
+                    rows.append({**row, "status": type(exc).__name__, "message": str(exc),
+                                 "walks": False})
+                    continue
+                sp = target_speed_report(p.sm.robot, p.targets.t, p.targets.ctrl)
+                row.update(height_m=float(height_terms(spec)[0]), peak_speed_ratio=sp.peak_ratio,
+                           peak_speed_joint=sp.joint)
+                prepared.append(p)
+                pending.append(row)
+        if feedback:
+            from zmpwalk.sim.feedback import simulate_feedback
+
+            results = [simulate_feedback([p], feedback=True, nthread=nthread)[0] for p in prepared]
+        else:
+            results = simulate(prepared, nthread=nthread)
+        for row, res in zip(pending, results, strict=True):
+            if res.status != "ok":
+                rows.append({**row, "status": res.status, "message": res.message, "walks": False})
+                continue
+            tm = res.terms
+            ratio = tm["distance_m"] / tm["commanded_distance_m"]
+            rows.append({**row, "status": "ok", "walks": bool(not tm["fallen"] and ratio >= min_ratio),
+                         "fallen": tm["fallen"], "distance_ratio": ratio,
+                         "time_to_fall_s": tm["time_to_fall_s"], "sum_tau2": tm["sum_tau2"],
+                         "zmp_rms_error_m": _finite(tm["zmp_rms_error_m"]),
+                         "speed_clipped_samples": tm["speed_clipped_samples"]})
+    order = {(r, L, T): i for i, (r, L, T) in enumerate(
+        (r, L, T) for r in robots for L in STEP_LENGTHS for T in STEP_PERIODS)}
+    rows.sort(key=lambda x: order[(x["robot"], x["step_length_m"], x["step_period_s"])])
+    summary = {}
+    for robot in robots:
+        r = [x for x in rows if x["robot"] == robot]
+        summary[robot] = {
+            "walks": sum(x["walks"] for x in r), "cells": len(r),
+            "within_speed_limit": sum(x.get("peak_speed_ratio", math.inf) <= 1.0 for x in r),
+            "max_peak_speed_ratio": max((x["peak_speed_ratio"] for x in r if "peak_speed_ratio" in x),
+                                        default=None),
+        }
+    return {"gait": "motor-safe" if motor_safe else "default", "cells": rows, "summary": summary}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--robot", choices=ROBOT_NAMES, action="append")
+    ap.add_argument("--duration", type=float, default=10.0)
+    ap.add_argument("--nthread", type=int, default=2)
+    ap.add_argument("--min-ratio", type=float, default=0.95)
+    ap.add_argument("--foot-roll", choices=("auto", "on", "off"), default="auto",
+                    help="toe-off and heel-strike (auto: the robot's default)")
+    ap.add_argument("--gait", choices=("default", "motor-safe"), default="default",
+                    help="motor-safe: cruise swing + speed-keeping height rule (opt-in)")
+    ap.add_argument("--height", choices=("fixed", "rule"), default="fixed",
+                    help="fixed: the baseline height (walk --json's default); rule: the reach rule")
+    ap.add_argument("--feedback", choices=("on", "off"), default="on",
+                    help="balance feedback (on: as zmpwalk walk by default; off: open loop)")
+    ap.add_argument("--out", help="also write the JSON here (atomically)")
+    a = ap.parse_args()
+    t0 = time.perf_counter()
+    out = grid(a.robot or list(ROBOT_NAMES), a.duration, a.nthread, a.min_ratio,
+               {"auto": None, "on": True, "off": False}[a.foot_roll], a.height, a.feedback == "on",
+               a.gait == "motor-safe")
+    out["wall_s"] = time.perf_counter() - t0
+    text = json.dumps(out, indent=1)
+    if a.out:
+        atomic_write_text(a.out, text + "\n")
+    print(text)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,53 @@
+"""The 12-speed grid on both robots with the opt-in motor-safe gait (24 walks of 10 s, open loop).
+
+``WalkSpec(motor_safe=True)`` = ``zmpwalk walk --gait motor-safe``: cruise swing profile and the
+speed-keeping fixed-height rule, with the multi-body ZMP correction (the default). Measured on the
+``footroll`` branch (issue 11 note, ``benchmarks/bench_grid.py``): every walk whose plan is in
+reach and whose joint targets stay within the motors' speed limits walks the full 10 s and covers
+>= 95 % of the commanded distance; 16 of 24 do (all but the 0.18 m steps and 0.14 m at 0.4 s).
+The 0.18 m steps are out of the legs' reach (nao-v5 all three periods, nao-rcss3d at 0.8 s) or
+need more than the knee's speed limit, as 0.14 m at 0.4 s does: no height in the rule's search
+keeps those speeds, it takes the one closest to them and the rate-limited servo clips.
+"""
+
+import pytest
+
+from zmpwalk.sim.episode import run_episodes
+from zmpwalk.walking import WalkSpec
+
+GRID = [(L, T) for L in (0.06, 0.10, 0.14, 0.18) for T in (0.4, 0.6, 0.8)]
+
+
+@pytest.fixture(scope="module")
+def grid():
+    specs = [WalkSpec(r, L, T, motor_safe=True) for r in ("nao-v5", "nao-rcss3d") for L, T in GRID]
+    return run_episodes(specs, nthread=2)
+
+
+def test_walks_within_the_speed_limits_walk(grid):
+    within = [r for r in grid if r.status == "ok" and r.terms["peak_target_speed_ratio"] <= 1.0]
+    for r in within:
+        t = r.terms
+        assert t["speed_clipped_samples"] == 0, r.spec  # the servo clips nothing
+        assert not t["fallen"], r.spec
+        assert t["distance_m"] >= 0.95 * t["commanded_distance_m"], r.spec
+    # Not vacuous: 16 of the 24 cells (all but the 0.18 m steps and 0.14 m at 0.4 s)
+    names = {(r.spec.robot, r.spec.step_length, r.spec.step_period) for r in within}
+    expected = {(robot, L, T) for robot in ("nao-v5", "nao-rcss3d") for L, T in GRID
+                if L < 0.18 and (L, T) != (0.14, 0.4)}
+    assert names == expected
+
+
+def test_too_fast_cells_are_measured_above_the_limit(grid):
+    fast = [r for r in grid if r.status == "ok" and r.terms["peak_target_speed_ratio"] > 1.0]
+    assert {(r.spec.step_length, r.spec.step_period) for r in fast} <= {(0.14, 0.4), (0.18, 0.4),
+                                                                         (0.18, 0.6)}
+    for r in fast:
+        assert r.terms["speed_clipped_samples"] > 0, r.spec
+
+
+def test_unreachable_speeds_are_reported_not_hidden(grid):
+    for r in grid:
+        if r.spec.step_length == 0.18 and (r.spec.robot == "nao-v5" or r.spec.step_period > 0.7):
+            assert r.status == "infeasible"
+            assert r.message.startswith("no fixed height between")
