@@ -186,6 +186,23 @@ def _run(argv: list[str], flags: set[str]) -> int:
     return int(args.func(args) or 0)
 
 
+def _describe(exc: Exception, argv: Sequence[str]) -> tuple[str, int]:
+    """The one stderr line and the exit code of a failure that reached the boundary."""
+    if isinstance(exc, UsageError):
+        return f"zmpwalk: error: {one_line(usage_hint(str(exc), argv))}", EXIT_USAGE
+    if isinstance(exc, SimulationError):
+        return f"zmpwalk: error: simulation failed: {one_line(exc)}", EXIT_SIM_FAILED
+    if isinstance(exc, ZmpWalkError):
+        return f"zmpwalk: error: {one_line(exc)}", EXIT_USAGE
+    if isinstance(exc, OSError):
+        return f"zmpwalk: error: {one_line(os_error_message(exc))}", EXIT_USAGE
+    if isinstance(exc, MemoryError):
+        return ("zmpwalk: error: out of memory; expected a smaller run (fewer trials, a shorter "
+                "walk, a smaller video)"), EXIT_USAGE
+    return (f"zmpwalk: internal error: {type(exc).__name__}: {one_line(exc)} (a bug in "
+            "zmpwalk; --debug shows the traceback)"), EXIT_INTERNAL
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; returns the process exit code (also used by ``sys.exit``)."""
     argv, flags = split_global_flags(sys.argv[1:] if argv is None else argv)
@@ -195,47 +212,21 @@ def main(argv: Sequence[str] | None = None) -> int:
     quiet_before = progress.QUIET
     try:
         return _run(argv, flags)
-    except UsageError as exc:
-        if debug:
-            raise
-        print(f"zmpwalk: error: {one_line(usage_hint(str(exc), argv))}", file=sys.stderr)
-        return EXIT_USAGE
-    except SimulationError as exc:
-        if debug:
-            raise
-        print(f"zmpwalk: error: simulation failed: {one_line(exc)}", file=sys.stderr)
-        return EXIT_SIM_FAILED
-    except ZmpWalkError as exc:
-        if debug:
-            raise
-        print(f"zmpwalk: error: {one_line(exc)}", file=sys.stderr)
-        return EXIT_USAGE
     except BrokenPipeError:  # stdout closed early (| head): nothing left to say
         try:
             sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - no flush error at exit
         except OSError:
             pass
         return EXIT_USAGE
-    except OSError as exc:
-        if debug:
-            raise
-        print(f"zmpwalk: error: {one_line(os_error_message(exc))}", file=sys.stderr)
-        return EXIT_USAGE
-    except MemoryError:
-        if debug:
-            raise
-        print("zmpwalk: error: out of memory; expected a smaller run (fewer trials, a shorter "
-              "walk, a smaller video)", file=sys.stderr)
-        return EXIT_USAGE
     except KeyboardInterrupt:
         print("zmpwalk: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
-    except Exception as exc:  # noqa: BLE001 - the boundary: a bug, one line unless --debug
+    except Exception as exc:  # noqa: BLE001 - the boundary: one line unless --debug
         if debug:
             raise
-        print(f"zmpwalk: internal error: {type(exc).__name__}: {one_line(exc)} (a bug in "
-              "zmpwalk; --debug shows the traceback)", file=sys.stderr)
-        return EXIT_INTERNAL
+        message, code = _describe(exc, argv)
+        print(message, file=sys.stderr)
+        return code
     finally:
         progress.QUIET = quiet_before
 
