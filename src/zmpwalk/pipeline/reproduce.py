@@ -6,7 +6,8 @@ below imports it. Layout written under ``out``:
 
 * :func:`learn_scenario`: ``out/results.json`` (one scenario), ``out/checkpoint.pkl``,
   ``out/figures/*.png``.
-* :func:`reproduce`: per robot ``out/<robot>/results.json``, ``out/<robot>/report.md``,
+* :func:`reproduce`: per robot ``out/<robot>/results.json`` (with the perturbed re-walks of
+  :mod:`zmpwalk.pipeline.robustness` and the per-joint savings of :mod:`zmpwalk.pipeline.savings`), ``out/<robot>/report.md``,
   ``out/<robot>/figures/*.png`` and one checkpoint per scenario in ``out/<robot>/checkpoints/``;
   with ``resume`` every scenario continues from its own checkpoint (a finished one is reused).
 
@@ -17,19 +18,24 @@ were ``zmpwalk.learn.learn`` and ``zmpwalk.learn.reproduce``.)
 
 from __future__ import annotations
 
+import os
 from dataclasses import replace
 from pathlib import Path
 
 from zmpwalk.atomic import atomic_write_json
 from zmpwalk.generalize.report import generalize_robot, package_data_dir
 from zmpwalk.learn.cmaes import CmaConfig
+from zmpwalk.learn.evaluators import MUJOCO
 from zmpwalk.learn.executors import SerialExecutor
 from zmpwalk.learn.grid import Scenario, paper_grid, quick_grid
 from zmpwalk.learn.runs import document, run_scenarios
+from zmpwalk.pipeline.robustness import N_WALKS, robustness
+from zmpwalk.pipeline.savings import savings
 from zmpwalk.report.figures import write_scenario_figures
 from zmpwalk.report.markdown import write_report
 
 QUICK_CONFIG = {"iterations": 2, "fixed_budget": 6}  #: budget overrides of ``reproduce --quick``
+QUICK_ROBUSTNESS_WALKS = 3  #: perturbed re-walks per learned gait with ``--quick`` (10 without)
 
 
 def learn_scenario(scenario: Scenario, config: CmaConfig, out, executor=None,
@@ -73,6 +79,15 @@ def reproduce(robot: str, out, config: CmaConfig | None = None, executor=None,
             write_comparison_video(scen, base, out / "comparison.mp4")
             doc["video"] = {"file": "comparison.mp4", "step_length_m": scen["step_length_m"],
                             "step_period_s": scen["step_period_s"], "baseline": base}
+    # issue 11: every learned gait on fresh perturbed walks; where the saving comes from. Both
+    # re-walk the learned gaits in MuJoCo, which means nothing for a synthetic test landscape.
+    evaluator = getattr(executor, "evaluator", MUJOCO)
+    if evaluator == MUJOCO:
+        doc["robustness"] = robustness(doc, n=QUICK_ROBUSTNESS_WALKS if quick else N_WALKS,
+                                       seed=config.seed, nthread=min(4, os.cpu_count() or 1))
+        doc["savings"] = savings(doc)
+    else:
+        doc["robustness"] = doc["savings"] = {"skipped": f"learned with evaluator {evaluator}"}
     atomic_write_json(out / "results.json", doc)
     extra: list[str] = []
     if generalize:  # issue 7: learned table, leave-one-out model choice, held-out speeds

@@ -50,6 +50,66 @@ def table(doc: dict) -> list[str]:
     return rows
 
 
+def robustness_lines(doc: dict) -> list[str]:
+    """The perturbed re-walks of every learned gait (:mod:`zmpwalk.pipeline.robustness`)."""
+    rob = doc.get("robustness")
+    if not rob or not rob.get("scenarios"):
+        return []
+    sm, n = rob["summary"], rob["n"]
+    lines = [
+        "## Learned gaits on fresh perturbed walks",
+        "",
+        f"Each learned gait walked {n} more times, each time with a fresh seeded model error "
+        f"({rob['perturbation']}; plan and IK nominal), beside the fixed height at the learned offset "
+        f"under the same draws. A walk counts when it stays up and covers >= {100 * rob['covered']:.0f} % "
+        f"of the commanded distance. Learned: {sm['learned_walks']}/{sm['walks']} walks, "
+        f"{sm['learned_all_walked']}/{sm['scenarios']} gaits walked all {n}; offset: "
+        f"{sm['offset_walks']}/{sm['walks']}. Mean reduction vs offset over the perturbed pairs that "
+        f"both walked: {_pct(sm['mean_reduction_vs_offset'])} (nominal, above: "
+        f"{_pct(doc['summary']['mean_reduction_vs_offset'])}).",
+        "",
+        "| L [m] | T [s] | learned walked | offset walked | min distance ratio (learned) "
+        "| reduction vs offset: mean (min .. max) |",
+        "|---|---|---|---|---|---|",
+    ]
+    for key, r in rob["scenarios"].items():
+        L, T = key[1:5], key[7:]
+        rng = ("n/a" if r["min_reduction_vs_offset"] is None else
+               f"{_pct(r['mean_reduction_vs_offset'])} ({_pct(r['min_reduction_vs_offset'])} .. "
+               f"{_pct(r['max_reduction_vs_offset'])})")
+        lines.append(f"| {L} | {T} | {r['learned']['walked']}/{n} | {r['offset']['walked']}/{n} | "
+                     f"{_num(r['learned'].get('min_distance_ratio'), '{:.3f}')} | {rng} |")
+    return lines + [""]
+
+
+def savings_lines(doc: dict) -> list[str]:
+    """Where the saving comes from (:mod:`zmpwalk.pipeline.savings`), beside the paper's 25 %."""
+    sav = doc.get("savings")
+    if not sav or not sav.get("grid"):
+        return []
+    from zmpwalk.report.per_joint import comparison_table
+
+    def trend(name: str, d: dict) -> list[str]:
+        return [f"| {name} | " + " | ".join(d) + " |", "|---|" + "---|" * len(d),
+                "| mean reduction vs offset | " + " | ".join(_pct(v) for v in d.values()) + " |", ""]
+
+    return [
+        "## Where the saving comes from",
+        "",
+        f"`sum tau^2` per joint (left + right), summed over the {len(sav['scenarios'])} scenarios whose "
+        "offset walk stayed up, learned walks against the fixed height at their learned offset C, "
+        "largest saving first (a negative saving: the learned walk costs that joint more). The paper "
+        "reports only its 25 % mean, neither per joint nor per speed.",
+        "",
+        *comparison_table(sav["grid"]),
+        "",
+        "Mean reduction vs offset per step length and per period (over the other axis):",
+        "",
+        *trend("step length [m]", sav["by_step_length"]),
+        *trend("step period [s]", sav["by_period"]),
+    ]
+
+
 def write_report(doc: dict, folder, extra_lines: list[str] | None = None) -> Path:
     """Write ``folder/report.md`` and its figures in ``folder/figures``; returns the report path.
 
@@ -89,6 +149,8 @@ def write_report(doc: dict, folder, extra_lines: list[str] | None = None) -> Pat
         "",
         *table(doc),
         "",
+        *robustness_lines(doc),
+        *savings_lines(doc),
     ]
     heat = F.plot_heatmap(doc, figdir / "heatmap_reduction.png")
     if heat:
