@@ -39,7 +39,8 @@ def test_every_finished_gait_is_rewalked_under_fresh_draws(checked):
     assert r["learned"]["walked"] == 2 and r["offset"]["walked"] == 2
     assert r["learned"]["min_distance_ratio"] >= 0.95
     # the reduction is computed per pair: 1 - learned / offset under the same draw
-    for red, a, b in zip(r["reduction_vs_offset"], r["learned"]["sum_tau2"], r["offset"]["sum_tau2"]):
+    for red, a, b in zip(r["reduction_vs_offset"], r["learned"]["sum_tau2"], r["offset"]["sum_tau2"],
+                         strict=True):
         assert red == pytest.approx(1 - a / b, rel=1e-12)
     assert rob["summary"]["walks"] == 2 and rob["summary"]["learned_all_walked"] == 1
 
