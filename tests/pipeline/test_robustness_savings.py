@@ -42,6 +42,8 @@ def test_every_finished_gait_is_rewalked_under_fresh_draws(checked):
     for red, a, b in zip(r["reduction_vs_offset"], r["learned"]["sum_tau2"], r["offset"]["sum_tau2"],
                          strict=True):
         assert red == pytest.approx(1 - a / b, rel=1e-12)
+    e = r["learned"]["sum_tau2"]
+    assert r["learned"]["sum_tau2_cv"] == pytest.approx(abs(e[0] - e[1]) / (e[0] + e[1]), rel=1e-9)
     assert rob["summary"]["walks"] == 2 and rob["summary"]["learned_all_walked"] == 1
 
 

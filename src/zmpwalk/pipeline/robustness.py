@@ -12,11 +12,14 @@ the open-loop walk has to live with).
 Per scenario it records how many of the ``n`` walks stay up and cover at least
 :data:`COVERED` of the commanded distance (the whole-grid issue's criterion), the smallest
 distance ratio, and the sum-tau^2 reduction of learned against offset per draw (where both walk)
-with its mean and range. The draws depend only on ``seed`` and the scenario's place in the grid,
+with its mean and range, and the coefficient of variation of each gait's ``sum_tau2`` over the draws
+(how far one walk's score, which is what CMA-ES sees, can sit from the gait's mean). The draws depend only on ``seed`` and the scenario's place in the grid,
 so the check is deterministic and does not depend on the order or the thread count.
 """
 
 from __future__ import annotations
+
+import numpy as np
 
 from zmpwalk.errors import ZmpWalkError
 from zmpwalk.stats import mean_or_none
@@ -67,9 +70,12 @@ def scenario_robustness(scenario: dict, n: int, seed: int, nthread: int = 1) -> 
             continue
         per[tag] = [_walked(r) for r in simulate([prep] * n, nthread=nthread, models=models)]
         ratios = [r for _, r, _ in per[tag] if r is not None]
+        walked = [e for ok, _, e in per[tag] if ok]
         out[tag] = {"walked": sum(ok for ok, _, _ in per[tag]),
                     "min_distance_ratio": min(ratios) if ratios else None,
-                    "sum_tau2": [e for _, _, e in per[tag]]}
+                    "sum_tau2": [e for _, _, e in per[tag]],
+                    # spread of one gait's energy over the draws: what a single-walk score misses
+                    "sum_tau2_cv": float(np.std(walked) / np.mean(walked)) if len(walked) > 1 else None}
     red = [1.0 - a[2] / b[2] for a, b in zip(per["learned"], per["offset"], strict=True)
            if a[0] and b[0] and b[2]]
     out["reduction_vs_offset"] = red

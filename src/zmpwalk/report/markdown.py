@@ -69,8 +69,8 @@ def robustness_lines(doc: dict) -> list[str]:
         f"{_pct(doc['summary']['mean_reduction_vs_offset'])}).",
         "",
         "| L [m] | T [s] | learned walked | offset walked | min distance ratio (learned) "
-        "| reduction vs offset: mean (min .. max) |",
-        "|---|---|---|---|---|---|",
+        "| reduction vs offset: mean (min .. max) | sum tau^2 spread (CV) learned / offset |",
+        "|---|---|---|---|---|---|---|",
     ]
     for key, r in rob["scenarios"].items():
         L, T = key[1:5], key[7:]
@@ -78,7 +78,8 @@ def robustness_lines(doc: dict) -> list[str]:
                f"{_pct(r['mean_reduction_vs_offset'])} ({_pct(r['min_reduction_vs_offset'])} .. "
                f"{_pct(r['max_reduction_vs_offset'])})")
         lines.append(f"| {L} | {T} | {r['learned']['walked']}/{n} | {r['offset']['walked']}/{n} | "
-                     f"{_num(r['learned'].get('min_distance_ratio'), '{:.3f}')} | {rng} |")
+                     f"{_num(r['learned'].get('min_distance_ratio'), '{:.3f}')} | {rng} | "
+                     f"{_num(r['learned'].get('sum_tau2_cv'), '{:.1%}')} / {_num(r['offset'].get('sum_tau2_cv'), '{:.1%}')} |")
     return lines + [""]
 
 
