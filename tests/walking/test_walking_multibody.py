@@ -9,8 +9,8 @@ import pytest
 
 from zmpwalk.gait import FourierHeight, plan_walk
 from zmpwalk.robot import get_robot
-from zmpwalk.robot.momentum import multibody_zmp
-from zmpwalk.robot.whole_body import place_com
+from zmpwalk.robot.momentum import multibody_zmp, multibody_zmp_fast
+from zmpwalk.robot.whole_body import jacobian_inverse, place_com
 from zmpwalk.walking import joint_targets, robot_gait
 from zmpwalk.walking.multibody import COM_TOLERANCE, correct_plan, plan_zmp, shifted_plan
 
@@ -89,3 +89,36 @@ def test_bad_tolerance_names_value_and_range():
     r, plan = _plan("nao-v5")
     with pytest.raises(InvalidParameter, match="tol"):
         correct_plan(r, plan, tol=-1.0)
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_fast_zmp_equals_the_general_one(name):
+    """The correction's structure-of-arrays ZMP (multibody_zmp_fast) is multibody_zmp to round-off,
+    on a planned walk (legs moving, head and arms held: the one-column shortcut) and with the arms
+    and head swinging too (every body moving)."""
+    r, plan = _plan(name)
+    tg = joint_targets(r, plan, COM_TOLERANCE)
+    dt = plan.params.dt
+    swing = tg.q.copy()
+    upper = np.setdiff1d(np.arange(swing.shape[1]), np.concatenate([leg.joint_index for leg in r.legs.values()]))
+    swing[:, upper] += 0.2 * np.sin(2 * np.pi * tg.t[:, None] * (1.0 + np.arange(len(upper))) / 3.0)
+    for q in (tg.q, swing):
+        ref = multibody_zmp(r.tree, q, tg.p_world_torso, dt, angmom=False).zmp
+        fast = multibody_zmp_fast(r.tree, q, tg.p_world_torso, dt)
+        assert np.abs(ref).max() > 0.1
+        np.testing.assert_allclose(fast, ref, rtol=0, atol=1e-11)  # m; the terms summed in another order
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_placement_from_a_torso_guess_is_the_same_to_tolerance(name):
+    """place_com started from a nearby torso guess (the correction's warm start) converges to the
+    same placement within its tolerance."""
+    r, plan = _plan(name)
+    cold = joint_targets(r, plan, COM_TOLERANCE)
+    c = correct_plan(r, plan)
+    moved = c.plan.samples().com_pos - plan.samples().com_pos
+    guess = cold.p_world_torso + moved[:, :2] @ jacobian_inverse(r)[:, :2].T
+    warm = joint_targets(r, c.plan, COM_TOLERANCE, p_torso_guess=guess)
+    again = joint_targets(r, c.plan, COM_TOLERANCE)
+    assert warm.com_residual < COM_TOLERANCE and again.com_residual < COM_TOLERANCE
+    np.testing.assert_allclose(warm.p_world_torso, again.p_world_torso, rtol=0, atol=1e-7)  # ~ J^-1 * 2 tol

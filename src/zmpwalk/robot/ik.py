@@ -254,7 +254,10 @@ def _rz(psi: np.ndarray) -> np.ndarray:
 
 
 def _rotate(a: np.ndarray, c: np.ndarray, s: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """Rodrigues: ``x (N, 3)`` rotated about the unit axis ``a (3,)`` by the angle of ``(c, s) (N,)``."""
+    """Rodrigues: ``x (N, 3)`` rotated about the unit axis ``a (3,)`` by the angle of ``(c, s) (N,)``
+    (``x`` itself at a zero angle everywhere, e.g. nao-v5's HipYawPitch held at 0 in straight walking)."""
+    if not s.any() and (c == 1.0).all():
+        return x
     cross = np.stack([a[1] * x[:, 2] - a[2] * x[:, 1], a[2] * x[:, 0] - a[0] * x[:, 2],
                       a[0] * x[:, 1] - a[1] * x[:, 0]], axis=1)  # fmt: skip
     return x * c[:, None] + cross * s[:, None] + ((x @ a) * (1.0 - c))[:, None] * a

@@ -55,6 +55,8 @@ def leg_com_sum(tree: KinematicTree, leg: LegGeometry, q_leg: np.ndarray) -> np.
     X[:, 2] = m[0] * c[0][2] + S[1] * sh + S[2] * ch
     a = leg.yaw_axis
     cq, sq = np.cos(q0), np.sin(q0)
+    if not sq.any() and (cq == 1.0).all():  # HipYawPitch at 0 everywhere (nao-v5, straight walking)
+        return X + m.sum() * leg.hip
     cross = np.stack([a[1] * X[:, 2] - a[2] * X[:, 1], a[2] * X[:, 0] - a[0] * X[:, 2],
                       a[0] * X[:, 1] - a[1] * X[:, 0]], axis=1)  # fmt: skip
     rotated = X * cq[:, None] + cross * sq[:, None] + ((X @ a) * (1.0 - cq))[:, None] * a

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from zmpwalk.robot.kinematics import forward_kinematics
+from zmpwalk.robot.kinematics import _post_rotate_soa, forward_kinematics
 from zmpwalk.robot.mjcf_tree import KinematicTree
 from zmpwalk.validate import check_range
 
@@ -200,3 +200,88 @@ def multibody_zmp(tree: KinematicTree, q, p_root, dt: float, R_root=None, g: flo
         c[:, 1] - (c[:, 2] * cdd[:, 1] - Ld[:, 0] / M) / den,
     ])
     return MultibodyZmp(zmp, c, cdd, L, Ld)
+
+
+def _walk_static(tree: KinematicTree, q: np.ndarray, p_root: np.ndarray):
+    """Yield ``(b, p (3, N), R (3, 3, N) or (3, 3, 1))`` for every body, root upright: the
+    arithmetic of :func:`~zmpwalk.robot.kinematics.forward_kinematics`, but an orientation that is
+    the same at every sample (a joint held still under a still parent: head and arms) is computed
+    once, as one column."""
+    eye = np.eye(3)
+    R0 = eye.reshape(3, 3, 1).copy()
+    done = {0: (np.ascontiguousarray(p_root.T), R0)}
+    yield 0, done[0][0], R0
+    for b in range(1, len(tree.body_names)):
+        par = int(tree.parent[b])
+        p, Rp = done[par]
+        off = tree.pos[b]
+        for k in np.flatnonzero(off):
+            p = p + Rp[:, k] * off[k]
+        plain = np.array_equal(tree.rot[b], eye)
+        R = Rp if plain else np.einsum("ikn,kj->ijn", Rp, tree.rot[b])
+        j = tree.joint_index[b]
+        if j >= 0:
+            angle = q[:, j]
+            if R.shape[2] == 1 and (angle == angle[0]).all():
+                angle = angle[:1]
+            elif R.shape[2] == 1:
+                R = np.broadcast_to(R, (3, 3, len(angle)))
+            R = _post_rotate_soa(R, tree.axis[b], angle, par == 0 and plain)
+        done[b] = (p, R)
+        yield b, p, R
+
+
+def multibody_zmp_fast(tree: KinematicTree, q, p_root, dt: float, g: float = 9.81) -> np.ndarray:
+    """(N, 2) whole-body ZMP [m] of :func:`multibody_zmp` for an upright root (``R_root`` I at every
+    sample), without the angular momentum: the same terms and difference scheme, evaluated in the
+    structure-of-arrays layout of :func:`~zmpwalk.robot.kinematics.forward_kinematics` (every
+    vector or matrix entry a contiguous (N,) array) instead of (N, B, 3, 3) products, several times
+    faster; equal to :func:`multibody_zmp` to round-off (tested). The multi-body correction's path.
+    """
+    dt = check_range("dt", dt, 0.0, 1.0, "s", lo_open=True)
+    q = np.asarray(q, float)
+    p_root = np.asarray(p_root, float)
+    qd = _d1(q, dt)
+    m = tree.mass
+    M = m.sum()
+    B = len(tree.body_names)
+    n = q.shape[0]
+    X = np.empty((B, 3, n))  # link CoMs
+    S = np.zeros((3, n))  # sum of the link spin momenta R_b I_b R_b^T w_b
+    W = np.empty((B, 3, n))  # link angular velocities (root: 0, upright and still)
+    for b, p, R in _walk_static(tree, q, p_root):
+        c = tree.com[b]
+        x = p.copy()
+        for k in np.flatnonzero(c):
+            x += R[:, k] * c[k]
+        X[b] = x
+        R = np.broadcast_to(R, (3, 3, n))
+        if b == 0:
+            W[0] = 0.0
+            w = W[0]
+        else:
+            w = W[int(tree.parent[b])]
+            j = tree.joint_index[b]
+            if j >= 0:
+                a = tree.axis[b]
+                w = w + sum(R[:, k] * a[k] for k in np.flatnonzero(a)) * qd[:, j]
+            W[b] = w
+        if b == 0 or not w.any():
+            continue
+        loc = [R[0, i] * w[0] + R[1, i] * w[1] + R[2, i] * w[2] for i in range(3)]  # R^T w
+        inertia = tree.inertia[b]
+        h = [inertia[i, 0] * loc[0] + inertia[i, 1] * loc[1] + inertia[i, 2] * loc[2] for i in range(3)]
+        for i in range(3):
+            S[i] += R[i, 0] * h[0] + R[i, 1] * h[1] + R[i, 2] * h[2]
+    c = np.tensordot(m, X, axes=1) / M  # (3, N)
+    Xp = np.concatenate([X[:, :, :1], X, X[:, :, -1:]], axis=2)
+    A = (Xp[:, :, 2:] - 2.0 * X + Xp[:, :, :-2]) / (dt * dt)  # link CoM accelerations
+    r = X - c
+    orb = np.stack([np.tensordot(m, r[:, 1] * A[:, 2] - r[:, 2] * A[:, 1], axes=1),
+                    np.tensordot(m, r[:, 2] * A[:, 0] - r[:, 0] * A[:, 2], axes=1),
+                    np.tensordot(m, r[:, 0] * A[:, 1] - r[:, 1] * A[:, 0], axes=1)])
+    Ld = orb + _d1(S.T, dt).T
+    cdd = _d2(c.T, dt).T
+    den = cdd[2] + g
+    return np.column_stack([c[0] - (c[2] * cdd[0] + Ld[1] / M) / den,
+                            c[1] - (c[2] * cdd[1] - Ld[0] / M) / den])

@@ -216,6 +216,7 @@ def place_com(
     hip_yaw_pitch=None,
     tol: float = 1e-5,
     max_iter: int = 30,
+    p_torso_guess=None,
 ) -> ComPlacement:
     """Torso positions putting the whole-body CoM at ``p_world_com (N, 3) [m]``.
 
@@ -235,6 +236,8 @@ def place_com(
         q_upper, hip_yaw_pitch: as in :func:`solve_legs`.
         tol: max CoM residual to stop at [m] (default 10 um, 100 times finer than the walking
             planner needs; each iteration gains about a factor 10). max_iter: iteration limit.
+        p_torso_guess: (N, 3) first guess of the torso positions [m] instead of the linear
+            model's (e.g. a nearby placement moved by ``R J^-1 dc``); the result is the same to ``tol``.
 
     Raises:
         Infeasible: no convergence within ``max_iter``; Unreachable/JointLimitError from the IK.
@@ -255,7 +258,10 @@ def place_com(
     rhs = _to_torso(R_t, c_star) - lin.c0
     for (p_f, _), G in zip(feet, lin.G, strict=True):
         rhs -= _to_torso(R_t, p_f) @ G.T
-    p = _to_world(R_t, rhs @ J_inv.T)
+    if p_torso_guess is None:
+        p = _to_world(R_t, rhs @ J_inv.T)
+    else:
+        p = as_points("p_torso_guess", p_torso_guess, n).copy()
     history = []
     it = 0
     R_tf = [np.swapaxes(R_t, 1, 2) @ R_f for _, R_f in feet]  # constant over the iteration

@@ -37,7 +37,7 @@ import numpy as np
 
 from zmpwalk.gait import WalkPlan, solve_com
 from zmpwalk.robot import Robot
-from zmpwalk.robot.momentum import multibody_zmp
+from zmpwalk.robot.momentum import multibody_zmp_fast
 from zmpwalk.robot.whole_body import jacobian_inverse
 from zmpwalk.validate import check_range
 from zmpwalk.walking.targets import JointTargets, joint_targets
@@ -78,9 +78,9 @@ class MultibodyCorrection:
 
 
 def plan_zmp(robot: Robot, plan: WalkPlan, targets) -> np.ndarray:
-    """(N, 2) whole-body ZMP [m] of ``plan`` executed by ``targets`` (torso upright)."""
-    return multibody_zmp(robot.tree, targets.q, targets.p_world_torso, plan.params.dt, g=plan.params.g,
-                         angmom=False).zmp
+    """(N, 2) whole-body ZMP [m] of ``plan`` executed by ``targets`` (torso upright;
+    :func:`~zmpwalk.robot.momentum.multibody_zmp` without the angular momentum)."""
+    return multibody_zmp_fast(robot.tree, targets.q, targets.p_world_torso, plan.params.dt, g=plan.params.g)
 
 
 def shifted_plan(plan: WalkPlan, dc: np.ndarray) -> WalkPlan:
@@ -138,7 +138,8 @@ def correct_plan(robot: Robot, plan: WalkPlan, *, tol: float = ZMP_TOLERANCE,
     z, zdd = s.com_pos[:, 2], s.com_acc[:, 2]
     dt, g = plan.params.dt, plan.params.g
     zeta = z / (g + zdd)
-    kappa = np.diag(jacobian_inverse(robot))[:2].copy()
+    J_inv = jacobian_inverse(robot)
+    kappa = np.diag(J_inv)[:2].copy()
     tg = joint_targets(robot, plan, COM_TOLERANCE) if targets is None else targets
     p_mb = plan_zmp(robot, plan, tg)
     before = p_mb
@@ -150,7 +151,9 @@ def correct_plan(robot: Robot, plan: WalkPlan, *, tol: float = ZMP_TOLERANCE,
         step = np.column_stack([solve_com(e[:, [k]], kappa[k] * z, zdd, dt, np.zeros(1), np.zeros(1), g).x[:, 0]
                                 for k in range(2)])
         cand = shifted_plan(plan, dc + step)
-        tg_new = joint_targets(robot, cand, COM_TOLERANCE)
+        # the placement starts from the last one moved by the torso's linear response J^-1 step
+        guess = tg.p_world_torso + step @ J_inv[:, :2].T
+        tg_new = joint_targets(robot, cand, COM_TOLERANCE, p_torso_guess=guess)
         p_new = plan_zmp(robot, cand, tg_new)
         e_new, mx_new, rms_new = _errors(p_ref, p_new)
         if not mx_new < mx:

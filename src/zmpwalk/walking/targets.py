@@ -60,11 +60,14 @@ def foot_rotations(yaw: np.ndarray, pitch: np.ndarray) -> np.ndarray:
     return rot_z(np.asarray(yaw, float)) @ axis_rotation(np.array([0.0, 1.0, 0.0]), np.asarray(pitch, float))
 
 
-def joint_targets(robot: Robot, plan: WalkPlan, com_tol: float = 1e-5) -> JointTargets:
+def joint_targets(robot: Robot, plan: WalkPlan, com_tol: float = 1e-5,
+                  p_torso_guess=None) -> JointTargets:
     """Targets for ``robot`` following ``plan`` (vectorised over all samples).
 
     ``com_tol`` [m]: CoM placement tolerance (:func:`~zmpwalk.robot.place_com`); the multi-body
     ZMP correction asks for 1e-8 m, since its ZMP differentiates the placed CoM twice.
+    ``p_torso_guess`` (N, 3) [m]: first guess of the torso positions for the placement (the
+    correction passes its previous iterate's, moved); the targets are the same to ``com_tol``.
 
     Raises:
         Unreachable: a foot target out of the leg's reach (``.distance`` says by how much) or a
@@ -76,7 +79,8 @@ def joint_targets(robot: Robot, plan: WalkPlan, com_tol: float = 1e-5) -> JointT
     R_l = foot_rotations(s.left_yaw, s.left_pitch)
     R_r = foot_rotations(s.right_yaw, s.right_pitch)
     hyp = np.zeros(n) if robot.shared_hip_yaw_pitch else None
-    pl = place_com(robot, s.com_pos, s.left_pos, R_l, s.right_pos, R_r, hip_yaw_pitch=hyp, tol=com_tol)
+    pl = place_com(robot, s.com_pos, s.left_pos, R_l, s.right_pos, R_r, hip_yaw_pitch=hyp, tol=com_tol,
+                   p_torso_guess=p_torso_guess)
     return JointTargets(
         t=s.t,
         q=pl.q,
