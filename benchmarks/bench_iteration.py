@@ -21,9 +21,11 @@ iteration's candidate heights. The same batch is then
 
 **Physics floor** of ``zmpwalk reproduce --robot R`` learning (12 scenarios x ``trials`` CMA-ES
 trials): the bare-rollout seconds of every physics step it would simulate, over 2 cores. Per
-trial, the sample (this iteration's trials) gives the fraction that reaches the physics (the rest
+trial, the sample (this iteration's trials, or ``--sample-results``: the CMA-ES trials of a
+finished ``learn``/``reproduce`` run) gives the fraction that reaches the physics (the rest
 stop in the IK) and, under the learning's early exit (1 s chunks), the steps a fallen trial still
-simulates (to the end of the chunk it fell in); the bare cost per step is this run's rollout.
+simulates (to the end of the chunk it fell in); the bare cost per step is this run's rollout
+CPU time (one thread), or ``--us-per-step`` (a quiet machine's figure).
 Scaling one scenario's sample to the 12 is an assumption, printed with the number.
 
 Prints JSON; every time is the best of ``--repeats`` rounds; the 1-minute load average is
@@ -81,6 +83,12 @@ def main() -> None:
     ap.add_argument("--step-length", type=float, default=0.10)
     ap.add_argument("--step-period", type=float, default=0.6)
     ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--sample-results", default=None,
+                    help="results.json of a finished learn/reproduce run: its CMA-ES trials are the "
+                         "floor's sample (default: this iteration's trials)")
+    ap.add_argument("--us-per-step", type=float, default=None,
+                    help="bare cost per physics step for the floor [us] (e.g. measured on a quiet "
+                         "machine); default this run's rollout CPU time")
     args = ap.parse_args()
     load_start = os.getloadavg()[0]
     trials = one_iteration(args.robot, args.step_length, args.step_period)
@@ -118,6 +126,11 @@ def main() -> None:
     u = np.stack([p.servo.u for p in prepared])
     data = mujoco.MjData(sm.model)
     t_phys, _ = _best(lambda: rollout.rollout(sm.model, data, init, u), args.repeats)
+    cpu_phys = float("inf")  # the same rollout's CPU time (one thread): less inflated by other load
+    for _ in range(args.repeats):
+        c0 = time.process_time()
+        rollout.rollout(sm.model, data, init, u)
+        cpu_phys = min(cpu_phys, time.process_time() - c0)
     t_sim, results = _best(lambda: simulate(prepared, nthread=1), args.repeats)
     t_measure = max(0.0, t_sim - t_phys)
 
@@ -140,18 +153,26 @@ def main() -> None:
     # physics floor of the full learning, from this sample under the learning's early exit
     n_steps = int(u.shape[1])
     us_step = t_phys / (len(prepared) * n_steps)
+    us_cpu = cpu_phys / (len(prepared) * n_steps)
+    us_floor = args.us_per_step * 1e-6 if args.us_per_step else us_cpu
     chunk = int(round(EARLY_EXIT_S / sm.sim_dt))
-    steps = []
-    for r in results:
-        if r.status == "ok" and r.terms["fallen"]:
-            k = int(np.ceil(r.terms["time_to_fall_s"] / sm.sim_dt / chunk)) * chunk
-            steps.append(min(n_steps, k))
-        else:
-            steps.append(n_steps)
-    frac_sim = len(ok) / len(trials)
+
+    def simulated_steps(fallen: bool, t_fall: float) -> int:
+        return min(n_steps, int(np.ceil(t_fall / sm.sim_dt / chunk)) * chunk) if fallen else n_steps
+
+    if args.sample_results:  # the CMA-ES trials of a finished learn/reproduce run
+        doc = json.loads(open(args.sample_results).read())
+        recs = [r for sc in doc["scenarios"] for it in sc["convergence"] for r in it["records"]]
+        sim = [r for r in recs if r["status"] == "ok"]
+        steps = [simulated_steps(bool(r["fallen"]), float(r["time_to_fall_s"])) for r in sim]
+        frac_sim, sample = len(sim) / len(recs), f"{len(recs)} CMA-ES trials of {args.sample_results}"
+    else:
+        steps = [simulated_steps(r.status == "ok" and r.terms["fallen"],
+                                 r.terms.get("time_to_fall_s", 0.0)) for r in results]
+        frac_sim, sample = len(ok) / len(trials), f"this iteration's {len(trials)} trials"
     n_scen = len(STEP_LENGTHS) * len(STEP_PERIODS)
     all_trials = n_scen * CmaConfig().trials
-    floor = all_trials * frac_sim * float(np.mean(steps)) * us_step / 2.0
+    floor = all_trials * frac_sim * float(np.mean(steps)) * us_floor / 2.0
     out = {
         "robot": args.robot, "step_length_m": args.step_length, "step_period_s": args.step_period,
         "n_trials": len(trials), "n_simulated": len(ok), "sim_dt_s": sm.sim_dt,
@@ -171,8 +192,12 @@ def main() -> None:
         "physics_floor": {
             "what": (f"bare rollout seconds of every physics step of {n_scen} scenarios x "
                      f"{CmaConfig().trials} trials, over 2 cores; fraction simulated and early-exit "
-                     "steps from this one iteration's sample, scaled to every scenario"),
-            "us_per_bare_step": us_step * 1e6,
+                     "steps from the sample, scaled to every scenario"),
+            "sample": sample,
+            "us_per_bare_step_wall": us_step * 1e6,
+            "us_per_bare_step_cpu": us_cpu * 1e6,
+            "us_per_bare_step_used": us_floor * 1e6,
+            "us_per_step_source": "--us-per-step" if args.us_per_step else "this run's rollout CPU time",
             "fraction_of_trials_simulated": frac_sim,
             "mean_steps_per_simulated_trial": float(np.mean(steps)),
             "trials": all_trials,
