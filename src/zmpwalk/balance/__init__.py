@@ -11,9 +11,10 @@ from zmpwalk.balance.controller import (
                                         BalanceGains,
                                         Geometry,
                                         Sensors,
+                                        batch_rows,
                                         foot_geometry,
 )
 from zmpwalk.balance.reference import BalanceReference, balance_reference
 
 __all__ = ["BalanceController", "BalanceGains", "BalanceReference", "Geometry", "Sensors",
-           "balance_reference", "foot_geometry"]
+           "balance_reference", "batch_rows", "foot_geometry"]

@@ -129,11 +129,31 @@ def foot_geometry(robot: Robot) -> Geometry:
     return Geometry(points, lo, hi, ankle)
 
 
+def batch_rows(active: np.ndarray) -> slice | np.ndarray:
+    """``active`` (ascending batch indices) as a slice when it is one contiguous run (views
+    instead of gathers), else itself."""
+    n = len(active)
+    if n and int(active[-1]) - int(active[0]) == n - 1:
+        return slice(int(active[0]), int(active[0]) + n)
+    return active
+
+
+def _clip(x: np.ndarray, lo, hi) -> np.ndarray:
+    """``np.clip`` without its Python wrapper (same values, NaN propagates)."""
+    return np.minimum(np.maximum(x, lo), hi)
+
+
+_BIG = np.finfo(float).max
+
+
 class BalanceController:
     """The laws of the module docstring for a batch of B walks sharing one control clock.
 
-    ``refs`` are stacked :class:`BalanceReference` arrays (B, N, ...); :meth:`step` returns the
-    hinge-angle offsets (b, J) [rad] to add to the planned targets of walk sample ``i``.
+    ``refs`` are stacked :class:`BalanceReference` arrays, stored sample-major (N, B_plans, ...)
+    so that one sample of the batch is one contiguous block; :meth:`step` returns the
+    hinge-angle offsets (b, J) [rad] to add to the planned targets of walk sample ``i``. Every
+    episode's state is its own row: calls on disjoint subsets of the batch (e.g. one per thread)
+    give the same numbers as calls on the whole batch.
     """
 
     def __init__(self, refs: list[BalanceReference], geometry: Geometry, gains: BalanceGains,
@@ -145,7 +165,8 @@ class BalanceController:
         firsts = {i: r for r in refs for k, i in [(id(r), unique[id(r)])]}
         order = [firsts[i] for i in range(len(unique))]
         self.which = np.array([unique[id(r)] for r in refs])
-        self.ref = {k: np.stack([getattr(r, k) for r in order]) for k in (
+        self.identity = bool((self.which == np.arange(len(refs))).all())
+        self.ref = {k: np.ascontiguousarray(np.stack([getattr(r, k) for r in order], axis=1)) for k in (
             "q", "com_t", "foot_t", "J_com", "J_foot", "dq_dcom", "dq_dfoot", "com", "com_vel", "zmp",
             "feet", "omega", "support")}
         B = len(refs)
@@ -154,12 +175,24 @@ class BalanceController:
         self.ankle = np.zeros((B, 2, 2))
         self.vel = np.zeros((B, 2))
         self.dz = np.zeros(B)
-        self.c_prev: np.ndarray | None = None
+        self.c_prev = np.zeros((B, 2, 3))
+        self.started = np.zeros(B, bool)
+        self._ankle_cols = geometry.ankle.reshape(4)
+        self._sign = np.array([1.0, -1.0])
+        self._lo = geometry.lo + gains.margin
+        self._hi = geometry.hi - gains.margin
+
+    def _sample(self, i: int, a: np.ndarray, rows: slice | np.ndarray) -> dict[str, np.ndarray]:
+        """Sample ``i`` of the references of the active episodes, (b, ...) contiguous arrays."""
+        if self.identity and isinstance(rows, slice):
+            return {k: v[i, rows] for k, v in self.ref.items()}
+        u = self.which[a]
+        return {k: v[i][u] for k, v in self.ref.items()}
 
     def step(self, i: int, active: np.ndarray, s: Sensors) -> np.ndarray:
-        g, dt, a = self.g, self.dt, active
-        u = self.which[a]
-        r = {k: v[u, i] for k, v in self.ref.items()}  # sample i of each active episode
+        g, dt, a = self.g, self.dt, np.asarray(active)
+        rows = batch_rows(a)
+        r = self._sample(i, a, rows)
         dq = s.q - r["q"]
         c_t = r["com_t"] + np.einsum("bkj,bj->bk", r["J_com"], dq)
         f_t = r["foot_t"] + np.einsum("bfkj,bj->bfk", r["J_foot"], dq)
@@ -168,61 +201,70 @@ class BalanceController:
         total = F.sum(axis=1, keepdims=True)
         w = np.where(total > g.min_force, F / np.maximum(total, 1e-9), 0.5)
         c = np.einsum("bf,bfk->bk", w, c_f)[:, :2]
-        if self.c_prev is None:
-            self.c_prev = np.zeros((len(self.shift), 2, 3))
-            self.c_prev[a] = c_f
-        raw_v = np.einsum("bf,bfk->bk", w, (c_f - self.c_prev[a]) / dt)[:, :2]
-        self.c_prev[a] = c_f
+        new = ~self.started[rows]
+        if new.any():  # first sample of an episode: no velocity yet
+            self.c_prev[a[new]] = c_f[new]
+            self.started[a[new]] = True
+        raw_v = np.einsum("bf,bfk->bk", w, (c_f - self.c_prev[rows]) / dt)[:, :2]
+        self.c_prev[rows] = c_f
         alpha = dt / (g.tau_v + dt)
-        self.vel[a] += alpha * (raw_v - self.vel[a])
+        vel = self.vel[rows]
+        vel += alpha * (raw_v - vel)
+        self.vel[rows] = vel
         om = r["omega"][:, None]
         dc = c - r["com"][:, :2]
-        e = dc + (self.vel[a] - r["com_vel"][:, :2]) / om
+        e = dc + (vel - r["com_vel"][:, :2]) / om
         dp = g.k_dcm * e  # p_d - p_ref
         # 2. CoM shift through the pendulum with the desired ZMP
         acc = om**2 * (dc - dp)
-        self.shift_vel[a] += dt * acc
-        self.shift[a] += dt * self.shift_vel[a]
-        norm = np.linalg.norm(self.shift[a], axis=1, keepdims=True)
+        shift_vel = self.shift_vel[rows]
+        shift_vel += dt * acc
+        shift = self.shift[rows]
+        shift += dt * shift_vel
+        norm = np.sqrt(np.add.reduce(shift * shift, axis=1, keepdims=True))  # np.linalg.norm
         over = norm > g.max_shift
         if over.any():
-            self.shift[a] = np.where(over, self.shift[a] * g.max_shift / np.maximum(norm, 1e-12), self.shift[a])
-            self.shift_vel[a] = np.where(over, 0.0, self.shift_vel[a])
+            shift = np.where(over, shift * g.max_shift / np.maximum(norm, 1e-12), shift)
+            shift_vel = np.where(over, 0.0, shift_vel)
+        self.shift[rows] = shift
+        self.shift_vel[rows] = shift_vel
         # 3. ankle admittance from each foot's measured CoP
         p_d = r["zmp"] + dp
         with np.errstate(invalid="ignore", divide="ignore"):
             cop = np.einsum("bfz,fzk->bfk", s.touch, self.geo.points) / F[..., None]
-        target = np.clip(p_d[:, None] - r["feet"][:, :, :2], self.geo.lo + g.margin,
-                         self.geo.hi - g.margin)
-        err = np.nan_to_num(target - cop)
+        target = _clip(p_d[:, None] - r["feet"][:, :, :2], self._lo, self._hi)
+        err = target - cop  # np.nan_to_num: NaN (an unloaded foot) -> 0, +-inf -> +-max
+        np.copyto(err, 0.0, where=np.isnan(err))
+        err = _clip(err, -_BIG, _BIG)
         loaded = w > g.min_load
         single = loaded.sum(axis=1, keepdims=True) == 1
-        ank = self.ankle[a]
+        ank = self.ankle[rows]
         rate = np.zeros_like(ank)
         rate[..., 0] = g.ankle_pitch * err[..., 0]
         rate[..., 1] = np.where(single, -g.ankle_roll * err[..., 1], 0.0)
         leak = np.where(loaded, 1.0 / g.ankle_leak, 1.0 / g.swing_leak)[..., None]
         ank = ank + dt * (np.where(loaded[..., None], rate, 0.0) - leak * ank)
-        self.ankle[a] = np.clip(ank, -g.max_ankle, g.max_ankle)
+        ank = _clip(ank, -g.max_ankle, g.max_ankle)
+        self.ankle[rows] = ank
         # 4. gyro damping on the loaded ankles
-        damp = np.stack([g.gyro_pitch * s.gyro[:, 1:2] * w, -g.gyro_roll * s.gyro[:, 0:1] * w], axis=2)
+        damp = np.empty_like(ank)
+        damp[..., 0] = g.gyro_pitch * s.gyro[:, 1:2] * w
+        damp[..., 1] = -g.gyro_roll * s.gyro[:, 0:1] * w
         # 5. foot-force difference control
         feet_xy = r["feet"][:, :, :2]
         seg = feet_xy[:, 0] - feet_xy[:, 1]
-        alpha = np.clip(np.einsum("bk,bk->b", p_d - feet_xy[:, 1], seg)
-                        / np.maximum(np.einsum("bk,bk->b", seg, seg), 1e-9), 0.0, 1.0)
+        alpha = _clip(np.einsum("bk,bk->b", p_d - feet_xy[:, 1], seg)
+                      / np.maximum(np.einsum("bk,bk->b", seg, seg), 1e-9), 0.0, 1.0)
         sup = r["support"]
         alpha = np.where(sup == 1, 1.0, np.where(sup == 2, 0.0, alpha))
         tot = total[:, 0]
         diff_err = (F[:, 0] - F[:, 1]) - (2.0 * alpha - 1.0) * tot
         on = tot > g.min_force
-        dz = self.dz[a] + dt * (np.where(on, g.force_diff * diff_err, 0.0) - self.dz[a] / g.force_leak)
-        self.dz[a] = np.clip(dz, -g.max_dz, g.max_dz)
-        out = np.einsum("bjk,bk->bj", r["dq_dcom"], self.shift[a])
-        out += np.einsum("bjk,bk->bj", r["dq_dfoot"],
-                         0.5 * self.dz[a][:, None] * np.array([1.0, -1.0]))
-        ankle_total = self.ankle[a] + damp
-        for f in range(2):
-            for k in range(2):
-                out[:, self.geo.ankle[f, k]] += ankle_total[:, f, k]
+        dz = self.dz[rows]
+        dz = dz + dt * (np.where(on, g.force_diff * diff_err, 0.0) - dz / g.force_leak)
+        dz = _clip(dz, -g.max_dz, g.max_dz)
+        self.dz[rows] = dz
+        out = np.einsum("bjk,bk->bj", r["dq_dcom"], shift)
+        out += np.einsum("bjk,bk->bj", r["dq_dfoot"], 0.5 * dz[:, None] * self._sign)
+        out[:, self._ankle_cols] += (ank + damp).reshape(len(a), 4)  # four distinct hinges
         return out

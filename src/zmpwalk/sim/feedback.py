@@ -28,6 +28,7 @@ from zmpwalk.balance import (
     BalanceGains,
     Sensors,
     balance_reference,
+    batch_rows,
     foot_geometry,
 )
 from zmpwalk.errors import InvalidParameter, SimulationError
@@ -48,14 +49,27 @@ from zmpwalk.sim.stepper import Observation, control_size, run_batch
 OPEN_LOOP_CHUNK = 50
 
 
+#: quat_to_matrix: entry (r, c) of R is base + 2 (q_a q_b + sign q_c q_d), flat indices into the
+#: (4, 4) products of (w, x, y, z); base 1 with a minus (1 - 2 (...)) on the diagonal, else 0.
+_QA = np.array([10, 6, 7, 6, 5, 11, 7, 11, 5])    # yy, xy, xz, xy, xx, yz, xz, yz, xx
+_QB = np.array([15, 3, 2, 3, 15, 1, 2, 1, 10])    # zz, wz, wy, wz, zz, wx, wy, wx, yy
+_QS = np.array([1.0, -1.0, 1.0, 1.0, 1.0, -1.0, -1.0, 1.0, 1.0])
+_DIAG = np.array([0, 4, 8])
+
+
 def quat_to_matrix(q: np.ndarray) -> np.ndarray:
-    """Rotation matrices (b, 3, 3) of unit quaternions (b, 4) ``(w, x, y, z)``."""
-    w, x, y, z = np.moveaxis(np.asarray(q, float), -1, 0)
-    return np.stack([
-        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
-        np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
-        np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1),
-    ], -2)
+    """Rotation matrices (b, 3, 3) of unit quaternions (b, 4) ``(w, x, y, z)``.
+
+    ``R = [[1 - 2(y^2 + z^2), 2(xy - wz), 2(xz + wy)], [2(xy + wz), 1 - 2(x^2 + z^2), 2(yz - wx)],
+    [2(xz - wy), 2(yz + wx), 1 - 2(x^2 + y^2)]]``, every entry from one product table (a few array
+    operations for the whole batch; ``a + (-1) b`` is ``a - b`` exactly).
+    """
+    q = np.asarray(q, float)
+    P = (q[..., :, None] * q[..., None, :]).reshape(q.shape[:-1] + (16,))
+    R = 2.0 * (P[..., _QA] + _QS * P[..., _QB])
+    R[..., _DIAG] = 1.0 - R[..., _DIAG]
+    # C order as np.stack gives: the einsums downstream round by memory layout
+    return np.ascontiguousarray(R).reshape(q.shape[:-1] + (3, 3))
 
 
 class SensorReader:
@@ -135,20 +149,23 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
         read = SensorReader(sm)
         n_walk = refs[0].q.shape[0]
     offset = np.zeros((B, nu))
+    pushed = np.array(sorted({b for b, *_ in table}), int)
 
     def controller(obs: Observation, n: int) -> np.ndarray:
         a, i0 = obs.active, obs.period * K
+        rows = batch_rows(a)
         out = np.zeros((len(a), n * K, nc))
-        out[..., :nu] = u[a, i0:i0 + n * K]
+        out[..., :nu] = u[rows, i0:i0 + n * K]
         j = obs.period - n_pre
         if feedback and 0 <= j < n_walk:
             new = ctl.step(j, a, read(obs.state, obs.sensordata))[:, act_cols]
-            d = new - offset[a]
-            out[..., :nu] += offset[a][:, None] + frac * d[:, None] + ratio * (d / sm.ctrl_dt)[:, None]
-            offset[a] = new
+            old = offset[rows]
+            d = new - old
+            out[..., :nu] += old[:, None] + frac * d[:, None] + ratio * (d / sm.ctrl_dt)[:, None]
+            offset[rows] = new
         elif feedback:
-            out[..., :nu] += offset[a][:, None]
-        if table:
+            out[..., :nu] += offset[rows][:, None]
+        if table and np.isin(pushed, a).any():
             pos = {int(b): r for r, b in enumerate(a)}
             for b, first, end, f in table:
                 r = pos.get(b)

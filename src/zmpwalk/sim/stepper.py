@@ -171,37 +171,48 @@ def run_batch(models: mujoco.MjModel | Sequence[mujoco.MjModel], init_state: np.
     stopped = np.zeros(B, bool)
     cur_state = init_state.copy()
     cur_sens = initial_sensordata(m0, init_state) if sensordata0 is None else np.array(sensordata0, float)
-    active = np.arange(B)
     datas = [mujoco.MjData(m0) for _ in range(max(1, nthread))]
+    # Buffers of the whole batch, reused every call; with b active episodes the first b rows
+    # (contiguous) are passed. While no episode has left, ``rows`` is a slice (views, no gathers).
+    steps_max = min(chunk_periods, n_periods) * n_substeps
+    st_buf = np.empty((B, steps_max, nstate))
+    se_buf = np.empty((B, steps_max, nsens))
+    warm = np.zeros((B, m0.nv))
+    active = np.arange(B)
+    rows: slice | np.ndarray = slice(0, B)
+    batch_models = model_list
     k = 0
     with rollout.Rollout(nthread=nthread if nthread > 1 else 0) as pool:
         while k < n_periods and len(active):
             n = min(chunk_periods, n_periods - k)
             steps = n * n_substeps
-            u = np.asarray(controller(Observation(k, active, cur_state[active], cur_sens[active]), n), float)
-            if u.shape != (len(active), steps, nc):
-                raise InvalidParameter(f"controller returned shape {u.shape}; expected "
-                                       f"{(len(active), steps, nc)}")
             b = len(active)
-            st = np.empty((b, steps, nstate))
-            se = np.empty((b, steps, nsens))
+            u = np.asarray(controller(Observation(k, active, cur_state[rows].copy(), cur_sens[rows].copy()), n), float)
+            if u.shape != (b, steps, nc):
+                raise InvalidParameter(f"controller returned shape {u.shape}; expected "
+                                       f"{(b, steps, nc)}")
+            st = st_buf[:b, :steps] if steps == steps_max else np.empty((b, steps, nstate))
+            se = se_buf[:b, :steps] if steps == steps_max else np.empty((b, steps, nsens))
             try:  # shapes checked above; skip_checks spares the wrapper's per-call inference
-                pool.rollout([model_list[i] for i in active], datas, np.ascontiguousarray(cur_state[active]),
+                pool.rollout(batch_models, datas, np.ascontiguousarray(cur_state[rows]),
                              np.ascontiguousarray(u), control_spec=CONTROL_SPEC, skip_checks=True,
-                             nstep=steps, initial_warmstart=np.zeros((b, m0.nv)), state=st,
+                             nstep=steps, initial_warmstart=warm[:b], state=st,
                              sensordata=se, chunk_size=max(1, -(-b // max(1, nthread))))
             except Exception as exc:  # mujoco raises plain errors on bad inputs or divergence
                 raise SimulationError(f"mujoco.rollout failed at period {k}: {exc}") from exc
             i0 = k * n_substeps
-            state[active, i0:i0 + steps] = st
-            sens[active, i0:i0 + steps] = se
-            ctrl[active, i0:i0 + steps] = u[..., :nu]
-            n_steps[active] += steps
-            cur_state[active] = st[:, -1]
-            cur_sens[active] = se[:, -1]
+            state[rows, i0:i0 + steps] = st
+            sens[rows, i0:i0 + steps] = se
+            ctrl[rows, i0:i0 + steps] = u[..., :nu]
+            n_steps[rows] += steps
+            cur_state[rows] = st[:, -1]
+            cur_sens[rows] = se[:, -1]
             k += n
             if stop is not None:
                 leave = np.asarray(stop(st, se), bool) | ~np.isfinite(st[:, -1]).all(axis=1)
-                stopped[active[leave]] = k < n_periods
-                active = active[~leave]
+                if leave.any():
+                    stopped[active[leave]] = k < n_periods
+                    active = active[~leave]
+                    rows = active
+                    batch_models = [model_list[i] for i in active]
     return Trace(state, sens, ctrl, n_steps, stopped)
