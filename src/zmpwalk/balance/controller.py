@@ -197,8 +197,8 @@ class BalanceController:
         c_t = r["com_t"] + np.einsum("bkj,bj->bk", r["J_com"], dq)
         f_t = r["foot_t"] + np.einsum("bfkj,bj->bfk", r["J_foot"], dq)
         c_f = r["feet"] + np.einsum("bkl,bfl->bfk", s.R, c_t[:, None] - f_t)  # (b, 2, 3)
-        F = s.touch.sum(axis=2)  # (b, 2)
-        total = F.sum(axis=1, keepdims=True)
+        F = np.add.reduce(s.touch, axis=2)  # (b, 2)
+        total = np.add.reduce(F, axis=1, keepdims=True)
         w = np.where(total > g.min_force, F / np.maximum(total, 1e-9), 0.5)
         c = np.einsum("bf,bfk->bk", w, c_f)[:, :2]
         new = ~self.started[rows]
@@ -215,19 +215,22 @@ class BalanceController:
         dc = c - r["com"][:, :2]
         e = dc + (vel - r["com_vel"][:, :2]) / om
         dp = g.k_dcm * e  # p_d - p_ref
-        # 2. CoM shift through the pendulum with the desired ZMP
-        acc = om**2 * (dc - dp)
-        shift_vel = self.shift_vel[rows]
-        shift_vel += dt * acc
-        shift = self.shift[rows]
-        shift += dt * shift_vel
-        norm = np.sqrt(np.add.reduce(shift * shift, axis=1, keepdims=True))  # np.linalg.norm
-        over = norm > g.max_shift
-        if over.any():
-            shift = np.where(over, shift * g.max_shift / np.maximum(norm, 1e-12), shift)
-            shift_vel = np.where(over, 0.0, shift_vel)
-        self.shift[rows] = shift
-        self.shift_vel[rows] = shift_vel
+        # 2. CoM shift through the pendulum with the desired ZMP (with max_shift 0, the default,
+        # the shift is clamped to zero every period: skipped, it adds nothing to the output)
+        shift = None
+        if g.max_shift > 0.0:
+            acc = om**2 * (dc - dp)
+            shift_vel = self.shift_vel[rows]
+            shift_vel += dt * acc
+            shift = self.shift[rows]
+            shift += dt * shift_vel
+            norm = np.sqrt(np.add.reduce(shift * shift, axis=1, keepdims=True))  # np.linalg.norm
+            over = norm > g.max_shift
+            if over.any():
+                shift = np.where(over, shift * g.max_shift / np.maximum(norm, 1e-12), shift)
+                shift_vel = np.where(over, 0.0, shift_vel)
+            self.shift[rows] = shift
+            self.shift_vel[rows] = shift_vel
         # 3. ankle admittance from each foot's measured CoP
         p_d = r["zmp"] + dp
         with np.errstate(invalid="ignore", divide="ignore"):
@@ -237,7 +240,7 @@ class BalanceController:
         np.copyto(err, 0.0, where=np.isnan(err))
         err = _clip(err, -_BIG, _BIG)
         loaded = w > g.min_load
-        single = loaded.sum(axis=1, keepdims=True) == 1
+        single = loaded[:, :1] != loaded[:, 1:]  # exactly one of the two feet
         ank = self.ankle[rows]
         rate = np.zeros_like(ank)
         rate[..., 0] = g.ankle_pitch * err[..., 0]
@@ -246,10 +249,14 @@ class BalanceController:
         ank = ank + dt * (np.where(loaded[..., None], rate, 0.0) - leak * ank)
         ank = _clip(ank, -g.max_ankle, g.max_ankle)
         self.ankle[rows] = ank
-        # 4. gyro damping on the loaded ankles
-        damp = np.empty_like(ank)
-        damp[..., 0] = g.gyro_pitch * s.gyro[:, 1:2] * w
-        damp[..., 1] = -g.gyro_roll * s.gyro[:, 0:1] * w
+        # 4. gyro damping on the loaded ankles (skipped with zero gains, the default)
+        if g.gyro_pitch or g.gyro_roll:
+            damp = np.empty_like(ank)
+            damp[..., 0] = g.gyro_pitch * s.gyro[:, 1:2] * w
+            damp[..., 1] = -g.gyro_roll * s.gyro[:, 0:1] * w
+            ank_out = ank + damp
+        else:
+            ank_out = ank
         # 5. foot-force difference control
         feet_xy = r["feet"][:, :, :2]
         seg = feet_xy[:, 0] - feet_xy[:, 1]
@@ -264,7 +271,8 @@ class BalanceController:
         dz = dz + dt * (np.where(on, g.force_diff * diff_err, 0.0) - dz / g.force_leak)
         dz = _clip(dz, -g.max_dz, g.max_dz)
         self.dz[rows] = dz
-        out = np.einsum("bjk,bk->bj", r["dq_dcom"], shift)
-        out += np.einsum("bjk,bk->bj", r["dq_dfoot"], 0.5 * dz[:, None] * self._sign)
-        out[:, self._ankle_cols] += (ank + damp).reshape(len(a), 4)  # four distinct hinges
+        out = np.einsum("bjk,bk->bj", r["dq_dfoot"], 0.5 * dz[:, None] * self._sign)
+        if shift is not None:
+            out = np.einsum("bjk,bk->bj", r["dq_dcom"], shift) + out
+        out[:, self._ankle_cols] += ank_out.reshape(len(a), 4)  # four distinct hinges
         return out
