@@ -45,6 +45,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from zmpwalk.balance.reference import BalanceReference
+from zmpwalk.errors import InvalidParameter
 from zmpwalk.robot import Robot
 from zmpwalk.validate import check_range
 
@@ -166,9 +167,14 @@ class BalanceController:
         order = [firsts[i] for i in range(len(unique))]
         self.which = np.array([unique[id(r)] for r in refs])
         self.identity = bool((self.which == np.arange(len(refs))).all())
-        self.ref = {k: np.ascontiguousarray(np.stack([getattr(r, k) for r in order], axis=1)) for k in (
-            "q", "com_t", "foot_t", "J_com", "J_foot", "dq_dcom", "dq_dfoot", "com", "com_vel", "zmp",
-            "feet", "omega", "support")}
+        keys = ["q", "com_t", "foot_t", "J_com", "J_foot", "dq_dfoot", "com", "com_vel", "zmp", "feet",
+                "omega", "support"]
+        if gains.max_shift > 0.0:  # only the CoM-shift law reads dq_dcom
+            if any(r.dq_dcom is None for r in order):
+                raise InvalidParameter("max_shift > 0 needs references built with com_shift=True")
+            keys.append("dq_dcom")
+        self.ref = {k: np.ascontiguousarray(np.stack([getattr(r, k) for r in order], axis=1))
+                    for k in keys}
         B = len(refs)
         self.shift = np.zeros((B, 2))
         self.shift_vel = np.zeros((B, 2))

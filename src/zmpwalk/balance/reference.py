@@ -45,7 +45,8 @@ class BalanceReference:
     Attributes:
         q: (N, J) planned hinge angles [rad]. com_t: (N, 3) [m]. foot_t: (N, 2, 3) [m] (left, right).
         J_com: (N, 3, J) [m/rad]. J_foot: (N, 2, 3, J) [m/rad]. dq_dcom: (N, J, 2) [rad/m].
-        dq_dfoot: (N, J, 2) [rad/m] (left, right foot height).
+        dq_dfoot: (N, J, 2) [rad/m] (left, right foot height). dq_dcom is None when the
+        references were built without the CoM shift (``com_shift=False``).
         com: (N, 3) planned CoM [m]; com_vel: (N, 3) [m/s]; zmp: (N, 2) [m]; feet: (N, 2, 3) [m].
         support: (N,) support codes (0 double, 1 left, 2 right). omega: (N,) [1/s].
         leg_hinges: (L,) hinge indices of the leg joints (the only ones the Jacobians cover).
@@ -56,7 +57,7 @@ class BalanceReference:
     foot_t: np.ndarray
     J_com: np.ndarray
     J_foot: np.ndarray
-    dq_dcom: np.ndarray
+    dq_dcom: np.ndarray | None
     dq_dfoot: np.ndarray
     com: np.ndarray
     com_vel: np.ndarray
@@ -118,9 +119,18 @@ def _com_and_feet(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return com_sum(robot.tree, q) / robot.total_mass, feet
 
 
+def _com(robot: Robot, q: np.ndarray) -> np.ndarray:
+    """Torso-frame CoM (N, 3) of hinge angles q (N, J) (the CoM of :func:`_com_and_feet`)."""
+    return com_sum(robot.tree, q) / robot.total_mass
+
+
 def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
-                      p_world_torso: np.ndarray) -> BalanceReference:
-    """References of ``plan`` whose IK gave hinge angles ``q (N, J)`` at torso positions (N, 3)."""
+                      p_world_torso: np.ndarray, com_shift: bool = True) -> BalanceReference:
+    """References of ``plan`` whose IK gave hinge angles ``q (N, J)`` at torso positions (N, 3).
+
+    ``com_shift=False`` skips ``dq_dcom`` (two IK solves and CoM sums, about 40 % of the work),
+    which only the CoM-shift law uses (off at ``max_shift = 0``, the default).
+    """
     s = plan.samples()
     q = np.asarray(q, float)
     n, J = q.shape
@@ -131,16 +141,18 @@ def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
     R_l, R_r = rot_z(s.left_yaw), rot_z(s.right_yaw)
     hyp = np.zeros(n) if robot.shared_hip_yaw_pitch else None
     base = p_world_torso + com_t  # world CoM (torso upright)
-    dq = np.zeros((n, J, 2))
-    dc = np.zeros((n, 2, 2))
-    for k in range(2):
-        shift = np.zeros(3)
-        shift[k] = H_P
-        qs = solve_legs(robot, p_world_torso + shift, np.eye(3), s.left_pos, R_l, s.right_pos, R_r,
-                        q_upper=q, hip_yaw_pitch=hyp).q
-        dq[:, :, k] = (qs - q) / H_P
-        dc[:, :, k] = ((p_world_torso + shift + _com_and_feet(robot, qs)[0] - base)[:, :2]) / H_P
-    dq_dcom = dq @ np.linalg.inv(dc)
+    dq_dcom = None
+    if com_shift:
+        dq = np.zeros((n, J, 2))
+        dc = np.zeros((n, 2, 2))
+        for k in range(2):
+            shift = np.zeros(3)
+            shift[k] = H_P
+            qs = solve_legs(robot, p_world_torso + shift, np.eye(3), s.left_pos, R_l, s.right_pos,
+                            R_r, q_upper=q, hip_yaw_pitch=hyp).q
+            dq[:, :, k] = (qs - q) / H_P
+            dc[:, :, k] = ((p_world_torso + shift + _com(robot, qs) - base)[:, :2]) / H_P
+        dq_dcom = dq @ np.linalg.inv(dc)
     up = np.array([0.0, 0.0, H_P])
     dq_dfoot = np.stack([
         (solve_legs(robot, p_world_torso, np.eye(3), s.left_pos + (side == 0) * up, R_l,

@@ -18,6 +18,7 @@ the planned walk (the keyframe prelude runs open loop). An episode leaves the ba
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Sequence
 
 import mujoco
@@ -26,6 +27,7 @@ import numpy as np
 from zmpwalk.balance import (
     BalanceController,
     BalanceGains,
+    BalanceReference,
     Sensors,
     balance_reference,
     batch_rows,
@@ -86,6 +88,25 @@ class SensorReader:
                        q=state[:, self.hinges], touch=sens[:, self.touch])
 
 
+#: Balance references per prepared episode, by object id; an entry leaves with its episode
+#: (``weakref.finalize``), so an id is never reused while its entry is here.
+_REFERENCES: dict[int, BalanceReference] = {}
+
+
+def reference_of(p: PreparedEpisode, com_shift: bool = False) -> BalanceReference:
+    """The :func:`~zmpwalk.balance.balance_reference` of a prepared episode, computed once per
+    episode object (a batch of pushed copies, a push sweep over several calls and repeated runs
+    of one walk share it); ``com_shift`` as there."""
+    key = id(p)
+    cached = _REFERENCES.get(key)
+    if cached is None or (com_shift and cached.dq_dcom is None):
+        if cached is None:
+            weakref.finalize(p, _REFERENCES.pop, key, None)
+        cached = balance_reference(p.sm.robot, p.plan, p.targets.q, p.targets.p_world_torso, com_shift)
+        _REFERENCES[key] = cached
+    return cached
+
+
 def _push_table(pushes: Sequence[Sequence[Push]], p0: int, sim_dt: float):
     """Per-episode push windows as (episode, first step, end step, force) rows."""
     rows = []
@@ -140,11 +161,7 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
     act_cols = [sm.robot.tree.joint(j) for j in sm.robot.constants.ACTUATOR_JOINTS.values()]
     frac = (np.arange(K) / K)[None, :, None]
     if feedback:
-        cache: dict[int, object] = {}
-        for p in prepared:  # once per distinct plan (pushed copies share theirs)
-            if id(p) not in cache:
-                cache[id(p)] = balance_reference(sm.robot, p.plan, p.targets.q, p.targets.p_world_torso)
-        refs = [cache[id(p)] for p in prepared]
+        refs = [reference_of(p, gains.max_shift > 0.0) for p in prepared]
         ctl = BalanceController(refs, foot_geometry(sm.robot), gains, sm.ctrl_dt)
         read = SensorReader(sm)
         n_walk = refs[0].q.shape[0]
