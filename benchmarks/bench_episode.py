@@ -1,30 +1,33 @@
-"""Episode throughput against bare MuJoCo stepping, measured in one run on the same model.
+"""Episode throughput against bare MuJoCo stepping, before and after a change, measured in one run.
 
-Prints JSON with
+The same measurement runs in worker processes on two source trees, ``before`` (``--before REV``,
+exported with ``git archive``; default the commit before issue 10's feedback speed-up) and
+``after`` (this checkout), in interleaved rounds so a load change hits both alike; every time is
+the best over ``--repeats`` rounds. The JSON has one section per tree and ``after_over_before``.
+Per tree and batch size B (``--batches``, default 8 = the grid below, and 32 = the push bench's
+batch: the 8 walks x 4 pushes, +-30 N sagittal / +-20 N lateral for 0.05 s at 3 s):
 
-* ``overhead_ratio`` (goal <= 1.3): the wall time of ``run_episodes(specs, nthread=2)`` for a batch
-  of 8 episodes (planning, IK, servo inputs, rollout and measurement) divided by the bare
-  reference, ``mujoco.rollout.rollout`` of the same model from the same keyframe state with zero
-  control, the same batch size, the same number of physics steps and the same 2 threads.
-  ``overhead_ratio_same_input`` divides instead by the bare rollout of the episodes' own servo
-  inputs (same contacts, so the pure cost of everything that is not physics), and
-  ``python_loop_mj_step_s`` is a plain Python loop of ``mujoco.mj_step`` over the same total
-  number of steps (one thread, zero control) for comparison: it is *not* the bare reference.
-* ``episodes_per_s``: for nthread 1 and 2, 8 episodes / wall time of ``run_episodes``.
-* ``split_s``: the time of ``prepare`` (plan + whole-body IK + servo inputs, the fixed-height rule
-  cached) against ``simulate`` (rollout + measurement), and the measurement alone (``simulate``
-  minus the bare same-input rollout, one thread). ``first_prepare_s`` is the first, uncached batch: it includes
-  the fixed-height rule's bisection (plan + IK per probe).
+* ``feedback_ratio`` (issue 10's goal <= 1.5 with feedback on): the wall time of
+  ``sim.feedback.simulate_feedback`` of the prepared batch (the batched stepper, one
+  ``mujoco.rollout`` call per 5 ms control period with the balance controller of the whole batch
+  between calls, or the planned inputs in 0.25 s chunks when off; early exit; measurement
+  included; planning excluded) divided by the bare rollout of the same inputs
+  (``mujoco.rollout.rollout`` of the stacked servo inputs, one call, same B, same threads), for
+  ``on`` / ``off`` and nthread 1 / 2. ``on`` includes building the balance references (the
+  linearised kinematics of every plan); ``on_refs_cached`` reuses them (the after tree keeps
+  them per prepared episode, as a push sweep or a repeated walk does; the before tree has no such
+  cache, so there it equals ``on``). ``balance_reference_s``: building them alone.
+* ``episodes_per_s_per_core``: B / wall time / nthread for feedback on and off.
+* ``open_loop`` (B = 8 only): ``overhead_ratio`` = ``run_episodes(specs, nthread=2)`` (planning,
+  IK, servo inputs, rollout, measurement) / bare rollout with zero control;
+  ``overhead_ratio_same_input`` / bare rollout of the episodes' own inputs; ``split_s``: plan + IK
+  (``walking.prepare_walk``, the fixed-height rule cached), servo inputs
+  (``sim.episode.prepare_targets``), ``simulate`` (rollout + measurement, nthread 1) and the
+  measurement alone (``simulate`` minus the bare same-input rollout, nthread 1).
 
-* ``feedback_ratio`` (goal <= 1.5 with feedback on): ``sim.feedback.simulate_feedback`` of the
-  same prepared batch (the batched stepper, one ``mujoco.rollout`` call per 5 ms control period
-  with the balance controller of the whole batch between calls, or the planned inputs in 0.25 s
-  chunks when off; early exit; balance references and measurement included; planning excluded)
-  divided by the bare rollout of the same inputs, for ``on`` and ``off``, nthread 2 and 1.
-
-Every time is the best of ``--repeats`` interleaved rounds (after one warm-up); the 1-minute load
-average is printed because other processes on the 2 cores skew the nthread=2 numbers. Usage:
-``python benchmarks/bench_episode.py [--robot nao-v5] [--duration 10] [--repeats 2]``
+The 1-minute load average is printed: other processes on the cores skew the nthread 2 numbers.
+Usage: ``python benchmarks/bench_episode.py [--robot nao-v5] [--duration 10] [--repeats 2]
+[--batches 8,32] [--before REV]``.
 """
 
 from __future__ import annotations
@@ -33,49 +36,132 @@ import argparse
 import json
 import os
 import platform
+import subprocess
+import sys
+import tempfile
 import time
-
-import mujoco
-import numpy as np
-from mujoco import rollout
-
-from zmpwalk.sim.episode import prepare, run_episodes, simulate
-from zmpwalk.sim.feedback import simulate_feedback
-from zmpwalk.sim.model import load_sim_model
-from zmpwalk.walking import WalkSpec
+from pathlib import Path
 
 GRID = [(L, T) for L in (0.06, 0.10) for T in (0.4, 0.5, 0.6, 0.8)]  # 8 walks
+#: main before issue 10's feedback speed-up (branch fbspeed)
+BEFORE = "af72135"
+PUSHES = [(30.0, 0.0), (-30.0, 0.0), (0.0, 20.0), (0.0, -20.0)]
+ROOT = Path(__file__).resolve().parents[1]
 
 
-def _best(fn, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
-
-
-def _keyframe_state(sm) -> np.ndarray:
-    d = mujoco.MjData(sm.model)
-    d.qpos[:], d.ctrl[:] = sm.key_qpos, sm.key_ctrl
-    mujoco.mj_forward(sm.model, d)
-    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
-    s = np.empty(mujoco.mj_stateSize(sm.model, spec))
-    mujoco.mj_getState(sm.model, d, s, spec)
-    return s
-
-
-def _python_loop(sm, state: np.ndarray, n_batch: int, n_steps: int) -> float:
-    m, d = sm.model, mujoco.MjData(sm.model)
-    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+def _timed(fn, *args, **kwargs) -> float:
     t0 = time.perf_counter()
-    for _ in range(n_batch):
-        mujoco.mj_setState(m, d, state, spec)
-        d.ctrl[:] = 0.0
-        for _ in range(n_steps):
-            mujoco.mj_step(m, d)
+    fn(*args, **kwargs)
     return time.perf_counter() - t0
+
+
+def worker(args) -> dict:
+    """One round of every job in this process's source tree: {job: seconds}."""
+    import mujoco
+    import numpy as np
+    from mujoco import rollout
+
+    from zmpwalk.sim import feedback as fb
+    from zmpwalk.sim.disturbance import Push
+    from zmpwalk.sim.episode import _initial_state, prepare, prepare_targets, run_episodes, simulate
+    from zmpwalk.walking import WalkSpec, prepare_walk
+
+    specs = [WalkSpec(args.robot, L, T, duration=args.duration) for L, T in GRID]
+    prepared = [prepare(s) for s in specs]  # fills the fixed-height cache
+    sm = prepared[0].sm
+    times: dict[str, float] = {}
+    datas = {n: [mujoco.MjData(sm.model) for _ in range(n)] for n in (1, 2)}
+
+    def bare(n: int, control) -> float:
+        init = np.repeat(_initial_state(args.robot)[None], len(control), axis=0)
+        d = datas[n] if n > 1 else datas[1][0]
+        return _timed(rollout.rollout, sm.model, d, init, control)
+
+    def clear_refs() -> None:
+        getattr(fb, "_REFERENCES", {}).clear()  # the before tree has no cache
+
+    from zmpwalk.balance import balance_reference
+
+    times["balance_reference_8"] = _timed(lambda: [balance_reference(
+        sm.robot, p.plan, p.targets.q, p.targets.p_world_torso) for p in prepared])
+    for B in args.batches:
+        reps = -(-B // len(prepared))
+        eps = (prepared * reps)[:B]
+        pushes = None
+        if B > len(prepared):
+            pushes = [[Push(3.0, (*PUSHES[(i // len(prepared)) % 4], 0.0), 0.05)] for i in range(B)]
+        u = np.stack([p.servo.u for p in eps])
+        for n in (1, 2):
+            times[f"B{B}_bare_same{n}"] = bare(n, u)
+            for mode in ("on", "off"):
+                clear_refs()
+                times[f"B{B}_feedback_{mode}{n}"] = _timed(
+                    fb.simulate_feedback, eps, feedback=mode == "on", pushes=pushes, nthread=n)
+            times[f"B{B}_feedback_on_refs_cached{n}"] = _timed(  # references of the run above
+                fb.simulate_feedback, eps, feedback=True, pushes=pushes, nthread=n)
+            if B == len(prepared):
+                times[f"B{B}_bare_zero{n}"] = bare(n, np.zeros_like(u))
+                times[f"episodes{n}"] = _timed(run_episodes, specs, nthread=n)
+                times[f"simulate{n}"] = _timed(simulate, prepared, nthread=n)
+    walks = []
+    times["plan_ik"] = _timed(lambda: walks.extend(prepare_walk(s) for s in specs))
+    times["servo_inputs"] = _timed(lambda: [prepare_targets(s, w.plan, w.targets, w.correction)
+                                            for s, w in zip(specs, walks, strict=True)])
+    times["physics_steps_per_episode"] = prepared[0].servo.u.shape[0]
+    times["sim_dt_s"] = sm.sim_dt
+    return times
+
+
+def _tree(rev: str, into: Path) -> Path:
+    """The ``src`` folder of revision ``rev`` exported into ``into``."""
+    archive = subprocess.run(["git", "-C", str(ROOT), "archive", rev, "src"], check=True,
+                             capture_output=True).stdout
+    subprocess.run(["tar", "-x", "-C", str(into)], input=archive, check=True)
+    return into / "src"
+
+
+def _round(src: Path, args) -> dict:
+    env = {**os.environ, "PYTHONPATH": str(src)}
+    cmd = [sys.executable, __file__, "--worker", "--robot", args.robot, "--duration",
+           str(args.duration), "--batches", ",".join(map(str, args.batches))]
+    out = subprocess.run(cmd, env=env, check=True, capture_output=True, text=True).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def _summary(best: dict, batches) -> dict:
+    out: dict = {"physics_steps_per_episode": best["physics_steps_per_episode"],
+                 "sim_dt_s": best["sim_dt_s"], "balance_reference_s_8_walks": best["balance_reference_8"]}
+    for B in batches:
+        row: dict = {"feedback_ratio": {}, "feedback_ratio_nthread1": {}, "feedback_s": {},
+                     "bare_rollout_same_input_s": {}, "episodes_per_s_per_core": {}}
+        for n in (1, 2):
+            bare = best[f"B{B}_bare_same{n}"]
+            row["bare_rollout_same_input_s"][str(n)] = bare
+            key = "feedback_ratio" if n == 2 else "feedback_ratio_nthread1"
+            for mode in ("on", "off", "on_refs_cached"):
+                t = best[f"B{B}_feedback_{mode}{n}"]
+                row[key][mode] = t / bare
+                row["feedback_s"][f"{mode}_nthread{n}"] = t
+                row["episodes_per_s_per_core"][f"{mode}_nthread{n}"] = B / t / n
+        out[f"batch_{B}"] = row
+    if f"B{len(GRID)}_bare_zero2" in best:
+        B = len(GRID)
+        out["open_loop"] = {
+            "overhead_ratio": best["episodes2"] / best[f"B{B}_bare_zero2"],
+            "overhead_ratio_nthread1": best["episodes1"] / best[f"B{B}_bare_zero1"],
+            "overhead_ratio_same_input": best["episodes2"] / best[f"B{B}_bare_same2"],
+            "run_episodes_s": {"1": best["episodes1"], "2": best["episodes2"]},
+            "bare_rollout_zero_ctrl_s": {"1": best[f"B{B}_bare_zero1"], "2": best[f"B{B}_bare_zero2"]},
+            "episodes_per_s_per_core": {"1": B / best["episodes1"], "2": B / best["episodes2"] / 2},
+            "split_s": {
+                "plan_ik": best["plan_ik"],
+                "servo_inputs": best["servo_inputs"],
+                "simulate_nthread1": best["simulate1"],
+                "simulate_nthread2": best["simulate2"],
+                "measure_nthread1": best["simulate1"] - best[f"B{B}_bare_same1"],
+            },
+        }
+    return out
 
 
 def main() -> None:
@@ -83,88 +169,38 @@ def main() -> None:
     ap.add_argument("--robot", default="nao-v5")
     ap.add_argument("--duration", type=float, default=10.0, help="planned walk [s]")
     ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--batches", type=lambda s: [int(x) for x in s.split(",")], default=[8, 32])
+    ap.add_argument("--before", default=BEFORE, help="git revision of the 'before' tree")
+    ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
-    specs = [WalkSpec(args.robot, L, T, duration=args.duration) for L, T in GRID]
-    sm = load_sim_model(args.robot)
-    load_start = os.getloadavg()[0]  # other processes on the 2 cores skew the nthread=2 numbers
-
-    t0 = time.perf_counter()
-    prepared = [prepare(s) for s in specs]  # fills the fixed-height cache
-    first_prepare = time.perf_counter() - t0
-    n_batch, n_steps = len(prepared), prepared[0].servo.u.shape[0]
-    init = np.repeat(_keyframe_state(sm)[None], n_batch, axis=0)
-    u = np.stack([p.servo.u for p in prepared])
-    zero = np.zeros_like(u)
-    datas = {n: [mujoco.MjData(sm.model) for _ in range(n)] for n in (1, 2)}
-
-    def bare(nthread: int, control: np.ndarray):
-        d = datas[nthread] if nthread > 1 else datas[1][0]
-        return lambda: rollout.rollout(sm.model, d, init, control)
-
-    jobs = {"prepare": lambda: [prepare(s) for s in specs]}
-    for n in (1, 2):
-        jobs[f"episodes{n}"] = lambda n=n: run_episodes(specs, nthread=n)
-        jobs[f"bare_zero{n}"] = bare(n, zero)
-        jobs[f"bare_same{n}"] = bare(n, u)
-        jobs[f"simulate{n}"] = lambda n=n: simulate(prepared, nthread=n)
-        jobs[f"feedback_on{n}"] = lambda n=n: simulate_feedback(prepared, feedback=True, nthread=n)
-        jobs[f"feedback_off{n}"] = lambda n=n: simulate_feedback(prepared, feedback=False, nthread=n)
-    run_episodes(specs, nthread=2)  # warm-up (thread pool, caches)
-    best = dict.fromkeys(jobs, float("inf"))
-    for _ in range(args.repeats):  # interleaved rounds: a load change hits every job alike
-        for key, fn in jobs.items():
-            best[key] = min(best[key], _best(fn, 1))
-    episodes = {n: best[f"episodes{n}"] for n in (1, 2)}
-    bare_zero = {n: best[f"bare_zero{n}"] for n in (1, 2)}
-    bare_same = {n: best[f"bare_same{n}"] for n in (1, 2)}
-    simulate_s = {n: best[f"simulate{n}"] for n in (1, 2)}
-    prepare_s = best["prepare"]
-    loop_s = _python_loop(sm, init[0], n_batch, n_steps)
-    results = run_episodes(specs, nthread=2)
-
-    total_steps = n_batch * n_steps
+    if args.worker:
+        print(json.dumps(worker(args)))
+        return
+    load_start = os.getloadavg()[0]
+    with tempfile.TemporaryDirectory() as tmp:
+        trees = {"before": _tree(args.before, Path(tmp)), "after": ROOT / "src"}
+        best: dict[str, dict] = {k: {} for k in trees}
+        for _ in range(args.repeats):  # interleaved rounds
+            for name, src in trees.items():
+                for key, t in _round(src, args).items():
+                    best[name][key] = min(best[name].get(key, float("inf")), t)
     out = {
         "robot": args.robot,
-        "n_episodes": n_batch,
         "episode_duration_s": args.duration,
-        "physics_steps_per_episode": n_steps,
-        "total_physics_steps": total_steps,
-        "sim_dt_s": sm.sim_dt,
+        "batches": args.batches,
+        "repeats": args.repeats,
+        "before_rev": args.before,
         "cpu_count": os.cpu_count(),
         "load_average_1min_at_start": load_start,
         "load_average_1min_at_end": os.getloadavg()[0],
         "machine": platform.processor() or platform.machine(),
-        "mujoco": mujoco.__version__,
-        "overhead_ratio": episodes[2] / bare_zero[2],
-        "overhead_ratio_goal": 1.3,
-        "overhead_ratio_same_input": episodes[2] / bare_same[2],
-        "overhead_ratio_nthread1": episodes[1] / bare_zero[1],
-        "feedback_ratio": {mode: best[f"feedback_{mode}2"] / bare_same[2] for mode in ("on", "off")},
         "feedback_ratio_goal": 1.5,
-        "feedback_ratio_nthread1": {mode: best[f"feedback_{mode}1"] / bare_same[1]
-                                    for mode in ("on", "off")},
-        "feedback_s": {f"{mode}_nthread{n}": best[f"feedback_{mode}{n}"] for mode in ("on", "off")
-                       for n in (1, 2)},
-        "run_episodes_s": {str(n): v for n, v in episodes.items()},
-        "bare_rollout_zero_ctrl_s": {str(n): v for n, v in bare_zero.items()},
-        "bare_rollout_same_input_s": {str(n): v for n, v in bare_same.items()},
-        "python_loop_mj_step_s": loop_s,
-        "us_per_step": {
-            "bare_rollout_zero_ctrl_nthread1": 1e6 * bare_zero[1] / total_steps,
-            "python_loop_mj_step": 1e6 * loop_s / total_steps,
-        },
-        "episodes_per_s": {str(n): n_batch / v for n, v in episodes.items()},
-        "episodes_per_s_per_core": n_batch / episodes[2] / 2,
-        "split_s": {
-            "prepare_plan_ik_servo": prepare_s,
-            "simulate_nthread1": simulate_s[1],
-            "simulate_nthread2": simulate_s[2],
-            "measure_nthread1": simulate_s[1] - bare_same[1],
-        },
-        "first_prepare_s": first_prepare,
-        "episodes_fallen": sum(bool(r.terms.get("fallen")) for r in results),
-        "episodes_ok": sum(r.status == "ok" for r in results),
+        **{name: _summary(b, args.batches) for name, b in best.items()},
     }
+    out["after_over_before"] = {
+        f"batch_{B}": {f"{mode}_nthread{n}": out["after"][f"batch_{B}"]["feedback_s"][f"{mode}_nthread{n}"]
+                       / out["before"][f"batch_{B}"]["feedback_s"][f"{mode}_nthread{n}"]
+                       for mode in ("on", "off") for n in (1, 2)} for B in args.batches}
     print(json.dumps(out, indent=2))
 
 
