@@ -195,7 +195,10 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
     za, pz = sm.sensor["torso_zaxis"][0] + 2, sm.sensor["torso_pos"][0] + 2
 
     def stop(state: np.ndarray, sens: np.ndarray) -> np.ndarray:
-        walking = state[..., 0] > t_walk
+        # the batch shares one clock (lockstep from the same start): the time of row 0 is everyone's
+        walking = state[0, :, 0] > t_walk
+        if not walking[-1]:  # still in the prelude
+            return np.zeros(len(state), bool)
         return (walking & ((sens[..., za] < 0.6) | (sens[..., pz] < FALL_HEIGHT))).any(axis=1)
 
     init = np.repeat(_initial_state(prepared[0].spec.robot)[None], B, axis=0)

@@ -204,15 +204,16 @@ def run_batch(models: mujoco.MjModel | Sequence[mujoco.MjModel], init_state: np.
             state[rows, i0:i0 + steps] = st
             sens[rows, i0:i0 + steps] = se
             ctrl[rows, i0:i0 + steps] = u[..., :nu]
-            n_steps[rows] += steps
             cur_state[rows] = st[:, -1]
             cur_sens[rows] = se[:, -1]
             k += n
             if stop is not None:
                 leave = np.asarray(stop(st, se), bool) | ~np.isfinite(st[:, -1]).all(axis=1)
                 if leave.any():
+                    n_steps[active[leave]] = k * n_substeps
                     stopped[active[leave]] = k < n_periods
                     active = active[~leave]
                     rows = active
                     batch_models = [model_list[i] for i in active]
+    n_steps[active] = k * n_substeps
     return Trace(state, sens, ctrl, n_steps, stopped)
