@@ -166,7 +166,8 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
         read = SensorReader(sm)
         n_walk = refs[0].q.shape[0]
     offset = np.zeros((B, nu))
-    pushed = np.array(sorted({b for b, *_ in table}), int)
+    # control periods in which some push acts (the per-row loop below runs only in those)
+    push_periods = {k for _, first, end, _ in table for k in range(first // K, (end - 1) // K + 1)}
 
     def controller(obs: Observation, n: int) -> np.ndarray:
         a, i0 = obs.active, obs.period * K
@@ -182,7 +183,7 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
             offset[rows] = new
         elif feedback:
             out[..., :nu] += offset[rows][:, None]
-        if table and np.isin(pushed, a).any():
+        if push_periods and not push_periods.isdisjoint(range(obs.period, obs.period + n)):
             pos = {int(b): r for r, b in enumerate(a)}
             for b, first, end, f in table:
                 r = pos.get(b)
