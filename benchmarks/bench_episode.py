@@ -17,6 +17,9 @@ batch: the 8 walks x 4 pushes, +-30 N sagittal / +-20 N lateral for 0.05 s at 3 
   linearised kinematics of every plan); ``on_refs_cached`` reuses them (the after tree keeps
   them per prepared episode, as a push sweep or a repeated walk does; the before tree has no such
   cache, so there it equals ``on``). ``balance_reference_s``: building them alone.
+* ``feedback_ratio_cpu``: the same quotient of process CPU seconds (all threads). At nthread 1 it
+  is the load-robust form of the ratio (another process's load stretches wall time, not the CPU
+  time of this one); at nthread 2 it counts both threads' work, not the wall time.
 * ``episodes_per_s_per_core``: B / wall time / nthread for feedback on and off.
 * ``open_loop`` (B = 8 only): ``overhead_ratio`` = ``run_episodes(specs, nthread=2)`` (planning,
   IK, servo inputs, rollout, measurement) / bare rollout with zero control;
@@ -49,10 +52,11 @@ PUSHES = [(30.0, 0.0), (-30.0, 0.0), (0.0, 20.0), (0.0, -20.0)]
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _timed(fn, *args, **kwargs) -> float:
-    t0 = time.perf_counter()
+def _timed(fn, *args, **kwargs) -> tuple[float, float]:
+    """(wall, process CPU) seconds of one call (CPU: all threads of this worker)."""
+    c0, t0 = time.process_time(), time.perf_counter()
     fn(*args, **kwargs)
-    return time.perf_counter() - t0
+    return time.perf_counter() - t0, time.process_time() - c0
 
 
 def worker(args) -> dict:
@@ -72,17 +76,19 @@ def worker(args) -> dict:
     times: dict[str, float] = {}
     datas = {n: [mujoco.MjData(sm.model) for _ in range(n)] for n in (1, 2)}
 
-    def bare(n: int, control) -> float:
+    def job(key: str, fn, *a, **kw) -> None:  # wall seconds at key, CPU seconds at key_cpu
+        times[key], times[key + "_cpu"] = _timed(fn, *a, **kw)
+
+    def bare(key: str, n: int, control) -> None:
         init = np.repeat(_initial_state(args.robot)[None], len(control), axis=0)
-        d = datas[n] if n > 1 else datas[1][0]
-        return _timed(rollout.rollout, sm.model, d, init, control)
+        job(key, rollout.rollout, sm.model, datas[n] if n > 1 else datas[1][0], init, control)
 
     def clear_refs() -> None:
         getattr(fb, "_REFERENCES", {}).clear()  # the before tree has no cache
 
     from zmpwalk.balance import balance_reference
 
-    times["balance_reference_8"] = _timed(lambda: [balance_reference(
+    job("balance_reference_8", lambda: [balance_reference(
         sm.robot, p.plan, p.targets.q, p.targets.p_world_torso) for p in prepared])
     for B in args.batches:
         reps = -(-B // len(prepared))
@@ -92,21 +98,21 @@ def worker(args) -> dict:
             pushes = [[Push(3.0, (*PUSHES[(i // len(prepared)) % 4], 0.0), 0.05)] for i in range(B)]
         u = np.stack([p.servo.u for p in eps])
         for n in (1, 2):
-            times[f"B{B}_bare_same{n}"] = bare(n, u)
+            bare(f"B{B}_bare_same{n}", n, u)
             for mode in ("on", "off"):
                 clear_refs()
-                times[f"B{B}_feedback_{mode}{n}"] = _timed(
-                    fb.simulate_feedback, eps, feedback=mode == "on", pushes=pushes, nthread=n)
-            times[f"B{B}_feedback_on_refs_cached{n}"] = _timed(  # references of the run above
-                fb.simulate_feedback, eps, feedback=True, pushes=pushes, nthread=n)
+                job(f"B{B}_feedback_{mode}{n}", fb.simulate_feedback, eps, feedback=mode == "on",
+                    pushes=pushes, nthread=n)
+            job(f"B{B}_feedback_on_refs_cached{n}", fb.simulate_feedback, eps, feedback=True,
+                pushes=pushes, nthread=n)  # the references of the run above
             if B == len(prepared):
-                times[f"B{B}_bare_zero{n}"] = bare(n, np.zeros_like(u))
-                times[f"episodes{n}"] = _timed(run_episodes, specs, nthread=n)
-                times[f"simulate{n}"] = _timed(simulate, prepared, nthread=n)
+                bare(f"B{B}_bare_zero{n}", n, np.zeros_like(u))
+                job(f"episodes{n}", run_episodes, specs, nthread=n)
+                job(f"simulate{n}", simulate, prepared, nthread=n)
     walks = []
-    times["plan_ik"] = _timed(lambda: walks.extend(prepare_walk(s) for s in specs))
-    times["servo_inputs"] = _timed(lambda: [prepare_targets(s, w.plan, w.targets, w.correction)
-                                            for s, w in zip(specs, walks, strict=True)])
+    job("plan_ik", lambda: walks.extend(prepare_walk(s) for s in specs))
+    job("servo_inputs", lambda: [prepare_targets(s, w.plan, w.targets, w.correction)
+                                 for s, w in zip(specs, walks, strict=True)])
     times["physics_steps_per_episode"] = prepared[0].servo.u.shape[0]
     times["sim_dt_s"] = sm.sim_dt
     return times
@@ -141,6 +147,8 @@ def _summary(best: dict, batches) -> dict:
             for mode in ("on", "off", "on_refs_cached"):
                 t = best[f"B{B}_feedback_{mode}{n}"]
                 row[key][mode] = t / bare
+                row.setdefault("feedback_ratio_cpu", {})[f"{mode}_nthread{n}"] = (
+                    best[f"B{B}_feedback_{mode}{n}_cpu"] / best[f"B{B}_bare_same{n}_cpu"])
                 row["feedback_s"][f"{mode}_nthread{n}"] = t
                 row["episodes_per_s_per_core"][f"{mode}_nthread{n}"] = B / t / n
         out[f"batch_{B}"] = row
