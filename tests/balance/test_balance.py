@@ -91,3 +91,48 @@ def test_gains_are_validated():
         BalanceGains(k_dcm=1.0)
     with pytest.raises(InvalidParameter, match=r"^ankle_pitch = -1 is out of range"):
         BalanceGains(ankle_pitch=-1.0)
+
+
+def _random_sensors(rng, ref, i, b):
+    q = ref.q[i] + rng.normal(0.0, 2e-3, (b, ref.q.shape[1]))
+    touch = rng.uniform(0.0, 15.0, (b, 2, 4))
+    touch[0, 1] = 0.0  # an unloaded foot (its CoP is undefined)
+    ang = rng.normal(0.0, 0.05, (b, 3))
+    R = np.stack([np.linalg.qr(np.eye(3) + np.cross(np.eye(3), a))[0] for a in ang])
+    R *= np.sign(np.einsum("bii->bi", R))[:, None, :]  # near the identity, proper columns
+    return Sensors(R=R, gyro=rng.normal(0.0, 0.2, (b, 3)), q=q, touch=touch)
+
+
+@pytest.mark.parametrize("gains", [BalanceGains(), BalanceGains(max_shift=0.02, gyro_pitch=0.01,
+                                                                 gyro_roll=0.01)])
+def test_sub_batches_give_the_whole_batch_numbers(walk, gains):
+    """Every episode's state is its own row: stepping disjoint parts of the batch (as after a
+    fall, or one part per thread) gives the whole-batch numbers bit for bit."""
+    robot, w, _ = walk
+    ref = balance_reference(robot, w.plan, w.targets.q, w.targets.p_world_torso)
+    geo = _geometry(robot)
+    whole = BalanceController([ref] * 5, geo, gains, 0.005)
+    parts = BalanceController([ref] * 5, geo, gains, 0.005)
+    rng = np.random.default_rng(3)
+    for i in range(200, 230):
+        s = _random_sensors(rng, ref, i, 5)
+        a = whole.step(i, np.arange(5), s)
+        lo = parts.step(i, np.array([0, 1]), Sensors(s.R[:2], s.gyro[:2], s.q[:2], s.touch[:2]))
+        hi = parts.step(i, np.array([2, 4]), Sensors(s.R[[2, 4]], s.gyro[[2, 4]], s.q[[2, 4]],
+                                                     s.touch[[2, 4]]))
+        mid = parts.step(i, np.array([3]), Sensors(s.R[3:4], s.gyro[3:4], s.q[3:4], s.touch[3:4]))
+        assert np.array_equal(a[:2], lo) and np.array_equal(a[[2, 4]], hi)
+        assert np.array_equal(a[3:4], mid)
+    for k in ("vel", "ankle", "dz", "shift", "c_prev"):
+        assert np.array_equal(getattr(whole, k), getattr(parts, k))
+
+
+def test_references_without_the_com_shift_equal_the_full_ones(walk):
+    robot, w, ref = walk
+    lean = balance_reference(robot, w.plan, w.targets.q, w.targets.p_world_torso, com_shift=False)
+    assert lean.dq_dcom is None and ref.dq_dcom is not None
+    for k in ("q", "com_t", "foot_t", "J_com", "J_foot", "dq_dfoot", "com", "zmp", "omega"):
+        assert np.array_equal(getattr(lean, k), getattr(ref, k))
+    with pytest.raises(InvalidParameter, match=r"^max_shift > 0 needs references built with com_shift=True$"):
+        BalanceController([lean], _geometry(robot), BalanceGains(max_shift=0.01), 0.005)
+    BalanceController([lean], _geometry(robot), BalanceGains(), 0.005)  # max_shift 0: fine

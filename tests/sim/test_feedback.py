@@ -5,9 +5,10 @@ import numpy as np
 import pytest
 
 from zmpwalk.errors import InvalidParameter
+from zmpwalk.sim import feedback
 from zmpwalk.sim.disturbance import Push
 from zmpwalk.sim.episode import prepare
-from zmpwalk.sim.feedback import quat_to_matrix, simulate_feedback
+from zmpwalk.sim.feedback import quat_to_matrix, reference_of, simulate_feedback
 from zmpwalk.walking import WalkSpec
 
 #: nao-v5 0.10 m / 0.6 s for 5 s at the 10 s walk's reach-rule height (0.2625 m).
@@ -50,6 +51,31 @@ def test_quaternions_become_rotations():
     q = np.array([[np.cos(0.3), 0.0, np.sin(0.3), 0.0]])  # 0.6 rad about y
     R = quat_to_matrix(q)[0]
     assert np.allclose(R, [[np.cos(0.6), 0, np.sin(0.6)], [0, 1, 0], [-np.sin(0.6), 0, np.cos(0.6)]])
+    # the batch form equals the textbook entries bit for bit and is C-ordered (the controller's
+    # einsums round by memory layout)
+    rng = np.random.default_rng(0)
+    q = rng.normal(size=(7, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    w, x, y, z = q.T
+    ref = np.stack([np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
+                    np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
+                    np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1)], -2)
+    R = quat_to_matrix(q)
+    assert np.array_equal(R, ref) and R.flags.c_contiguous
+
+
+def test_references_are_built_once_per_episode_and_leave_with_it():
+    import gc
+
+    p = prepare(WalkSpec("nao-v5", 0.06, 0.6, duration=4.0))
+    lean = reference_of(p)
+    assert reference_of(p) is lean and lean.dq_dcom is None
+    full = reference_of(p, com_shift=True)  # the CoM-shift law needs dq_dcom: rebuilt once
+    assert full.dq_dcom is not None and reference_of(p) is full
+    key = id(p)
+    del p
+    gc.collect()
+    assert key not in feedback._REFERENCES
 
 
 def test_mismatched_inputs_are_named(walk):
