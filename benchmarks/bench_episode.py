@@ -26,7 +26,8 @@ batch: the 8 walks x 4 pushes, +-30 N sagittal / +-20 N lateral for 0.05 s at 3 
   ``overhead_ratio_same_input`` / bare rollout of the episodes' own inputs; ``split_s``: plan + IK
   (``walking.prepare_walk``, the fixed-height rule cached), servo inputs
   (``sim.episode.prepare_targets``), ``simulate`` (rollout + measurement, nthread 1) and the
-  measurement alone (``simulate`` minus the bare same-input rollout, nthread 1).
+  measurement alone (``simulate`` minus the bare same-input rollout, nthread 1); ``split_cpu_s``
+  and ``overhead_ratio_nthread1_cpu`` the same in CPU seconds.
 
 The 1-minute load average is printed: other processes on the cores skew the nthread 2 numbers.
 Usage: ``python benchmarks/bench_episode.py [--robot nao-v5] [--duration 10] [--repeats 2]
@@ -168,6 +169,15 @@ def _summary(best: dict, batches) -> dict:
                 "simulate_nthread2": best["simulate2"],
                 "measure_nthread1": best["simulate1"] - best[f"B{B}_bare_same1"],
             },
+            "split_cpu_s": {  # the same in CPU seconds (load-robust)
+                "plan_ik": best["plan_ik_cpu"],
+                "servo_inputs": best["servo_inputs_cpu"],
+                "simulate_nthread1": best["simulate1_cpu"],
+                "bare_same_input_nthread1": best[f"B{B}_bare_same1_cpu"],
+                "bare_zero_ctrl_nthread1": best[f"B{B}_bare_zero1_cpu"],
+                "run_episodes_nthread1": best["episodes1_cpu"],
+            },
+            "overhead_ratio_nthread1_cpu": best["episodes1_cpu"] / best[f"B{B}_bare_zero1_cpu"],
         }
     return out
 
