@@ -5,8 +5,8 @@ Each cell is the walk ``zmpwalk walk --json`` makes by default: the baseline fix
 the simulated walk stays up, open loop) and the walk's default options (multi-body correction,
 foot roll default, balance feedback on: :func:`zmpwalk.sim.feedback.simulate_feedback`);
 ``--height rule`` walks at the reach rule itself, ``--feedback off`` open loop, ``--gait
-motor-safe`` with the opt-in motor-safe gait (cruise swing + the speed-keeping height rule,
-``zmpwalk walk --gait motor-safe``; default: the default gait).
+quintic`` with the quintic swing and the knee-only height rule (``zmpwalk walk --gait quintic``;
+default: the default motor-safe gait, cruise swing + the speed-keeping height rule).
 
 Prints one JSON object: ``cells`` (one row per robot and speed) and ``summary`` per robot. A row has
 
@@ -21,7 +21,7 @@ Prints one JSON object: ``cells`` (one row per robot and speed) and ``summary`` 
   joint and its range) instead of a walk's numbers.
 
 Usage: ``python benchmarks/bench_grid.py [--robot nao-v5] [--duration 10] [--nthread 2]
-[--foot-roll auto|on|off] [--gait default|motor-safe] [--height fixed|rule] [--feedback on|off]
+[--foot-roll auto|on|off] [--gait motor-safe|quintic] [--height fixed|rule] [--feedback on|off]
 [--out grid.json]``. Deterministic: the same code gives the same numbers.
 """
 
@@ -50,7 +50,7 @@ def _finite(v):
 
 
 def grid(robots, duration: float, nthread: int, min_ratio: float, foot_roll: bool | None = None,
-         height: str = "fixed", feedback: bool = True, motor_safe: bool = False) -> dict:
+         height: str = "fixed", feedback: bool = True, motor_safe: bool = True) -> dict:
     rows = []
     for robot in robots:
         prepared, pending = [], []
@@ -77,10 +77,18 @@ def grid(robots, duration: float, nthread: int, min_ratio: float, foot_roll: boo
         if feedback:
             from zmpwalk.sim.feedback import simulate_feedback
 
-            results = [simulate_feedback([p], feedback=True, nthread=nthread)[0] for p in prepared]
+            results = []
+            for p in prepared:
+                try:
+                    results.append(simulate_feedback([p], feedback=True, nthread=nthread)[0])
+                except ZmpWalkError as exc:  # e.g. the feedback's reference IK leaves a joint range
+                    results.append(exc)
         else:
             results = simulate(prepared, nthread=nthread)
         for row, res in zip(pending, results, strict=True):
+            if isinstance(res, ZmpWalkError):
+                rows.append({**row, "status": type(res).__name__, "message": str(res), "walks": False})
+                continue
             if res.status != "ok":
                 rows.append({**row, "status": res.status, "message": res.message, "walks": False})
                 continue
@@ -103,7 +111,7 @@ def grid(robots, duration: float, nthread: int, min_ratio: float, foot_roll: boo
             "max_peak_speed_ratio": max((x["peak_speed_ratio"] for x in r if "peak_speed_ratio" in x),
                                         default=None),
         }
-    return {"gait": "motor-safe" if motor_safe else "default", "cells": rows, "summary": summary}
+    return {"gait": "motor-safe" if motor_safe else "quintic", "cells": rows, "summary": summary}
 
 
 def main() -> None:
@@ -114,8 +122,9 @@ def main() -> None:
     ap.add_argument("--min-ratio", type=float, default=0.95)
     ap.add_argument("--foot-roll", choices=("auto", "on", "off"), default="auto",
                     help="toe-off and heel-strike (auto: the robot's default)")
-    ap.add_argument("--gait", choices=("default", "motor-safe"), default="default",
-                    help="motor-safe: cruise swing + speed-keeping height rule (opt-in)")
+    ap.add_argument("--gait", choices=("motor-safe", "quintic"), default="motor-safe",
+                    help="motor-safe (default): cruise swing + speed-keeping height rule; "
+                    "quintic: the quintic swing + the knee-only rule")
     ap.add_argument("--height", choices=("fixed", "rule"), default="fixed",
                     help="fixed: the baseline height (walk --json's default); rule: the reach rule")
     ap.add_argument("--feedback", choices=("on", "off"), default="on",

@@ -255,20 +255,25 @@ def test_sim_dt_study_option(capsys):
 
 
 def test_gait_motor_safe_and_foot_roll_options(capsys):
-    """``--gait motor-safe`` walks at the speed-keeping rule's height (opt-in); the default
-    document says ``gait: default`` and foot roll off; ``--foot-roll on`` is reported."""
+    """The default ``--gait motor-safe`` walks at the speed-keeping rule's height and says so;
+    ``--gait quintic`` at the knee-only rule's; foot roll off by default; ``--foot-roll on`` is
+    reported."""
     from zmpwalk.walking import fixed_height
 
     args = ["walk", "--robot", "nao-v5", "--step-length", "0.10", "--step-period", "0.6",
             "--duration", "4", "--height", "rule", "--feedback", "off", "--json"]
     assert main(args) == 0
-    rep = _strict_json(capsys.readouterr().out)
-    assert rep["gait"] == "default" and rep["foot_roll"] is False
-    assert rep["height_m"][0] == fixed_height("nao-v5", 0.10, 0.6, 4.0)
-    assert main([*args, "--gait", "motor-safe"]) == 0
     safe = _strict_json(capsys.readouterr().out)
-    assert safe["gait"] == "motor-safe"
+    assert safe["gait"] == "motor-safe" and safe["foot_roll"] is False
     assert safe["height_m"][0] == fixed_height("nao-v5", 0.10, 0.6, 4.0, motor_safe=True)
     assert 0.0 < safe["peak_target_speed_ratio"] <= 1.0  # the rule's speed condition holds
+    assert main([*args, "--gait", "motor-safe"]) == 0
+    explicit = _strict_json(capsys.readouterr().out)
+    assert explicit["gait"] == "motor-safe" and explicit["sum_tau2"] == safe["sum_tau2"]
+    assert main([*args, "--gait", "quintic"]) == 0
+    rep = _strict_json(capsys.readouterr().out)
+    assert rep["gait"] == "quintic"
+    assert rep["height_m"][0] == fixed_height("nao-v5", 0.10, 0.6, 4.0, motor_safe=False)
+    assert rep["height_m"][0] != safe["height_m"][0]
     assert main([*args, "--foot-roll", "on"]) == 0
     assert _strict_json(capsys.readouterr().out)["foot_roll"] is True

@@ -1,5 +1,7 @@
 """ParamSpace: the map to the unit cube, the start, and the feasibility argument for the box."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -67,4 +69,8 @@ def test_reach_scan_stops_at_the_first_fixed_height_out_of_reach():
     assert fixed_height_in_reach("nao-v5", 0.10, 0.4, sp.rule_height - sp.below)
     if sp.below < 0.04:
         assert not fixed_height_in_reach("nao-v5", 0.10, 0.4, sp.rule_height - sp.below - 0.002)
-    assert not fixed_height_in_reach("nao-v5", 0.10, 0.4, sp.rule_height + 0.01)  # over the top
+    # over the top: 1 cm above the knee margin's own height (the default motor-safe rule sits
+    # lower, under the knee speed limit, where higher walks are still in reach)
+    knee_rule = fixed_height("nao-v5", 0.10, 0.4, speed_limit_fraction=math.inf)
+    assert sp.rule_height <= knee_rule
+    assert not fixed_height_in_reach("nao-v5", 0.10, 0.4, knee_rule + 0.01)

@@ -137,9 +137,9 @@ def test_failures_become_statuses():
 
 
 def test_early_exit_stops_a_fallen_walk_and_keeps_a_walking_one():
-    # nao-v5 0.14 m / 0.4 s at the fixed-height rule with the plain pendulum plan falls (measured
-    # at 2.59 s).
-    specs = [WalkSpec("nao-v5", 0.14, 0.4, duration=4.0, multibody=False),
+    # nao-v5 0.14 m / 0.4 s at the quintic gait's fixed-height rule with the plain pendulum plan
+    # falls (measured at 2.59 s; the default motor-safe gait walks it).
+    specs = [WalkSpec("nao-v5", 0.14, 0.4, duration=4.0, multibody=False, motor_safe=False),
              WalkSpec("nao-v5", 0.06, 0.8, duration=4.0)]
     full = run_episodes(specs, nthread=2)
     early = run_episodes(specs, nthread=2, early_exit_s=1.0)

@@ -1,4 +1,6 @@
-"""The 12-speed grid at the fixed-height rule on both robots (24 walks of 10 s, ~10 s on 2 cores).
+"""The 12-speed grid at the fixed-height rule on both robots (24 walks of 10 s, ~10 s on 2 cores),
+with the quintic gait (``WalkSpec(motor_safe=False)`` = ``zmpwalk walk --gait quintic``: quintic
+swing, knee-only height rule; the default motor-safe gait's grid is test_sim_grid_motor_safe.py).
 
 Measured with the multi-body ZMP correction (the default; see the issue-10 note for the table):
 every walk whose plan is in reach and whose joint targets stay under the motors' speed limits
@@ -19,7 +21,7 @@ GRID = [(L, T) for L in (0.06, 0.10, 0.14, 0.18) for T in (0.4, 0.6, 0.8)]
 
 @pytest.fixture(scope="module")
 def grid():
-    specs = [WalkSpec(r, L, T) for r in ("nao-v5", "nao-rcss3d") for L, T in GRID]
+    specs = [WalkSpec(r, L, T, motor_safe=False) for r in ("nao-v5", "nao-rcss3d") for L, T in GRID]
     return run_episodes(specs, nthread=2)
 
 

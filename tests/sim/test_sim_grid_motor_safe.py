@@ -1,8 +1,8 @@
-"""The 12-speed grid on both robots with the opt-in motor-safe gait (24 walks of 10 s, open loop).
+"""The 12-speed grid on both robots with the default motor-safe gait (24 walks of 10 s, open loop).
 
-``WalkSpec(motor_safe=True)`` = ``zmpwalk walk --gait motor-safe``: cruise swing profile and the
-speed-keeping fixed-height rule, with the multi-body ZMP correction (the default). Measured on the
-``footroll`` branch (issue 11 note, ``benchmarks/bench_grid.py``): every walk whose plan is in
+``WalkSpec(motor_safe=True)`` (the default) = ``zmpwalk walk --gait motor-safe``: cruise swing
+profile and the speed-keeping fixed-height rule, with the multi-body ZMP correction (the default).
+Measured (issue 11 notes, ``benchmarks/bench_grid.py``, also on the 1.25 ms physics): every walk whose plan is in
 reach and whose joint targets stay within the motors' speed limits walks the full 10 s and covers
 >= 95 % of the commanded distance; 16 of 24 do (all but the 0.18 m steps and 0.14 m at 0.4 s).
 The 0.18 m steps are out of the legs' reach (nao-v5 all three periods, nao-rcss3d at 0.8 s) or

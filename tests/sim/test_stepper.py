@@ -13,8 +13,12 @@ from zmpwalk.sim.stepper import CONTROL_SPEC, fall_stop, open_loop, pack_control
 
 @pytest.fixture(scope="module")
 def batch():
-    """Three 4 s open-loop walks of nao-v5 (inputs of 4.5 s with the prelude)."""
-    ps = [prepare(EpisodeSpec("nao-v5", L, T, duration=4.0)) for L, T in ((0.06, 0.6), (0.10, 0.8), (0.06, 0.8))]
+    """Three 4 s open-loop walks of nao-v5 (inputs of 4.5 s with the prelude), the quintic gait's:
+    the bounds below were measured on them; with the default motor-safe gait's walks the
+    per-period warm-start restart ends 3.8e-4 m apart in qpos (measured; chunk_periods=10**6 stays
+    bit-identical to one rollout there too)."""
+    ps = [prepare(EpisodeSpec("nao-v5", L, T, duration=4.0, motor_safe=False))
+          for L, T in ((0.06, 0.6), (0.10, 0.8), (0.06, 0.8))]
     sm = ps[0].sm
     u = np.stack([p.servo.u for p in ps])
     init = np.repeat(_initial_state("nao-v5")[None], len(ps), axis=0)

@@ -1,7 +1,7 @@
-"""walking: the opt-in motor-safe gait (cruise swing + the fixed-height rule's speed condition).
+"""walking: the motor-safe gait (cruise swing + the fixed-height rule's speed condition), the default.
 
-The default gait must stay the quintic swing and the knee-only rule (every documented number was
-measured with them); ``motor_safe`` switches both on.
+``motor_safe=True`` (the default, ``gait_setup.MOTOR_SAFE_DEFAULT``) switches both on;
+``motor_safe=False`` is the quintic swing with the knee-only rule (``zmpwalk walk --gait quintic``).
 """
 
 import math
@@ -36,16 +36,20 @@ def _rule_terms(robot, L, T, height, motor_safe):
 
 
 @pytest.mark.parametrize("name", ["nao-v5", "nao-rcss3d"])
-def test_default_gait_is_the_quintic_swing_and_motor_safe_the_cruise(name):
+def test_default_gait_is_the_cruise_swing_and_quintic_the_smoothstep(name):
     robot = get_robot(name)
-    assert robot_gait(robot, 0.10, 0.6).swing_ramp == 0.0
-    assert robot_gait(robot, 0.10, 0.6, motor_safe=True).swing_ramp == SWING_RAMP[name] > 0.0
+    assert robot_gait(robot, 0.10, 0.6).swing_ramp == SWING_RAMP[name] > 0.0
+    assert robot_gait(robot, 0.10, 0.6, motor_safe=True).swing_ramp == SWING_RAMP[name]
+    assert robot_gait(robot, 0.10, 0.6, motor_safe=False).swing_ramp == 0.0
 
 
-def test_default_rule_is_the_knee_rule():
-    # speed_limit_fraction None without motor_safe = inf: the same cached search
-    assert fixed_height("nao-v5", 0.10, 0.6) == fixed_height("nao-v5", 0.10, 0.6,
-                                                           speed_limit_fraction=math.inf)
+def test_default_rule_is_the_speed_keeping_rule_and_quintic_the_knee_rule():
+    # the default is motor_safe's rule (the same cached search)
+    assert fixed_height("nao-v5", 0.10, 0.6) == fixed_height("nao-v5", 0.10, 0.6, motor_safe=True,
+                                                           speed_limit_fraction=SPEED_LIMIT_FRACTION)
+    # speed_limit_fraction None without motor_safe = inf: the knee rule alone
+    assert fixed_height("nao-v5", 0.10, 0.6, motor_safe=False) == fixed_height(
+        "nao-v5", 0.10, 0.6, motor_safe=False, speed_limit_fraction=math.inf)
 
 
 @pytest.mark.parametrize(("name", "L", "T"), [("nao-rcss3d", 0.06, 0.6), ("nao-v5", 0.10, 0.6)])
@@ -69,6 +73,7 @@ def test_speed_condition_lowers_the_height_where_the_motors_bind():
 
 
 def test_walkspec_motor_safe_validated():
-    assert WalkSpec("nao-v5", 0.1, 0.6).motor_safe is False
+    assert WalkSpec("nao-v5", 0.1, 0.6).motor_safe is True
+    assert WalkSpec("nao-v5", 0.1, 0.6, motor_safe=False).motor_safe is False
     with pytest.raises(InvalidParameter, match="motor_safe"):
         WalkSpec("nao-v5", 0.1, 0.6, motor_safe="yes")

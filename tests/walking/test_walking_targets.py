@@ -50,11 +50,13 @@ def test_joint_targets_place_the_whole_body_com():
 
 @pytest.mark.parametrize(("name", "L", "T"), [("nao-rcss3d", 0.06, 0.6), ("nao-v5", 0.10, 0.6)])
 def test_fixed_height_is_the_highest_with_the_margin(name, L, T):
+    # the knee rule alone = the quintic gait's (motor_safe=False); the default motor-safe rule's
+    # speed condition is tested in test_walking_motor_safe.py
     robot = get_robot(name)
-    h = fixed_height(robot, L, T)
+    h = fixed_height(robot, L, T, motor_safe=False)
 
     def margin(height):
-        plan = plan_walk(robot_gait(robot, L, T), FourierHeight.fixed(height, T), 10.0)
+        plan = plan_walk(robot_gait(robot, L, T, motor_safe=False), FourierHeight.fixed(height, T), 10.0)
         try:
             return min_knee_flexion(robot, joint_targets(robot, plan).q)
         except Exception:

@@ -191,11 +191,11 @@ def register(subparsers) -> None:
     p.add_argument("--foot-roll", choices=("auto", "on", "off"), default="auto",
                    help="toe-off and heel-strike: 'on', 'off', or 'auto' (default: the robot's "
                    "default for the speed, zmpwalk.walking.gait_setup.foot_roll_default)")
-    p.add_argument("--gait", choices=("default", "motor-safe"), default="default",
-                   help="'motor-safe': cruise swing profile (zmpwalk.walking.gait_setup.SWING_RAMP) "
-                   "and a fixed-height rule that also keeps every joint target within its motor's "
-                   "speed limit where a height can (opt-in; default: the quintic swing and the "
-                   "knee-only rule every documented number uses)")
+    p.add_argument("--gait", choices=("motor-safe", "quintic"), default="motor-safe",
+                   help="'motor-safe' (default): cruise swing profile "
+                   "(zmpwalk.walking.gait_setup.SWING_RAMP) and a fixed-height rule that also keeps "
+                   "every joint target within its motor's speed limit where a height can; "
+                   "'quintic': the quintic swing and the knee-only rule (the default before)")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p.add_argument("--plot", default=None, type=output_file, metavar="PATH",
                    help="PNG plot to write")

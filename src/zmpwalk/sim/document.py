@@ -15,7 +15,7 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
     Keys: ``status``, ``message``, the walk (``robot``, ``step_length_m``, ``step_period_s``,
     ``duration_s``), ``sim_dt_s`` (the physics step used [s]), ``height_rule`` (``"fixed"``: the rule, ``"given"``: ``spec.height``,
     ``"learned"``: given by the model ``model_spec``), ``height_m`` ``[C, b1, b2, a1, a2]``,
-    ``foot_roll`` (toe-off and heel-strike used), ``gait`` (``"default"`` or ``"motor-safe"``),
+    ``foot_roll`` (toe-off and heel-strike used), ``gait`` (``"motor-safe"``, the default, or ``"quintic"``),
     every term of ``result`` under its own name, ``files`` (what was written), and
     ``height_model`` when ``model_spec`` is given. Non-finite values are None.
     """
@@ -32,7 +32,7 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
         "height_m": height_terms(spec).tolist(),
         "foot_roll": (spec.foot_roll if spec.foot_roll is not None
                       else foot_roll_default(spec.robot, spec.step_length, spec.step_period)),
-        "gait": "motor-safe" if spec.motor_safe else "default",
+        "gait": "motor-safe" if spec.motor_safe else "quintic",
         **result.terms,
         "files": files or {},
     }

@@ -19,7 +19,7 @@ import numpy as np
 from zmpwalk.errors import Infeasible, Unreachable
 from zmpwalk.gait import WalkPlan, build_timeline, plan_walk
 from zmpwalk.robot import Robot
-from zmpwalk.walking.gait_setup import robot_gait
+from zmpwalk.walking.gait_setup import MOTOR_SAFE_DEFAULT, robot_gait
 from zmpwalk.walking.multibody import MultibodyCorrection, correct_plan
 from zmpwalk.walking.targets import JointTargets, joint_targets, walk_height
 
@@ -44,7 +44,7 @@ def targets_for(robot: Robot, plan: WalkPlan, multibody: bool) -> PlannedWalk:
 
 
 def plan_speed(robot: Robot, step_length: float, step_period: float, terms,
-               duration: float, foot_roll: bool | None = None, motor_safe: bool = False) -> WalkPlan:
+               duration: float, foot_roll: bool | None = None, motor_safe: bool = MOTOR_SAFE_DEFAULT) -> WalkPlan:
     """The planned walk of ``robot`` at ``step_length`` [m] per ``step_period`` [s] with the
     Fourier height ``terms = (C, b1, b2, a1, a2)`` [m], from standing to standing in ``duration`` [s];
     ``foot_roll`` and ``motor_safe`` as in :func:`~zmpwalk.walking.gait_setup.robot_gait`.
@@ -62,7 +62,7 @@ def plan_speed(robot: Robot, step_length: float, step_period: float, terms,
 
 def plan_and_targets(robot: Robot, step_length: float, step_period: float, terms,
                      duration: float, multibody: bool = False,
-                     foot_roll: bool | None = None, motor_safe: bool = False) -> PlannedWalk:
+                     foot_roll: bool | None = None, motor_safe: bool = MOTOR_SAFE_DEFAULT) -> PlannedWalk:
     """:func:`plan_speed` and the whole-body IK of every control sample (:func:`targets_for`).
 
     ``multibody`` False (the default here) is the pendulum plan: the reach checks (the

@@ -16,14 +16,22 @@ DOUBLE_SUPPORT_RATIO = 0.1
 ZMP_OFFSET_X = 0.015
 #: ZMP reference offset towards the other foot in single support [m] (narrows the lateral sway).
 ZMP_INWARD_Y = 0.01
-#: Swing profile ramp per robot of the opt-in ``motor_safe`` gait (GaitParams.swing_ramp; the
-#: default gait keeps 0, the quintic smoothstep). With the speed-keeping fixed-height rule, before
+#: Swing profile ramp per robot of the ``motor_safe`` gait (GaitParams.swing_ramp; the quintic
+#: gait, ``motor_safe=False``, keeps 0, the quintic smoothstep). With the speed-keeping fixed-height rule, before
 #: issue 12's 1.25 ms physics step, 10 s walks of the 12 grid cells (benchmarks/bench_grid.py,
 #: walks = no fall and >= 95 % of the distance / targets within the speed limits) measured
 #: nao-v5: ramp 0 -> 8/5, 0.2 -> 8/8, 0.3 -> 6/6; nao-rcss3d: 0 -> 6/6, 0.1 -> 0/9, 0.2 -> 6/8,
 #: 0.3 -> 8/8, 0.4 -> 6/6. The open-loop walks are that sensitive to the swing's accelerations
 #: (peak 1.875 / ramp / (1 - ramp) times mean speed / swing time: 11.7 at 0.2, 20.8 at 0.1).
 SWING_RAMP = {"nao-v5": 0.2, "nao-rcss3d": 0.3}
+#: The default gait: True = the motor-safe gait (cruise swing :data:`SWING_RAMP` + the fixed-height
+#: rule's speed condition), False = the quintic swing and the knee-only rule. Chosen on the 1.25 ms
+#: physics (benchmarks/bench_grid.py, baseline fixed height, open loop, 10 s, 24 cells): the
+#: motor-safe gait walks 17/24 (no fall, >= 95 % of the distance; every cell the quintic walks,
+#: 15/24, plus nao-v5 0.14 m / 0.4 s and nao-rcss3d 0.10 m / 0.4 s), 16/24 with every joint target
+#: within its motor's speed limit (quintic: 11/24), peak over the planned cells 2.01 x vs 2.14 x.
+#: Every function with a ``motor_safe`` argument and :class:`~zmpwalk.walking.WalkSpec` default to it.
+MOTOR_SAFE_DEFAULT = True
 #: The gait fields that foot roll (``foot_roll=True``) sets: toe-off and heel-strike angles [rad],
 #: the fractions of the double support the rolls take, and a double support long enough for them.
 #: The rolls happen in double support, so their pitch rate is about 1.875 angle / (fraction x
@@ -45,7 +53,7 @@ def foot_roll_default(robot: Robot | str, step_length: float, step_period: float
 
 
 def robot_gait(robot: Robot, step_length: float, step_period: float, foot_roll: bool | None = None,
-               motor_safe: bool = False, **overrides) -> GaitParams:
+               motor_safe: bool = MOTOR_SAFE_DEFAULT, **overrides) -> GaitParams:
     """A :class:`GaitParams` for ``robot`` walking ``step_length`` [m] per ``step_period`` [s].
 
     * ``foot_spacing`` = the lateral distance of the two hip points (NAO V5: 0.100 m,
@@ -63,8 +71,8 @@ def robot_gait(robot: Robot, step_length: float, step_period: float, foot_roll: 
     * ``zmp_inward_y`` = :data:`ZMP_INWARD_Y`: narrows the lateral sway (at 0.8 s per step the
       CoM would otherwise swing within 3 mm of the foot line and the ankle-roll limit binds).
 
-    * ``swing_ramp`` = 0 (the quintic swing) or, with ``motor_safe``, :data:`SWING_RAMP` of the
-      robot (opt-in, off by default so that every documented number stays): the swing foot cruises at a lower peak
+    * ``swing_ramp`` = :data:`SWING_RAMP` of the robot with ``motor_safe`` (the default,
+      :data:`MOTOR_SAFE_DEFAULT`), or 0 (the quintic swing) without: the swing foot cruises at a lower peak
       speed than the quintic smoothstep's (1.25 / 1.43 x its mean instead of 1.875 x), which
       lowers the swing leg's peak joint speeds;
     * ``foot_roll``: True sets the :data:`FOOT_ROLL` fields (toe-off, heel-strike and their

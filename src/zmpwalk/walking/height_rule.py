@@ -1,8 +1,9 @@
 """The fixed walking height of the baseline walk (the rule every fixed-height number uses).
 
 Rule: **the highest constant CoM height at which the planned walk keeps both knees flexed by at
-least** :data:`FIXED_HEIGHT_KNEE_MARGIN` **at every control sample**. The opt-in ``motor_safe``
-gait (off by default: every documented number uses the knee rule) adds **and no joint target
+least** :data:`FIXED_HEIGHT_KNEE_MARGIN` **at every control sample**. The ``motor_safe`` gait
+(the default, :data:`~zmpwalk.walking.gait_setup.MOTOR_SAFE_DEFAULT`; ``motor_safe=False`` is
+the quintic gait with the knee rule alone) adds **and no joint target
 faster than its motor** (:data:`SPEED_LIMIT_FRACTION` of the speed limit; a lower walk bends the
 knees more, where a given change of leg length needs less knee motion). Where no height in the
 search keeps the speeds, the rule takes the probed height (every :data:`SCAN_STEP` of the search) with
@@ -29,7 +30,7 @@ import numpy as np
 from zmpwalk.errors import Infeasible, Unreachable
 from zmpwalk.robot import Robot, get_robot, static_com_height
 from zmpwalk.walking.chain import plan_and_targets
-from zmpwalk.walking.gait_setup import foot_roll_default
+from zmpwalk.walking.gait_setup import MOTOR_SAFE_DEFAULT, foot_roll_default
 from zmpwalk.walking.speed import target_speed_report
 
 #: Minimum knee flexion over the walk of the fixed-height rule [rad] (~17 deg).
@@ -114,11 +115,11 @@ def _fixed_height(name: str, step_length: float, step_period: float, duration: f
 def fixed_height(robot: Robot | str, step_length: float, step_period: float,
                  duration: float = 10.0, knee_margin: float = FIXED_HEIGHT_KNEE_MARGIN,
                  speed_limit_fraction: float | None = None,
-                 foot_roll: bool | None = None, motor_safe: bool = False) -> float:
+                 foot_roll: bool | None = None, motor_safe: bool = MOTOR_SAFE_DEFAULT) -> float:
     """The fixed walking CoM height [m] of the rule in the module docstring (within 0.2 mm).
 
     ``speed_limit_fraction``: None takes :data:`SPEED_LIMIT_FRACTION` with ``motor_safe`` and
-    ``inf`` (the motors' speeds ignored: the knee margin alone, the default rule) without;
+    ``inf`` (the motors' speeds ignored: the knee margin alone, the quintic gait's rule) without;
     ``foot_roll`` and ``motor_safe`` (cruise swing) as in
     :func:`~zmpwalk.walking.gait_setup.robot_gait`.
     """

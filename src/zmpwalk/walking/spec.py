@@ -20,6 +20,7 @@ from zmpwalk.gait.params import STEP_LENGTH_RANGE, STEP_PERIOD_RANGE
 from zmpwalk.limits import EPISODE_DURATION
 from zmpwalk.robot.registry import ROBOT_NAMES
 from zmpwalk.validate import check_choice, check_finite, check_range
+from zmpwalk.walking.gait_setup import MOTOR_SAFE_DEFAULT
 
 #: Accepted walk durations [s] (the planned walk; the simulator's prelude comes on top).
 DURATION_RANGE = EPISODE_DURATION
@@ -41,10 +42,11 @@ class WalkSpec:
             pendulum plan of before issue 10.
         foot_roll: toe-off and heel-strike on (True) or off (False); None: the default of
             :func:`zmpwalk.walking.gait_setup.foot_roll_default`.
-        motor_safe: opt-in gait that keeps joint targets within the motors' speed limits where it
+        motor_safe: the gait that keeps joint targets within the motors' speed limits where it
             can: the cruise swing profile (:data:`~zmpwalk.walking.gait_setup.SWING_RAMP`) and the
-            fixed-height rule's speed condition; False (default): the quintic swing and the
-            knee-only rule every documented number was measured with.
+            fixed-height rule's speed condition; the default
+            (:data:`~zmpwalk.walking.gait_setup.MOTOR_SAFE_DEFAULT`, True); False: the quintic
+            swing and the knee-only rule (``zmpwalk walk --gait quintic``).
     """
 
     robot: str
@@ -54,7 +56,7 @@ class WalkSpec:
     duration: float = 10.0
     multibody: bool = True
     foot_roll: bool | None = None
-    motor_safe: bool = False
+    motor_safe: bool = MOTOR_SAFE_DEFAULT
 
     def __post_init__(self) -> None:
         check_choice("robot", self.robot, ROBOT_NAMES)
