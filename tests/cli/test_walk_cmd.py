@@ -277,3 +277,27 @@ def test_gait_motor_safe_and_foot_roll_options(capsys):
     assert rep["height_m"][0] != safe["height_m"][0]
     assert main([*args, "--foot-roll", "on"]) == 0
     assert _strict_json(capsys.readouterr().out)["foot_roll"] is True
+
+
+def test_gait_param_option(capsys):
+    """``--gait-param NAME=VALUE`` (repeatable) sets the walk's gait parameters, reported under
+    ``gait_params``; the default document has no such key; bad input is one line, exit 2."""
+    from zmpwalk.walking import fixed_height
+
+    args = ["walk", "--robot", "nao-v5", "--step-length", "0.10", "--step-period", "0.6",
+            "--duration", "4", "--height", "rule", "--feedback", "off", "--json"]
+    assert main([*args, "--gait-param", "swing_height=0.01", "--gait-param=double_support_ratio=0.05"]) == 0
+    rep = _strict_json(capsys.readouterr().out)
+    assert rep["gait_params"] == {"double_support_ratio": 0.05, "swing_height": 0.01}
+    assert rep["height_m"][0] == fixed_height("nao-v5", 0.10, 0.6, 4.0, gait_params=(
+        ("double_support_ratio", 0.05), ("swing_height", 0.01)))
+    for bad, needle in ((["--gait-param", "swing_height"], "is not NAME=VALUE"),
+                        (["--gait-param", "step_length=0.1"], "'step_length' is not a valid choice"),
+                        (["--gait-param", "double_support_ratio=0.01"],
+                         "double_support_ratio = 0.01 is out of range")):
+        assert main([*args, *bad]) == 2
+        err = capsys.readouterr().err
+        assert needle in err and err.count("\n") == 1, err
+    code = main(["walk", "--robot", "nao-v5", "--schedule", "0:0.06,0.6; 2:0.1,0.6", "--duration", "4",
+                 "--feedback", "off", "--gait-param", "swing_height=0.01"])
+    assert code == 2 and "--gait-param is for constant-speed walks" in capsys.readouterr().err

@@ -124,6 +124,20 @@ def schedule_arg(text: str):
         raise argparse.ArgumentTypeError(str(exc)) from None
 
 
+def gait_param_arg(text: str) -> tuple[str, float]:
+    """argparse type of ``--gait-param``: ``NAME=VALUE`` (a GaitParams field of
+    :data:`zmpwalk.walking.gait_setup.GAIT_PARAM_NAMES`, SI units)."""
+    from zmpwalk.walking.spec import check_gait_params
+
+    name, sep, value = text.partition("=")
+    if not sep:
+        raise argparse.ArgumentTypeError(f"{text!r} is not NAME=VALUE, e.g. toe_off_angle=0.25")
+    try:
+        return check_gait_params([(name.strip(), value.strip())])[0]
+    except InvalidParameter as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
 def size_arg(text: str) -> tuple[int, int]:
     """argparse type of ``--video-size``: ``WIDTHxHEIGHT`` in pixels, in the valid range."""
     from zmpwalk.validate import check_video_size
@@ -196,6 +210,12 @@ def register(subparsers) -> None:
                    "(zmpwalk.walking.gait_setup.SWING_RAMP) and a fixed-height rule that also keeps "
                    "every joint target within its motor's speed limit where a height can; "
                    "'quintic': the quintic swing and the knee-only rule (the default before)")
+    p.add_argument("--gait-param", type=gait_param_arg, action="append", default=None,
+                   metavar="NAME=VALUE",
+                   help="replace one gait parameter of the robot's gait (repeatable; opt-in "
+                   "studies): swing_height [m], double_support_ratio, swing_ramp, zmp_offset_x [m], "
+                   "toe_off_angle / heel_strike_angle [rad] (with --foot-roll on), toe_off_fraction, "
+                   "heel_strike_fraction, zmp_travel_x [m]")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p.add_argument("--plot", default=None, type=output_file, metavar="PATH",
                    help="PNG plot to write")
@@ -332,6 +352,9 @@ def run(args: argparse.Namespace) -> int:
         if args.step_length is not None or args.step_period is not None:
             raise InvalidParameter("--schedule replaces --step-length and --step-period; "
                                    "expected one or the other")
+        if args.gait_param:
+            raise InvalidParameter("--gait-param is for constant-speed walks; expected no "
+                                   "--gait-param with --schedule")
         if args.sim_dt is not None:
             raise InvalidParameter("--sim-dt applies to constant-speed walks; expected no "
                                    "--sim-dt with --schedule")
@@ -347,7 +370,8 @@ def run(args: argparse.Namespace) -> int:
                     height if rule == "given" else None, args.duration,
                     multibody=args.multibody == "on",
                     foot_roll={"auto": None, "on": True, "off": False}[args.foot_roll],
-                    motor_safe=args.gait == "motor-safe")
+                    motor_safe=args.gait == "motor-safe",
+                    gait_params=tuple(args.gait_param or ()))
     what = f"{spec.robot} at {spec.step_length:g} m / {spec.step_period:g} s"
     for q in args.push:
         if q.t >= spec.duration:

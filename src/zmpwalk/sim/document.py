@@ -15,7 +15,8 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
     Keys: ``status``, ``message``, the walk (``robot``, ``step_length_m``, ``step_period_s``,
     ``duration_s``), ``sim_dt_s`` (the physics step used [s]), ``height_rule`` (``"fixed"``: the rule, ``"given"``: ``spec.height``,
     ``"learned"``: given by the model ``model_spec``), ``height_m`` ``[C, b1, b2, a1, a2]``,
-    ``foot_roll`` (toe-off and heel-strike used), ``gait`` (``"motor-safe"``, the default, or ``"quintic"``),
+    ``foot_roll`` (toe-off and heel-strike used), ``gait_params`` (only when the walk sets
+    any, :attr:`~zmpwalk.walking.WalkSpec.gait_params`), ``gait`` (``"motor-safe"``, the default, or ``"quintic"``),
     every term of ``result`` under its own name, ``files`` (what was written), and
     ``height_model`` when ``model_spec`` is given. Non-finite values are None.
     """
@@ -36,6 +37,8 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
         **result.terms,
         "files": files or {},
     }
+    if spec.gait_params:  # only when given: the default document keeps its keys
+        report["gait_params"] = dict(spec.gait_params)
     if model_spec is not None:
         report["height_model"] = model_spec
     return json_safe(report)

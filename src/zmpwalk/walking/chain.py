@@ -44,16 +44,18 @@ def targets_for(robot: Robot, plan: WalkPlan, multibody: bool) -> PlannedWalk:
 
 
 def plan_speed(robot: Robot, step_length: float, step_period: float, terms,
-               duration: float, foot_roll: bool | None = None, motor_safe: bool = MOTOR_SAFE_DEFAULT) -> WalkPlan:
+               duration: float, foot_roll: bool | None = None, motor_safe: bool = MOTOR_SAFE_DEFAULT,
+               gait_params=()) -> WalkPlan:
     """The planned walk of ``robot`` at ``step_length`` [m] per ``step_period`` [s] with the
     Fourier height ``terms = (C, b1, b2, a1, a2)`` [m], from standing to standing in ``duration`` [s];
-    ``foot_roll`` and ``motor_safe`` as in :func:`~zmpwalk.walking.gait_setup.robot_gait`.
+    ``foot_roll`` and ``motor_safe`` as in :func:`~zmpwalk.walking.gait_setup.robot_gait`;
+    ``gait_params``: ``(name, value)`` pairs replacing GaitParams fields (``WalkSpec.gait_params``).
 
     Raises:
         InvalidParameter: a malformed walk (e.g. too short for one step).
         Infeasible: a height with ``z <= 0`` or ``g + zdd <= 0``.
     """
-    gait = robot_gait(robot, step_length, step_period, foot_roll, motor_safe)
+    gait = robot_gait(robot, step_length, step_period, foot_roll, motor_safe, **dict(gait_params))
     seq = gait.steps_for(duration)
     last_landing = build_timeline(seq, duration).footsteps[-1].t_land
     height = walk_height(np.asarray(terms, float), step_period, gait.first_step_time, last_landing)
@@ -62,20 +64,21 @@ def plan_speed(robot: Robot, step_length: float, step_period: float, terms,
 
 def plan_and_targets(robot: Robot, step_length: float, step_period: float, terms,
                      duration: float, multibody: bool = False,
-                     foot_roll: bool | None = None, motor_safe: bool = MOTOR_SAFE_DEFAULT) -> PlannedWalk:
+                     foot_roll: bool | None = None, motor_safe: bool = MOTOR_SAFE_DEFAULT,
+                     gait_params=()) -> PlannedWalk:
     """:func:`plan_speed` and the whole-body IK of every control sample (:func:`targets_for`).
 
     ``multibody`` False (the default here) is the pendulum plan: the reach checks (the
     fixed-height rule, :func:`in_reach`) use it; a walk's episode follows
     :attr:`~zmpwalk.walking.WalkSpec.multibody` (:func:`~zmpwalk.walking.prepare_walk`).
-    ``foot_roll`` and ``motor_safe`` as in :func:`~zmpwalk.walking.gait_setup.robot_gait`.
+    ``foot_roll``, ``motor_safe`` and ``gait_params`` as in :func:`plan_speed`.
 
     Raises:
         Unreachable: a foot target out of reach or a joint limit violated.
         Infeasible: an infeasible height or a CoM placement that did not converge.
     """
     return targets_for(robot, plan_speed(robot, step_length, step_period, terms, duration, foot_roll,
-                                         motor_safe), multibody)
+                                         motor_safe, gait_params), multibody)
 
 
 def in_reach(robot: Robot, step_length: float, step_period: float, terms,

@@ -32,6 +32,12 @@ SWING_RAMP = {"nao-v5": 0.2, "nao-rcss3d": 0.3}
 #: within its motor's speed limit (quintic: 11/24), peak over the planned cells 2.01 x vs 2.14 x.
 #: Every function with a ``motor_safe`` argument and :class:`~zmpwalk.walking.WalkSpec` default to it.
 MOTOR_SAFE_DEFAULT = True
+#: GaitParams fields a walk may set explicitly (``WalkSpec.gait_params``, ``zmpwalk walk
+#: --gait-param NAME=VALUE``; opt-in studies of the swing timing, double support and foot roll:
+#: they replace the robot's values after the gait and foot-roll presets).
+GAIT_PARAM_NAMES = ("swing_height", "double_support_ratio", "swing_ramp", "zmp_offset_x",
+                    "toe_off_angle", "heel_strike_angle", "toe_off_fraction", "heel_strike_fraction",
+                    "zmp_travel_x")
 #: The gait fields that foot roll (``foot_roll=True``) sets: toe-off and heel-strike angles [rad],
 #: the fractions of the double support the rolls take, and a double support long enough for them.
 #: The rolls happen in double support, so their pitch rate is about 1.875 angle / (fraction x

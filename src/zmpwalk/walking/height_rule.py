@@ -56,12 +56,13 @@ def min_knee_flexion(robot: Robot, q: np.ndarray) -> float:
 
 
 def _probe(robot: Robot, step_length: float, step_period: float, height: float,
-           duration: float, foot_roll: bool, motor_safe: bool) -> tuple[float, float]:
+           duration: float, foot_roll: bool, motor_safe: bool, gait_params=()) -> tuple[float, float]:
     """(smallest knee flexion [rad], peak joint-target speed over its limit [-]) of the walk at
     ``height``; (-1, inf) when it cannot be planned."""
     try:
         walk = plan_and_targets(robot, step_length, step_period, (height, 0.0, 0.0, 0.0, 0.0),
-                                duration, foot_roll=foot_roll, motor_safe=motor_safe)
+                                duration, foot_roll=foot_roll, motor_safe=motor_safe,
+                                gait_params=gait_params)
     except (Unreachable, Infeasible):
         return -1.0, float("inf")
     tg = walk.targets
@@ -88,14 +89,16 @@ def _search(ok, top: float, what: str) -> float:
 
 @functools.lru_cache(maxsize=256)
 def _fixed_height(name: str, step_length: float, step_period: float, duration: float,
-                  margin: float, speed: float, foot_roll: bool, motor_safe: bool) -> float:
+                  margin: float, speed: float, foot_roll: bool, motor_safe: bool,
+                  gait_params: tuple = ()) -> float:
     robot = get_robot(name)
     top = float(static_com_height(robot, step_length, SCAN_START_KNEE)) + SCAN_START_ABOVE
     cache: dict[float, tuple[float, float]] = {}
 
     def probe(h):
         if h not in cache:
-            cache[h] = _probe(robot, step_length, step_period, h, duration, foot_roll, motor_safe)
+            cache[h] = _probe(robot, step_length, step_period, h, duration, foot_roll, motor_safe,
+                              gait_params)
         return cache[h]
 
     knee_what = (f"keeps the walk in reach, within the joint limits and the knees flexed by {margin:g} rad "
@@ -115,13 +118,15 @@ def _fixed_height(name: str, step_length: float, step_period: float, duration: f
 def fixed_height(robot: Robot | str, step_length: float, step_period: float,
                  duration: float = 10.0, knee_margin: float = FIXED_HEIGHT_KNEE_MARGIN,
                  speed_limit_fraction: float | None = None,
-                 foot_roll: bool | None = None, motor_safe: bool = MOTOR_SAFE_DEFAULT) -> float:
+                 foot_roll: bool | None = None, motor_safe: bool = MOTOR_SAFE_DEFAULT,
+                 gait_params=()) -> float:
     """The fixed walking CoM height [m] of the rule in the module docstring (within 0.2 mm).
 
     ``speed_limit_fraction``: None takes :data:`SPEED_LIMIT_FRACTION` with ``motor_safe`` and
     ``inf`` (the motors' speeds ignored: the knee margin alone, the quintic gait's rule) without;
     ``foot_roll`` and ``motor_safe`` (cruise swing) as in
-    :func:`~zmpwalk.walking.gait_setup.robot_gait`.
+    :func:`~zmpwalk.walking.gait_setup.robot_gait`; ``gait_params`` as in
+    :func:`~zmpwalk.walking.chain.plan_speed`.
     """
     name = robot if isinstance(robot, str) else robot.name
     if speed_limit_fraction is None:
@@ -130,4 +135,4 @@ def fixed_height(robot: Robot | str, step_length: float, step_period: float,
         foot_roll = foot_roll_default(name, step_length, step_period)
     return _fixed_height(name, float(step_length), float(step_period), float(duration),
                          float(knee_margin), float(speed_limit_fraction), bool(foot_roll),
-                         bool(motor_safe))
+                         bool(motor_safe), tuple(gait_params))

@@ -20,7 +20,7 @@ from zmpwalk.gait.params import STEP_LENGTH_RANGE, STEP_PERIOD_RANGE
 from zmpwalk.limits import EPISODE_DURATION
 from zmpwalk.robot.registry import ROBOT_NAMES
 from zmpwalk.validate import check_choice, check_finite, check_range
-from zmpwalk.walking.gait_setup import MOTOR_SAFE_DEFAULT
+from zmpwalk.walking.gait_setup import GAIT_PARAM_NAMES, MOTOR_SAFE_DEFAULT
 
 #: Accepted walk durations [s] (the planned walk; the simulator's prelude comes on top).
 DURATION_RANGE = EPISODE_DURATION
@@ -47,6 +47,11 @@ class WalkSpec:
             fixed-height rule's speed condition; the default
             (:data:`~zmpwalk.walking.gait_setup.MOTOR_SAFE_DEFAULT`, True); False: the quintic
             swing and the knee-only rule (``zmpwalk walk --gait quintic``).
+        gait_params: ``(name, value)`` pairs (or a mapping) replacing fields of the robot's
+            :class:`~zmpwalk.gait.GaitParams` after the gait and foot-roll presets, names from
+            :data:`~zmpwalk.walking.gait_setup.GAIT_PARAM_NAMES` (SI units: m, rad, fractions);
+            opt-in studies, empty by default (stored sorted by name). Checked against the
+            GaitParams ranges when the walk is planned.
     """
 
     robot: str
@@ -57,6 +62,7 @@ class WalkSpec:
     multibody: bool = True
     foot_roll: bool | None = None
     motor_safe: bool = MOTOR_SAFE_DEFAULT
+    gait_params: tuple[tuple[str, float], ...] = ()
 
     def __post_init__(self) -> None:
         check_choice("robot", self.robot, ROBOT_NAMES)
@@ -83,3 +89,20 @@ class WalkSpec:
         if not isinstance(self.motor_safe, bool | np.bool_):
             raise InvalidParameter(f"motor_safe = {self.motor_safe!r}; expected True or False")
         s(self, "motor_safe", bool(self.motor_safe))
+        s(self, "gait_params", check_gait_params(self.gait_params))
+
+
+def check_gait_params(params) -> tuple[tuple[str, float], ...]:
+    """``params`` (a mapping or ``(name, value)`` pairs) as a sorted tuple of pairs, each name in
+    :data:`~zmpwalk.walking.gait_setup.GAIT_PARAM_NAMES` (once) and each value finite."""
+    items = list(params.items()) if isinstance(params, dict) else list(params)
+    out = {}
+    for item in items:
+        if not isinstance(item, tuple | list) or len(item) != 2:
+            raise InvalidParameter(f"gait_params item {item!r}; expected a (name, value) pair")
+        name, value = item
+        check_choice("gait parameter", name, GAIT_PARAM_NAMES)
+        if name in out:
+            raise InvalidParameter(f"gait parameter {name} is given twice")
+        out[name] = check_finite(name, value)
+    return tuple(sorted(out.items()))

@@ -50,14 +50,16 @@ def height_terms(spec: WalkSpec) -> np.ndarray:
     if spec.height is not None:
         return np.array(spec.height)
     C = fixed_height(spec.robot, spec.step_length, spec.step_period, spec.duration,
-                     foot_roll=spec.foot_roll, motor_safe=spec.motor_safe)
+                     foot_roll=spec.foot_roll, motor_safe=spec.motor_safe,
+                     gait_params=spec.gait_params)
     return np.array([C, 0.0, 0.0, 0.0, 0.0])
 
 
 def plan_spec(spec: WalkSpec) -> WalkPlan:
     """The planned walk of ``spec`` (no IK; raises InvalidParameter / Infeasible)."""
     return plan_speed(get_robot(spec.robot), spec.step_length, spec.step_period,
-                      height_terms(spec), spec.duration, spec.foot_roll, spec.motor_safe)
+                      height_terms(spec), spec.duration, spec.foot_roll, spec.motor_safe,
+                      spec.gait_params)
 
 
 def prepare_walk(spec: WalkSpec) -> PreparedWalk:
@@ -69,5 +71,6 @@ def prepare_walk(spec: WalkSpec) -> PreparedWalk:
     """
     height = height_terms(spec)
     walk = plan_and_targets(get_robot(spec.robot), spec.step_length, spec.step_period, height,
-                            spec.duration, spec.multibody, spec.foot_roll, spec.motor_safe)
+                            spec.duration, spec.multibody, spec.foot_roll, spec.motor_safe,
+                            spec.gait_params)
     return PreparedWalk(spec, height, walk.plan, walk.targets, walk.correction)
