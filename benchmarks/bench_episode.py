@@ -20,6 +20,10 @@ batch: the 8 walks x 4 pushes, +-30 N sagittal / +-20 N lateral for 0.05 s at 3 
 * ``feedback_ratio_cpu``: the same quotient of process CPU seconds (all threads). At nthread 1 it
   is the load-robust form of the ratio (another process's load stretches wall time, not the CPU
   time of this one); at nthread 2 it counts both threads' work, not the wall time.
+* ``nthread1_cpu_split``: within the nthread 1 feedback run, the CPU seconds inside the
+  ``mujoco.rollout`` calls, the CPU microseconds per call outside them (controller, sensor reads,
+  state copies, stop rule, references, measurement: everything that is not physics) and
+  total / inside: the load-robust profile of one control period.
 * ``episodes_per_s_per_core``: B / wall time / nthread for feedback on and off.
 * ``open_loop`` (B = 8 only): ``overhead_ratio`` = ``run_episodes(specs, nthread=2)`` (planning,
   IK, servo inputs, rollout, measurement) / bare rollout with zero control;
@@ -31,7 +35,7 @@ batch: the 8 walks x 4 pushes, +-30 N sagittal / +-20 N lateral for 0.05 s at 3 
 
 The 1-minute load average is printed: other processes on the cores skew the nthread 2 numbers.
 Usage: ``python benchmarks/bench_episode.py [--robot nao-v5] [--duration 10] [--repeats 2]
-[--batches 8,32] [--before REV]``.
+[--batches 8,32] [--before REV] [--gait quintic|motor-safe]``.
 """
 
 from __future__ import annotations
@@ -71,7 +75,8 @@ def worker(args) -> dict:
     from zmpwalk.sim.episode import _initial_state, prepare, prepare_targets, run_episodes, simulate
     from zmpwalk.walking import WalkSpec, prepare_walk
 
-    specs = [WalkSpec(args.robot, L, T, duration=args.duration) for L, T in GRID]
+    specs = [WalkSpec(args.robot, L, T, duration=args.duration, motor_safe=args.gait == "motor-safe")
+             for L, T in GRID]
     prepared = [prepare(s) for s in specs]  # fills the fixed-height cache
     sm = prepared[0].sm
     times: dict[str, float] = {}
@@ -83,6 +88,18 @@ def worker(args) -> dict:
     def bare(key: str, n: int, control) -> None:
         init = np.repeat(_initial_state(args.robot)[None], len(control), axis=0)
         job(key, rollout.rollout, sm.model, datas[n] if n > 1 else datas[1][0], init, control)
+
+    inside = [0.0, 0]  # CPU seconds of this thread inside Rollout.rollout, calls
+
+    def counted(self, *a, _orig=rollout.Rollout.rollout, **kw):
+        c0 = time.thread_time()
+        try:
+            return _orig(self, *a, **kw)
+        finally:
+            inside[0] += time.thread_time() - c0
+            inside[1] += 1
+
+    rollout.Rollout.rollout = counted  # the stepper's calls (both trees step through this class)
 
     def clear_refs() -> None:
         getattr(fb, "_REFERENCES", {}).clear()  # the before tree has no cache
@@ -102,8 +119,14 @@ def worker(args) -> dict:
             bare(f"B{B}_bare_same{n}", n, u)
             for mode in ("on", "off"):
                 clear_refs()
+                inside[:] = [0.0, 0]
                 job(f"B{B}_feedback_{mode}{n}", fb.simulate_feedback, eps, feedback=mode == "on",
                     pushes=pushes, nthread=n)
+                if n == 1:  # all work on this thread: the CPU split between physics and the rest
+                    times[f"B{B}_feedback_{mode}1_in_rollout_cpu"] = inside[0]
+                    times[f"B{B}_feedback_{mode}1_outside_rollout_cpu_per_call_us"] = (
+                        1e6 * (times[f"B{B}_feedback_{mode}1_cpu"] - inside[0]) / max(1, inside[1]))
+                    times[f"B{B}_feedback_{mode}1_rollout_calls"] = inside[1]
             job(f"B{B}_feedback_on_refs_cached{n}", fb.simulate_feedback, eps, feedback=True,
                 pushes=pushes, nthread=n)  # the references of the run above
             if B == len(prepared):
@@ -130,7 +153,7 @@ def _tree(rev: str, into: Path) -> Path:
 def _round(src: Path, args) -> dict:
     env = {**os.environ, "PYTHONPATH": str(src)}
     cmd = [sys.executable, __file__, "--worker", "--robot", args.robot, "--duration",
-           str(args.duration), "--batches", ",".join(map(str, args.batches))]
+           str(args.duration), "--batches", ",".join(map(str, args.batches)), "--gait", args.gait]
     out = subprocess.run(cmd, env=env, check=True, capture_output=True, text=True).stdout
     return json.loads(out.strip().splitlines()[-1])
 
@@ -152,6 +175,12 @@ def _summary(best: dict, batches) -> dict:
                     best[f"B{B}_feedback_{mode}{n}_cpu"] / best[f"B{B}_bare_same{n}_cpu"])
                 row["feedback_s"][f"{mode}_nthread{n}"] = t
                 row["episodes_per_s_per_core"][f"{mode}_nthread{n}"] = B / t / n
+        row["nthread1_cpu_split"] = {mode: {
+            "in_rollout_cpu_s": best[f"B{B}_feedback_{mode}1_in_rollout_cpu"],
+            "outside_rollout_cpu_us_per_call": best[f"B{B}_feedback_{mode}1_outside_rollout_cpu_per_call_us"],
+            "rollout_calls": best[f"B{B}_feedback_{mode}1_rollout_calls"],
+            "total_over_in_rollout": best[f"B{B}_feedback_{mode}1_cpu"]
+            / best[f"B{B}_feedback_{mode}1_in_rollout_cpu"]} for mode in ("on", "off")}
         out[f"batch_{B}"] = row
     if f"B{len(GRID)}_bare_zero2" in best:
         B = len(GRID)
@@ -189,6 +218,9 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=2)
     ap.add_argument("--batches", type=lambda s: [int(x) for x in s.split(",")], default=[8, 32])
     ap.add_argument("--before", default=BEFORE, help="git revision of the 'before' tree")
+    ap.add_argument("--gait", choices=("quintic", "motor-safe"), default="quintic",
+                    help="swing profile of the walks (quintic: the same walks in both trees; the "
+                         "motor-safe default came after the before revision)")
     ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.worker:
@@ -208,6 +240,7 @@ def main() -> None:
         "batches": args.batches,
         "repeats": args.repeats,
         "before_rev": args.before,
+        "gait": args.gait,
         "cpu_count": os.cpu_count(),
         "load_average_1min_at_start": load_start,
         "load_average_1min_at_end": os.getloadavg()[0],
