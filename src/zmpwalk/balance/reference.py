@@ -30,7 +30,7 @@ import numpy as np
 
 from zmpwalk.gait import WalkPlan
 from zmpwalk.robot import Robot, rot_z
-from zmpwalk.robot.kinematics import com_sum, forward_kinematics, site_pose
+from zmpwalk.robot.kinematics import axis_rotation, com_sum, forward_kinematics, site_pose
 from zmpwalk.robot.whole_body import solve_legs
 
 GRAVITY = 9.81
@@ -138,7 +138,10 @@ def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
     legs = np.array(sorted(robot.tree.joint(j) for side in ("left", "right")
                            for j in c.LEG_JOINTS[side]))
     com_t, foot_t, J_com, J_foot = _jacobians(robot, q, legs)
-    R_l, R_r = rot_z(s.left_yaw), rot_z(s.right_yaw)
+    # the planned foot poses the IK solved (yaw and the toe-off / heel-strike pitch)
+    y_axis = np.array([0.0, 1.0, 0.0])
+    R_l = rot_z(s.left_yaw) @ axis_rotation(y_axis, np.asarray(s.left_pitch, float))
+    R_r = rot_z(s.right_yaw) @ axis_rotation(y_axis, np.asarray(s.right_pitch, float))
     hyp = np.zeros(n) if robot.shared_hip_yaw_pitch else None
     base = p_world_torso + com_t  # world CoM (torso upright)
     dq_dcom = None
@@ -149,14 +152,15 @@ def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
             shift = np.zeros(3)
             shift[k] = H_P
             qs = solve_legs(robot, p_world_torso + shift, np.eye(3), s.left_pos, R_l, s.right_pos,
-                            R_r, q_upper=q, hip_yaw_pitch=hyp).q
+                            R_r, q_upper=q, hip_yaw_pitch=hyp, check_limits=False).q
             dq[:, :, k] = (qs - q) / H_P
             dc[:, :, k] = ((p_world_torso + shift + _com(robot, qs) - base)[:, :2]) / H_P
         dq_dcom = dq @ np.linalg.inv(dc)
     up = np.array([0.0, 0.0, H_P])
     dq_dfoot = np.stack([
         (solve_legs(robot, p_world_torso, np.eye(3), s.left_pos + (side == 0) * up, R_l,
-                    s.right_pos + (side == 1) * up, R_r, q_upper=q, hip_yaw_pitch=hyp).q - q) / H_P
+                    s.right_pos + (side == 1) * up, R_r, q_upper=q, hip_yaw_pitch=hyp,
+                    check_limits=False).q - q) / H_P
         for side in (0, 1)], axis=2)
     z = s.com_pos[:, 2] - 0.5 * (s.left_pos[:, 2] + s.right_pos[:, 2])
     return BalanceReference(

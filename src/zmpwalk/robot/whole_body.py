@@ -74,7 +74,8 @@ def _feet_in_torso(p_t, R_t, feet):
     return out
 
 
-def _solve_torso_frame(robot: Robot, feet_t, q: np.ndarray, hip_yaw_pitch) -> LegsSolution:
+def _solve_torso_frame(robot: Robot, feet_t, q: np.ndarray, hip_yaw_pitch,
+                       check_limits: bool = True) -> LegsSolution:
     n = q.shape[0]
     legs = [robot.legs[s] for s in SIDES]
     if robot.shared_hip_yaw_pitch:
@@ -83,11 +84,12 @@ def _solve_torso_frame(robot: Robot, feet_t, q: np.ndarray, hip_yaw_pitch) -> Le
             q0 = 0.5 * (exact[0] + exact[1])
         else:
             q0 = check_array_finite("hip_yaw_pitch", np.broadcast_to(np.asarray(hip_yaw_pitch, float), (n,)))
-        sols = [solve_leg_unchecked(leg, p, R, q0) for leg, (p, R) in zip(legs, feet_t, strict=True)]
+        sols = [solve_leg_unchecked(leg, p, R, q0, check_limits)
+                for leg, (p, R) in zip(legs, feet_t, strict=True)]
     else:
         if hip_yaw_pitch is not None:
             raise InvalidParameter(f"{robot.name} has independent HipYawPitch joints; hip_yaw_pitch must be None")
-        sols = [solve_leg_yaw_free(leg, p, R) for leg, (p, R) in zip(legs, feet_t, strict=True)]
+        sols = [solve_leg_yaw_free(leg, p, R, check_limits) for leg, (p, R) in zip(legs, feet_t, strict=True)]
     for leg, sol in zip(legs, sols, strict=True):
         q[:, leg.joint_index] = sol.q
     return LegsSolution(
@@ -114,6 +116,7 @@ def solve_legs(
     R_world_rfoot,
     q_upper=None,
     hip_yaw_pitch=None,
+    check_limits: bool = True,
 ) -> LegsSolution:
     """Full joint vector for N torso and foot poses (see the module docstring for HipYawPitch).
 
@@ -125,11 +128,14 @@ def solve_legs(
         q_upper: (J,) or (N, J) joint vector supplying the head/arm angles; default the
             constants' ``UPPER_BODY_POSE``.
         hip_yaw_pitch: nao-v5 only: imposed shared angle (N,) or scalar [rad]; default the mean.
+        check_limits: raise :class:`~zmpwalk.robot.ik.JointLimitError` outside the joint ranges
+            (False: the exact solution beyond them, e.g. for finite-difference derivatives).
     """
     n, feet = _inputs(p_world_lfoot, R_world_lfoot, p_world_rfoot, R_world_rfoot)
     p_t = as_points("p_world_torso", p_world_torso, n)
     R_t = as_rotations("R_world_torso", R_world_torso, n)
-    return _solve_torso_frame(robot, _feet_in_torso(p_t, R_t, feet), _upper(robot, q_upper, n), hip_yaw_pitch)
+    return _solve_torso_frame(robot, _feet_in_torso(p_t, R_t, feet), _upper(robot, q_upper, n), hip_yaw_pitch,
+                              check_limits)
 
 
 @dataclass(frozen=True)
