@@ -7,7 +7,8 @@ Two ways ``balance_reference`` used to raise or mislead, measured before the fix
   nao-v5 0.10 m / 0.6 s (flat samples: 18.5 rad/m), and at nao-v5 0.18 m / 0.6 s with a 0.25 rad
   toe-off the flat-foot solve left the ankle range (``--feedback on`` exited);
 * the +1 mm solves checked the joint ranges, so a plan 0.1 mrad inside a range raised
-  (nao-rcss3d 0.14 m / 0.4 s at 0.2441 m, the motor-safe gait: LAnklePitch -1.30912 rad vs -1.309).
+  (nao-rcss3d 0.14 m / 0.4 s at 0.2381 m, the motor-safe gait: LAnklePitch -1.30912 rad vs -1.309
+  at sample 1726; measured on main 6c99cee before the fix).
 """
 
 import numpy as np
@@ -49,7 +50,7 @@ def test_solve_legs_can_return_angles_past_a_range():
 
 
 def test_a_plan_at_the_ankle_limit_gets_its_references():
-    spec = WalkSpec("nao-rcss3d", 0.14, 0.4, height=(0.2440809124025296, 0, 0, 0, 0), motor_safe=True)
+    spec = WalkSpec("nao-rcss3d", 0.14, 0.4, height=(0.2380809124025296, 0, 0, 0, 0), motor_safe=True)
     p = prepare_walk(spec)
     ref = balance_reference(get_robot("nao-rcss3d"), p.plan, p.targets.q, p.targets.p_world_torso,
                             com_shift=False)
