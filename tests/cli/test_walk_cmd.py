@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from zmpwalk.cli.main import main
+from zmpwalk.generalize import load_model
 from zmpwalk.jsonsafe import json_safe
 
 #: Key names the issue fixes for ``--json`` (plus the runner's other terms).
@@ -138,9 +139,9 @@ def test_help_says_how_to_pass_a_negative_height(capsys):
 
 # --- issue 7: --height learned and --schedule -------------------------------------------------
 
-V5_REGION = (r"the convex hull of the learned speeds \(0\.06 m, 0\.4 s\), \(0\.1 m, 0\.4 s\), "
-             r"\(0\.14 m, 0\.6 s\), \(0\.14 m, 0\.8 s\), \(0\.06 m, 0\.8 s\) \(step length "
-             r"0\.06\.\.0\.14 m, period 0\.4\.\.0\.8 s\)")
+# The region is the shipped table's (it changes when the tables are regenerated); the speed
+# outside it is a 0.18 m step, which neither robot's table holds.
+V5_REGION = re.escape(load_model("nao-v5").region.describe())
 SCHED = ["walk", "--robot", "nao-v5", "--schedule"]
 
 
@@ -187,9 +188,9 @@ def test_scheduled_walk_json_plot_video(tmp_path, monkeypatch, capsys):
 @pytest.mark.parametrize(
     "args,pattern",
     [
-        (["walk", "--robot", "nao-v5", "--step-length", "0.14", "--step-period", "0.4",
+        (["walk", "--robot", "nao-v5", "--step-length", "0.18", "--step-period", "0.6",
           "--height", "learned"],
-         r"speed \(0\.14 m, 0\.4 s\) is outside the region the nao-v5 learned heights support; "
+         r"speed \(0\.18 m, 0\.6 s\) is outside the region the nao-v5 learned heights support; "
          r"expected a speed inside " + V5_REGION + "$"),
         ([*SCHED, "0:0.06,0.6; 4:0.1"],
          r"argument --schedule: schedule entry 2 '4:0\.1' is not T:L,P \(time \[s\]: step length "
@@ -200,8 +201,8 @@ def test_scheduled_walk_json_plot_video(tmp_path, monkeypatch, capsys):
         ([*SCHED, "2:0.06,0.6"],
          r"argument --schedule: schedule entry 1 '2:0\.06,0\.6' starts at 2 s; expected the first "
          r"command at 0 s$"),
-        ([*SCHED, "0:0.06,0.6; 4:0.14,0.4"],
-         r"speed \(0\.14 m, 0\.4 s\) is outside the region the nao-v5 learned heights support; "
+        ([*SCHED, "0:0.06,0.6; 4:0.18,0.6"],
+         r"speed \(0\.18 m, 0\.6 s\) is outside the region the nao-v5 learned heights support; "
          r"expected a speed inside " + V5_REGION + "$"),
         ([*SCHED, "0:0.06,0.6; 4:0.1,0.6; 4.5:0.12,0.8"],
          r"the command at 4 s \(0\.1 m, 0\.6 s\) gets 1 step before the command at 4\.5 s; "
