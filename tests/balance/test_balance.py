@@ -43,7 +43,7 @@ def test_jacobians_match_finite_differences(walk):
 
 def test_on_the_plan_the_estimate_is_the_planned_com(walk):
     robot, w, ref = walk
-    ctl = BalanceController([ref], _geometry(robot), BalanceGains(), 0.005)
+    ctl = BalanceController([ref], _geometry(robot), BalanceGains(step=None), 0.005)
     i = 40  # standing, both feet loaded equally
     touch = np.full((1, 2, 4), 6.5)
     s = Sensors(R=np.eye(3)[None], gyro=np.zeros((1, 3)), q=ref.q[i][None], touch=touch)
@@ -60,7 +60,7 @@ def test_on_the_plan_the_estimate_is_the_planned_com(walk):
 def test_ankle_admittance_signs(walk):
     robot, w, ref = walk
     geo = _geometry(robot)
-    ctl = BalanceController([ref], geo, BalanceGains(), 0.005)
+    ctl = BalanceController([ref], geo, BalanceGains(step=None), 0.005)
     i = np.flatnonzero(ref.support == 1)[5]  # left single support
     touch = np.zeros((1, 2, 4))
     touch[0, 0, 2:] = 25.0  # all load on the left heel: the CoP is behind the desired one
@@ -69,7 +69,7 @@ def test_ankle_admittance_signs(walk):
     pitch, roll = geo.ankle[0]
     assert out[0, pitch] > 0  # toes pressed: the CoP moves forward
     touch[0, 0] = [25.0, 0.0, 25.0, 0.0]  # all on the left edge of the left sole
-    ctl2 = BalanceController([ref], geo, BalanceGains(), 0.005)
+    ctl2 = BalanceController([ref], geo, BalanceGains(step=None), 0.005)
     out = ctl2.step(i, np.array([0]), Sensors(R=np.eye(3)[None], gyro=np.zeros((1, 3)),
                                                 q=ref.q[i][None], touch=touch))
     assert out[0, roll] > 0  # the left edge lifted: the CoP moves right, towards the target
@@ -77,7 +77,7 @@ def test_ankle_admittance_signs(walk):
 
 def test_force_difference_raises_the_overloaded_foot(walk):
     robot, w, ref = walk
-    ctl = BalanceController([ref], _geometry(robot), BalanceGains(force_diff=0.001), 0.005)
+    ctl = BalanceController([ref], _geometry(robot), BalanceGains(force_diff=0.001, step=None), 0.005)
     i = 40  # standing: the desired split is near even
     touch = np.zeros((1, 2, 4))
     touch[0, 0] = 10.0  # left 40 N, right 12 N

@@ -17,6 +17,7 @@ def test_pushed_walk_with_feedback_reports_the_push(capsys):
     rep = json.loads(capsys.readouterr().out)
     assert rc == 0 and rep["status"] == "ok"
     assert rep["feedback"] is True and rep["mass_scale"] == 1.1 and rep["friction"] == 0.5
+    assert rep["capture_step"] is True and rep["capture_steps"] >= 0 and rep["max_step_offset_m"] >= 0.0
     assert rep["pushes"] == [{"t_s": 2.5, "force_N": [30.0, 0.0, 0.0], "duration_s": 0.05,
                               "impulse_Ns": pytest.approx(1.5)}]
     assert rep["fallen"] is False and rep["time_to_fall_s"] == pytest.approx(4.0)
@@ -39,6 +40,8 @@ def test_feedback_off_table_lists_the_push(capsys):
     (["--mass-scale", "3"], r"mass scale = 3 is out of range; expected 0\.5 <= K <= 2"),
     (["--mass-scale", "nan"], r"argument --mass-scale: 'nan' is not finite"),
     (["--friction", "0"], r"friction = 0 is out of range; expected 0\.05 <= MU <= 2"),
+    (["--feedback", "off", "--capture-step", "on"],
+     r"--capture-step on is part of the balance feedback; expected --feedback on with it"),
     (["--feedback", "maybe"], r"argument --feedback: invalid choice: 'maybe' \(choose from 'on', 'off'\)"),
 ])
 def test_bad_values_exit_2_with_one_line(capsys, extra, message):

@@ -4,6 +4,7 @@ closer, and gives identical numbers on any thread count."""
 import numpy as np
 import pytest
 
+from zmpwalk.balance import BalanceGains
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.sim import feedback
 from zmpwalk.sim.disturbance import Push
@@ -81,3 +82,18 @@ def test_references_are_built_once_per_episode_and_leave_with_it():
 def test_mismatched_inputs_are_named(walk):
     with pytest.raises(InvalidParameter, match=r"^2 push lists and 1 models for 1 episodes; expected one each$"):
         simulate_feedback([walk], pushes=[(), ()])
+
+
+def test_capture_stepping_holds_a_lateral_push_the_ankles_cannot():
+    """nao-rcss3d 0.10 m / 0.8 s, 5 s walk at its baseline height (274.8 mm): 1 N s to the right
+    0.2 s into the left single support (towards the swinging foot). Measured: the ankle laws alone
+    fall; with the capture-point stepping the right foot lands 50 mm further out (the reach limit)
+    and the walk stays up."""
+    p = prepare(WalkSpec("nao-rcss3d", 0.10, 0.8, height=(0.2748, 0.0, 0.0, 0.0, 0.0), duration=5.0))
+    t = [f.t_land for f in p.plan.footsteps if f.t_land >= 2.0][0] + 0.2
+    push = [[Push(t, (0.0, -20.0, 0.0), 0.05)]]
+    ankles = simulate_feedback([p], gains=BalanceGains(step=None), pushes=push, until_s=t + 2.0)[0]
+    stepping = simulate_feedback([p], pushes=push, until_s=t + 2.0)[0]
+    assert ankles.terms["fallen"] and "capture_steps" not in ankles.terms
+    assert not stepping.terms["fallen"] and stepping.terms["capture_steps"] >= 1
+    assert 0.03 < stepping.terms["max_step_offset_m"] <= np.hypot(0.05, 0.05) + 1e-9  # in the reach box

@@ -33,6 +33,12 @@ simulator's CoM. Control period ``dt`` = 5 ms (the NAO's DCM runs at 10-12 ms). 
    relative to the torso) follows ``dz' = K_f ((F_l - F_r) - (F_l* - F_r*)) - dz / T_z``, applied
    as ``+-dz / 2`` through ``dq_dfoot``: a foot that carries too much is raised.
 
+6. Capture-point step adjustment (``gains.step``, :mod:`zmpwalk.balance.stepping`): where the
+   measured DCM leaves what the stance sole's CoP can hold, the swinging foot is moved towards
+   the DCM predicted at its landing, and the ZMP / DCM / CoM reference above is re-planned around
+   the moved footholds (the CoM part realised through ``dq_dcom``). Every law above then uses the
+   re-planned reference and the moved feet.
+
 Positive ankle pitch presses the toes (moves the CoP forward), positive ankle roll lifts the
 sole's left edge (moves the CoP right): hence the signs.
 """
@@ -44,6 +50,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from zmpwalk.balance import stepping as st
 from zmpwalk.balance.reference import BalanceReference
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.robot import Robot
@@ -62,6 +69,7 @@ class BalanceGains:
         min_load: load share for a foot to count as loaded [-]. margin: sole margin [m].
         min_force: total sole force below which the robot is airborne [N].
         force_diff: K_f [m / (N s)]. force_leak: T_z [s]. max_dz: leg-length limit [m].
+        step: the capture-point step law's parameters (law 6), None for no stepping.
     """
 
     k_dcm: float = 2.0
@@ -80,6 +88,7 @@ class BalanceGains:
     force_diff: float = 0.0005
     force_leak: float = 1.0
     max_dz: float = 0.015
+    step: st.StepGains | None = st.StepGains()
 
     def __post_init__(self) -> None:
         check_range("k_dcm", self.k_dcm, 1.0, 20.0, "", lo_open=True)
@@ -109,13 +118,15 @@ class Sensors:
 @dataclass(frozen=True)
 class Geometry:
     """Foot geometry of the robot: touch-zone corners ``points (2, 4, 2)`` [m] in the foot frame
-    and the sole box ``lo (2,)``, ``hi (2,)`` [m] (x back/front, y right/left, both feet), and the
-    hinge indices of the ankle pitch/roll joints ``ankle (2, 2)`` (foot, [pitch, roll])."""
+    and the sole box ``lo (2,)``, ``hi (2,)`` [m] (x back/front, y right/left, both feet), the
+    hinge indices of the ankle pitch/roll joints ``ankle (2, 2)`` (foot, [pitch, roll]) and the
+    hinge ranges ``joint_range (J, 2)`` [rad]."""
 
     points: np.ndarray
     lo: np.ndarray
     hi: np.ndarray
     ankle: np.ndarray
+    joint_range: np.ndarray
 
 
 @functools.cache
@@ -127,7 +138,7 @@ def foot_geometry(robot: Robot) -> Geometry:
     hi = np.array([[c.SOLE_FRONT, c.SOLE_OUTER], [c.SOLE_FRONT, c.SOLE_INNER]])
     ankle = np.array([[robot.tree.joint(c.LEG_JOINTS[s][4]), robot.tree.joint(c.LEG_JOINTS[s][5])]
                       for s in ("left", "right")])
-    return Geometry(points, lo, hi, ankle)
+    return Geometry(points, lo, hi, ankle, np.asarray(robot.tree.joint_range, float))
 
 
 def batch_rows(active: np.ndarray) -> slice | np.ndarray:
@@ -169,9 +180,11 @@ class BalanceController:
         self.identity = bool((self.which == np.arange(len(refs))).all())
         keys = ["q", "com_t", "foot_t", "J_com", "J_foot", "dq_dfoot", "com", "com_vel", "zmp", "feet",
                 "omega", "support"]
-        if gains.max_shift > 0.0:  # only the CoM-shift law reads dq_dcom
+        replan = gains.step is not None and gains.step.replan
+        if gains.max_shift > 0.0 or replan:  # the CoM-shift law and the re-planned CoM read dq_dcom
             if any(r.dq_dcom is None for r in order):
-                raise InvalidParameter("max_shift > 0 needs references built with com_shift=True")
+                raise InvalidParameter("max_shift > 0 or a re-planning step law needs references "
+                                       "built with com_shift=True")
             keys.append("dq_dcom")
         self.ref = {k: np.ascontiguousarray(np.stack([getattr(r, k) for r in order], axis=1))
                     for k in keys}
@@ -187,6 +200,7 @@ class BalanceController:
         self._sign = np.array([1.0, -1.0])
         self._lo = geometry.lo + gains.margin
         self._hi = geometry.hi - gains.margin
+        self.stepper = None if gains.step is None else _Stepper(order, self.which, gains, geometry, dt)
 
     def _sample(self, i: int, a: np.ndarray, rows: slice | np.ndarray) -> dict[str, np.ndarray]:
         """Sample ``i`` of the references of the active episodes, (b, ...) contiguous arrays."""
@@ -199,6 +213,8 @@ class BalanceController:
         g, dt, a = self.g, self.dt, np.asarray(active)
         rows = batch_rows(a)
         r = self._sample(i, a, rows)
+        if self.stepper is not None:  # 6. the reference re-planned around the moved footholds
+            self.stepper.replan(i, a, r)
         dq = s.q - r["q"]
         c_t = r["com_t"] + np.einsum("bkj,bj->bk", r["J_com"], dq)
         f_t = r["foot_t"] + np.einsum("bfkj,bj->bfk", r["J_foot"], dq)
@@ -221,6 +237,8 @@ class BalanceController:
         dc = c - r["com"][:, :2]
         e = dc + (vel - r["com_vel"][:, :2]) / om
         dp = g.k_dcm * e  # p_d - p_ref
+        if self.stepper is not None:  # 6. move the swinging foot (used from this period on)
+            self.stepper.adjust(i, a, r, e, w)
         # 2. CoM shift through the pendulum with the desired ZMP (with max_shift 0, the default,
         # the shift is clamped to zero every period: skipped, it adds nothing to the output)
         shift = None
@@ -280,5 +298,87 @@ class BalanceController:
         out = np.einsum("bjk,bk->bj", r["dq_dfoot"], 0.5 * dz[:, None] * self._sign)
         if shift is not None:
             out = np.einsum("bjk,bk->bj", r["dq_dcom"], shift) + out
+        if self.stepper is not None:
+            out += self.stepper.joints(a, r)
         out[:, self._ankle_cols] += ank_out.reshape(len(a), 4)  # four distinct hinges
+        return out
+
+
+class _Stepper:
+    """State and arithmetic of law 6 (:mod:`zmpwalk.balance.stepping`) for the controller's batch:
+    foot offsets ``off`` (B, 2, 2) [m] and the re-planned CoM shift ``dcom`` (B, 2) [m], plus what
+    the walks did (``max_offset`` (B,) [m], ``adjusted`` (B,) landings with an offset > 1 mm)."""
+
+    def __init__(self, order: list[BalanceReference], which: np.ndarray, gains: BalanceGains,
+                 geometry: Geometry, dt: float) -> None:
+        if any(r.step is None for r in order):
+            raise InvalidParameter("capture-point stepping needs balance_reference(..., stepping=True)")
+        self.g, self.sg, self.geo, self.dt, self.which = gains, gains.step, geometry, dt, which
+        self.ref = {k: np.stack([getattr(r.step, k) for r in order]) for k in (
+            "swing", "tau", "share", "A", "A_land", "dq_dxy")}
+        B = len(which)
+        self.off = np.zeros((B, 2, 2))
+        self.dcom = np.zeros((B, 2))
+        self.max_offset = np.zeros(B)
+        self.adjusted = np.zeros(B, int)
+        self.prev_swing = np.full(B, -1)
+        self.s: dict = {}
+
+    def replan(self, i: int, a: np.ndarray, r: dict) -> None:
+        """Shift the sample's references ``r`` (in place) to the moved footholds."""
+        s = self.s = {k: v[self.which[a], i] for k, v in self.ref.items()}
+        off = self.off[a]
+        feet = r["feet"].copy()
+        feet[:, :, :2] += off
+        r["feet"] = feet
+        if self.sg.replan:
+            om = r["omega"][:, None]
+            dxi = np.einsum("bf,bfk->bk", s["A"], off)
+            dcom = self.dcom[a]
+            vel = om * (dxi - dcom)
+            r["zmp"] = r["zmp"] + np.einsum("bf,bfk->bk", s["share"], off)
+            com, com_vel = r["com"].copy(), r["com_vel"].copy()
+            com[:, :2] += dcom
+            com_vel[:, :2] += vel
+            r["com"], r["com_vel"] = com, com_vel
+            self.dcom[a] = dcom + self.dt * vel
+
+    def adjust(self, i: int, a: np.ndarray, r: dict, e: np.ndarray, w: np.ndarray) -> None:
+        """Move the swinging feet of the active episodes by the step law, given the DCM error
+        ``e`` (b, 2) against the re-planned reference and the load shares ``w`` (b, 2)."""
+        g, sg, s = self.g, self.sg, self.s
+        sw = s["swing"]
+        rows = np.arange(len(a))
+        swing = sw >= 0
+        f = np.where(swing, sw, 0)
+        stance = 1 - f
+        off = self.off[a]
+        own = off[rows, f]  # (b, 2) the swinging foot's offset
+        e_plain = e + (s["A"][rows, f][:, None] * own if sg.replan else 0.0)
+        foot = r["feet"][rows, stance, :2]
+        c_hi = np.maximum(foot + self.geo.hi[stance] - g.margin - r["zmp"], 0.0)
+        c_lo = np.maximum(r["zmp"] - (foot + self.geo.lo[stance] + g.margin), 0.0)
+        e_land = st.landing_error(e_plain, c_lo, c_hi, r["omega"], s["tau"], g.k_dcm)
+        target = st.target_offset(e_land, s["A_land"], f, sg)
+        new = st.rate_limit(own, target, sg.max_speed * self.dt)
+        move = swing & (s["tau"] > sg.freeze) & (w[rows, f] < g.min_load)
+        # joint ranges: a move that takes a swing-leg hinge within joint_margin of its end is not made
+        dq = np.einsum("bjk,bk->bj", s["dq_dxy"][rows, :, f], new - own)
+        q = r["q"] + np.einsum("bjfk,bfk->bj", s["dq_dxy"], off) + dq
+        lo, hi = self.geo.joint_range[:, 0] + sg.joint_margin, self.geo.joint_range[:, 1] - sg.joint_margin
+        bad = (((q < lo) & (dq < 0)) | ((q > hi) & (dq > 0))).any(axis=1)
+        move &= ~bad
+        off[rows[move], f[move]] = new[move]
+        landed = (self.prev_swing[a] >= 0) & (sw != self.prev_swing[a])
+        prev = np.maximum(self.prev_swing[a], 0)
+        self.adjusted[a] += landed & (np.linalg.norm(off[rows, prev], axis=1) > 1e-3)
+        self.prev_swing[a] = sw
+        self.off[a] = off
+        self.max_offset[a] = np.maximum(self.max_offset[a], np.linalg.norm(off, axis=2).max(axis=1))
+
+    def joints(self, a: np.ndarray, r: dict) -> np.ndarray:
+        """Hinge offsets (b, J) realising the foot offsets and the re-planned CoM shift."""
+        out = np.einsum("bjfk,bfk->bj", self.s["dq_dxy"], self.off[a])
+        if self.sg.replan:
+            out += np.einsum("bjk,bk->bj", r["dq_dcom"], self.dcom[a])
         return out

@@ -20,6 +20,10 @@ For every control sample ``i`` of the plan (N of them), with the planned hinge a
   the foot-force difference control.
 * the plan's CoM (position, velocity), ZMP, feet and support phase, and the pendulum frequency
   ``omega = sqrt(g / (z_com - z_sole))`` [1/s].
+* with ``stepping=True``, the capture-point step law's data (:mod:`zmpwalk.balance.stepping`):
+  ``dq_dxy[i]`` (J, 2, 2), the hinge motion that moves foot f by a unit horizontal vector (x, y)
+  relative to the upright torso (the leg's IK at the foot moved by 1 mm, the other foot fixed),
+  plus the support timing and DCM weights of :func:`~zmpwalk.balance.stepping.step_reference`.
 """
 
 from __future__ import annotations
@@ -28,6 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from zmpwalk.balance.stepping import StepReference, step_reference
 from zmpwalk.gait import WalkPlan
 from zmpwalk.robot import Robot, rot_z
 from zmpwalk.robot.kinematics import axis_rotation, com_sum, forward_kinematics, site_pose
@@ -50,6 +55,7 @@ class BalanceReference:
         com: (N, 3) planned CoM [m]; com_vel: (N, 3) [m/s]; zmp: (N, 2) [m]; feet: (N, 2, 3) [m].
         support: (N,) support codes (0 double, 1 left, 2 right). omega: (N,) [1/s].
         leg_hinges: (L,) hinge indices of the leg joints (the only ones the Jacobians cover).
+        step: the step law's data (``stepping=True``), else None.
     """
 
     q: np.ndarray
@@ -66,6 +72,7 @@ class BalanceReference:
     support: np.ndarray
     omega: np.ndarray
     leg_hinges: np.ndarray
+    step: StepReference | None = None
 
 
 def _jacobians(robot: Robot, q: np.ndarray, legs: np.ndarray):
@@ -125,11 +132,13 @@ def _com(robot: Robot, q: np.ndarray) -> np.ndarray:
 
 
 def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
-                      p_world_torso: np.ndarray, com_shift: bool = True) -> BalanceReference:
+                      p_world_torso: np.ndarray, com_shift: bool = True,
+                      stepping: bool = False) -> BalanceReference:
     """References of ``plan`` whose IK gave hinge angles ``q (N, J)`` at torso positions (N, 3).
 
     ``com_shift=False`` skips ``dq_dcom`` (two IK solves and CoM sums, about 40 % of the work),
-    which only the CoM-shift law uses (off at ``max_shift = 0``, the default).
+    which only the CoM-shift law and the stepping's re-planned CoM use. ``stepping`` adds the
+    capture-point step law's data (4 more leg IKs of the walk).
     """
     s = plan.samples()
     q = np.asarray(q, float)
@@ -163,9 +172,21 @@ def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
                     check_limits=False).q - q) / H_P
         for side in (0, 1)], axis=2)
     z = s.com_pos[:, 2] - 0.5 * (s.left_pos[:, 2] + s.right_pos[:, 2])
+    omega = np.sqrt(GRAVITY / z)
+    feet = np.stack([s.left_pos, s.right_pos], axis=1)
+    step = None
+    if stepping:
+        dq_dxy = np.zeros((n, J, 2, 2))
+        for f in range(2):
+            for k in range(2):
+                d = np.zeros(3)
+                d[k] = H_P
+                qs = solve_legs(robot, p_world_torso, np.eye(3), s.left_pos + (f == 0) * d, R_l,
+                                s.right_pos + (f == 1) * d, R_r, q_upper=q, hip_yaw_pitch=hyp).q
+                dq_dxy[:, :, f, k] = (qs - q) / H_P
+        step = step_reference(s.support, s.zmp, feet, omega, float(s.t[1] - s.t[0]), dq_dxy)
     return BalanceReference(
         q=q, com_t=com_t, foot_t=foot_t, J_com=J_com, J_foot=J_foot, dq_dcom=dq_dcom, dq_dfoot=dq_dfoot,
         com=s.com_pos, com_vel=s.com_vel, zmp=s.zmp,
-        feet=np.stack([s.left_pos, s.right_pos], axis=1), support=np.asarray(s.support),
-        omega=np.sqrt(GRAVITY / z), leg_hinges=legs,
+        feet=feet, support=np.asarray(s.support), omega=omega, leg_hinges=legs, step=step,
     )

@@ -39,10 +39,13 @@ Balance and disturbances (constant-speed walks): ``--feedback on|off`` switches 
 feedback (:mod:`zmpwalk.balance` on the batched stepper :mod:`zmpwalk.sim.feedback`; default
 :data:`DEFAULT_FEEDBACK`); ``--push "T:FX,FY,FZ:D; ..."`` applies forces [N] at the torso's CoM
 (world frame) from T [s] (counted from the start of the planned walk) for D [s];
-``--mass-scale K`` scales the torso's mass and inertia in the simulated model (0.5..2) and
+``--capture-step on|off`` (default on; with the feedback only) switches its capture-point step
+adjustment (:mod:`zmpwalk.balance.stepping`: footholds moved when the ankles cannot hold the
+DCM); ``--mass-scale K`` scales the torso's mass and inertia in the simulated model (0.5..2) and
 ``--friction MU`` sets the sole-floor sliding friction (0.05..2); the plan keeps the nominal robot.
 The ``--json`` object then also has ``feedback``, ``pushes`` (``t_s``, ``force_N``,
-``duration_s``, ``impulse_Ns``), ``mass_scale`` and ``friction``; ``fallen`` and
+``duration_s``, ``impulse_Ns``), ``capture_step``, ``mass_scale`` and ``friction`` (with the
+stepping also ``capture_steps``, the landings it moved, and ``max_step_offset_m``); ``fallen`` and
 ``time_to_fall_s`` say whether and when it fell (a walk through the stepper stops at the fall, so
 its energy terms cover the walk up to it). The baseline height (``--height fixed``) is searched
 open loop and undisturbed, so both feedback modes walk at the same height. ``--feedback off``
@@ -188,6 +191,9 @@ def register(subparsers) -> None:
     p.add_argument("--feedback", choices=("on", "off"), default=None,
                    help=f"balance feedback from the robot's sensors (default {DEFAULT_FEEDBACK}; "
                    "constant-speed walks only)")
+    p.add_argument("--capture-step", choices=("on", "off"), default=None,
+                   help="with --feedback on: move the next footholds when the ankles cannot hold "
+                   "the measured capture point (default on)")
     p.add_argument("--push", type=push_arg, default=(), metavar="T:FX,FY,FZ:D;...",
                    help="external forces [N] at the torso's CoM (world frame) from T [s] after the "
                    "walk's start for D [s], each |F| <= 500 N and 0 < D <= 10 s, e.g. "
@@ -378,6 +384,10 @@ def run(args: argparse.Namespace) -> int:
             raise InvalidParameter(f"push time = {q.t:g} s is out of range; expected 0 <= T < "
                                    f"{spec.duration:g} s (the walk's duration)")
     feedback = (args.feedback or DEFAULT_FEEDBACK) == "on"
+    if args.capture_step is not None and not feedback:
+        raise InvalidParameter(f"--capture-step {args.capture_step} is part of the balance feedback; "
+                               "expected --feedback on with it")
+    capture = feedback and args.capture_step != "off"
     variant = args.mass_scale != 1.0 or args.friction is not None
     if variant:
         from zmpwalk.sim.disturbance import check_variant
@@ -406,13 +416,15 @@ def run(args: argparse.Namespace) -> int:
     _check_video(args)
     with cannot_plan(what):
         if feedback or args.push or variant:
+            from zmpwalk.balance import BalanceGains
             from zmpwalk.sim.disturbance import model_variant
             from zmpwalk.sim.feedback import simulate_feedback
 
             p = episode.prepare(spec, extra.get("sim_dt"))
             models = [model_variant(p.sm, args.mass_scale, args.friction)] if variant else None
-            result = simulate_feedback([p], feedback=feedback, pushes=[args.push], models=models,
-                                       record=bool(args.plot or args.video))[0]
+            gains = BalanceGains() if capture else BalanceGains(step=None)
+            result = simulate_feedback([p], feedback=feedback, gains=gains, pushes=[args.push],
+                                       models=models, record=bool(args.plot or args.video))[0]
         else:
             result = episode.run_episode(spec, record=bool(args.plot or args.video), **extra)
 
@@ -427,7 +439,7 @@ def run(args: argparse.Namespace) -> int:
         report["height_rule"] = rule
     if baseline is not None:
         report["baseline_height"] = json_safe(baseline.as_dict())
-    report.update(feedback=feedback, pushes=[q.as_dict() for q in args.push],
+    report.update(feedback=feedback, capture_step=capture, pushes=[q.as_dict() for q in args.push],
                   mass_scale=args.mass_scale, friction=args.friction)
     print(json.dumps(report, allow_nan=False) if args.json else walk_table(report))
     return _finish(result)

@@ -93,16 +93,20 @@ class SensorReader:
 _REFERENCES: dict[int, BalanceReference] = {}
 
 
-def reference_of(p: PreparedEpisode, com_shift: bool = False) -> BalanceReference:
+def reference_of(p: PreparedEpisode, com_shift: bool = False, stepping: bool = False) -> BalanceReference:
     """The :func:`~zmpwalk.balance.balance_reference` of a prepared episode, computed once per
     episode object (a batch of pushed copies, a push sweep over several calls and repeated runs
-    of one walk share it); ``com_shift`` as there."""
+    of one walk share it); ``com_shift`` and ``stepping`` as there (a cached reference without a
+    part asked for is rebuilt with it, keeping the parts it had)."""
     key = id(p)
     cached = _REFERENCES.get(key)
-    if cached is None or (com_shift and cached.dq_dcom is None):
+    if cached is None or (com_shift and cached.dq_dcom is None) or (stepping and cached.step is None):
         if cached is None:
             weakref.finalize(p, _REFERENCES.pop, key, None)
-        cached = balance_reference(p.sm.robot, p.plan, p.targets.q, p.targets.p_world_torso, com_shift)
+        else:
+            com_shift, stepping = com_shift or cached.dq_dcom is not None, stepping or cached.step is not None
+        cached = balance_reference(p.sm.robot, p.plan, p.targets.q, p.targets.p_world_torso, com_shift,
+                                   stepping)
         _REFERENCES[key] = cached
     return cached
 
@@ -161,7 +165,8 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
     act_cols = [sm.robot.tree.joint(j) for j in sm.robot.constants.ACTUATOR_JOINTS.values()]
     frac = (np.arange(K) / K)[None, :, None]
     if feedback:
-        refs = [reference_of(p, gains.max_shift > 0.0) for p in prepared]
+        need_dcom = gains.max_shift > 0.0 or (gains.step is not None and gains.step.replan)
+        refs = [reference_of(p, need_dcom, gains.step is not None) for p in prepared]
         ctl = BalanceController(refs, foot_geometry(sm.robot), gains, sm.ctrl_dt)
         read = SensorReader(sm)
         n_walk = refs[0].q.shape[0]
@@ -215,5 +220,8 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
         if res.status == "ok":
             res.terms["feedback"] = bool(feedback)
             res.terms["pushes"] = [q.as_dict() for q in pushes[b]]
+            if feedback and ctl.stepper is not None:  # capture-point stepping (balance law 6)
+                res.terms["capture_steps"] = int(ctl.stepper.adjusted[b])
+                res.terms["max_step_offset_m"] = float(ctl.stepper.max_offset[b])
         out.append(res)
     return out
