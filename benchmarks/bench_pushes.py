@@ -15,10 +15,14 @@ cell and both feedback modes:
 * ``model_errors``: torso mass x0.9 and x1.1, sole friction 0.5: fallen or not.
 * ``max_impulse`` (``--max-impulse``, on the cells named by ``--impulse-cells``): the largest impulse
   on the ladder 0.5, 1.0, ... ``--impulse-top`` N s (force scaled, 0.05 s) survived at all 8
-  phases, per direction.
+  phases, per direction, with every smaller rung survived too; the ladder is climbed rung by rung
+  and a direction leaves it at its first fall (``--impulse-only`` skips the tables above).
+
+Modes (``--modes``, default ``off on``): ``off`` open loop, ``on`` the balance feedback as shipped
+(with the capture-point stepping), ``ankles`` the feedback without the stepping (law 6 off).
 
 The summary counts falls per table. Usage: ``python benchmarks/bench_pushes.py [--robots nao-v5]
-[--cells 0.06,0.6 0.10,0.8] [--max-impulse] [--nthread 2] [--out FILE]``. Episodes of one robot
+[--cells 0.06,0.6 0.10,0.8] [--modes off ankles on] [--max-impulse] [--nthread 2] [--out FILE]``. Episodes of one robot
 and one feedback mode run through the batched stepper in batches of 32.
 """
 
@@ -32,6 +36,7 @@ from dataclasses import replace
 import numpy as np
 
 from zmpwalk.atomic import atomic_write_text
+from zmpwalk.balance import BalanceGains
 from zmpwalk.jsonsafe import json_safe
 from zmpwalk.sim.baseline_height import baseline_height
 from zmpwalk.sim.disturbance import Push, model_variant
@@ -47,15 +52,20 @@ BATCH = 32  # episodes per stepper call (memory: ~25 MB each for 10 s)
 AFTER_PUSH = 3.0
 
 
-def _run(prepared, pushes=None, models=None, feedback=True, nthread=1):
+#: Feedback modes: name -> (feedback, gains).
+MODES = {"off": (False, None), "on": (True, BalanceGains()), "ankles": (True, BalanceGains(step=None))}
+
+
+def _run(prepared, pushes=None, models=None, mode="on", nthread=1):
     """Episodes in batches; pushed ones stop :data:`AFTER_PUSH` after their batch's last push."""
+    feedback, gains = MODES[mode]
     out = []
     for i in range(0, len(prepared), BATCH):
         sl = slice(i, i + BATCH)
         until = None
         if pushes is not None:
             until = max(p.t + p.duration for ps in pushes[sl] for p in ps) + AFTER_PUSH
-        out += simulate_feedback(prepared[sl], feedback=feedback, nthread=nthread,
+        out += simulate_feedback(prepared[sl], feedback=feedback, gains=gains, nthread=nthread,
                                  pushes=None if pushes is None else pushes[sl],
                                  models=None if models is None else models[sl], until_s=until)
     return out
@@ -84,19 +94,23 @@ def robot_tables(robot: str, cells, args) -> dict:
         specs.append(replace(EpisodeSpec(robot, L, T), height=(b.height, 0.0, 0.0, 0.0, 0.0)))
     prepared = [prepare(s) for s in specs]
     out: dict = {"cells": [], "walkable": []}
-    base = {fb: _run(prepared, feedback=fb, nthread=args.nthread) for fb in (False, True)}
-    walk_idx = [i for i, r in enumerate(base[False]) if not _fall(r)]
+    modes = ["off", *[m for m in args.modes if m != "off"]]  # walkable: the open-loop walk stays up
+    base = {m: _run(prepared, mode=m, nthread=args.nthread) for m in (modes if not args.impulse_only else ["off"])}
+    walk_idx = [i for i, r in enumerate(base["off"]) if not _fall(r)]
     for i, p in enumerate(prepared):
         row = {"step_length_m": p.spec.step_length, "step_period_s": p.spec.step_period,
                "height_m": p.spec.height[0], "walkable": i in walk_idx}
-        for fb in (False, True):
-            t = base[fb][i].terms
-            row["on" if fb else "off"] = {k: t.get(k) for k in (
+        for m, res in base.items():
+            t = res[i].terms
+            row[m] = {k: t.get(k) for k in (
                 "fallen", "time_to_fall_s", "zmp_rms_error_m", "cop_in_support_ss", "sum_tau2",
-                "distance_m")}
+                "distance_m", "capture_steps")}
         out["cells"].append(row)
     walk = [prepared[i] for i in walk_idx]
     out["walkable"] = [[p.spec.step_length, p.spec.step_period] for p in walk]
+    if args.impulse_only:
+        out["max_impulse"] = max_impulse(walk, args)
+        return out
     # pushes: cells x directions x phases, one call per feedback mode
     forces = {"+x": args.sagittal, "-x": args.sagittal, "+y": args.lateral, "-y": args.lateral}
     eps, pushes, keys = [], [], []
@@ -112,16 +126,15 @@ def robot_tables(robot: str, cells, args) -> dict:
                           ("friction_0.5", {"friction": 0.5})):
             mass.append((p, label, model_variant(p.sm, **kw)))
     out["pushes"], out["model_errors"] = {}, {}
-    for fb in (False, True):
-        mode = "on" if fb else "off"
-        res = _run(eps, pushes, feedback=fb, nthread=args.nthread)
+    for mode in args.modes:
+        res = _run(eps, pushes, mode=mode, nthread=args.nthread)
         table: dict = {}
         for (L, T, d, k), r in zip(keys, res, strict=True):
             cell = table.setdefault(f"{L:g}/{T:g}", {dd: [] for dd in DIRECTIONS})
             cell[d].append(k if _fall(r) else None)
         out["pushes"][mode] = {c: {d: [k for k in v if k is not None] for d, v in row.items()}
                                for c, row in table.items()}
-        res = _run([m[0] for m in mass], models=[m[2] for m in mass], feedback=fb, nthread=args.nthread)
+        res = _run([m[0] for m in mass], models=[m[2] for m in mass], mode=mode, nthread=args.nthread)
         me: dict = {}
         for (p, label, _), r in zip(mass, res, strict=True):
             me.setdefault(f"{p.spec.step_length:g}/{p.spec.step_period:g}", {})[label] = _fall(r)
@@ -132,38 +145,39 @@ def robot_tables(robot: str, cells, args) -> dict:
 
 
 def max_impulse(walk, args) -> dict:
-    """Largest ladder impulse survived at every phase, per cell, direction and feedback mode."""
+    """Largest ladder impulse survived at every phase (and every smaller rung), per cell, direction
+    and mode; each (cell, direction) climbs the ladder until its first fall."""
     chosen = [p for p in walk if f"{p.spec.step_length:g},{p.spec.step_period:g}" in args.impulse_cells]
     ladder = np.arange(0.5, args.impulse_top + 1e-9, 0.5)
     out: dict = {}
-    for fb in (False, True):
-        mode = "on" if fb else "off"
-        eps, pushes, keys = [], [], []
-        for p in chosen:
-            for d, v in DIRECTIONS.items():
-                for J in ladder:
-                    for ps in _pushes(p, J / args.push_duration, v, args.push_duration):
-                        eps.append(p)
-                        pushes.append(ps)
-                        keys.append((f"{p.spec.step_length:g}/{p.spec.step_period:g}", d, float(J)))
-        res = _run(eps, pushes, feedback=fb, nthread=args.nthread)
-        fell: dict = {}
-        for key, r in zip(keys, res, strict=True):
-            fell[key] = fell.get(key, False) or _fall(r)
-        table: dict = {}
-        for p in chosen:
-            c = f"{p.spec.step_length:g}/{p.spec.step_period:g}"
-            table[c] = {}
-            for d in DIRECTIONS:
-                ok = [J for J in ladder if not any(fell[(c, d, float(j))] for j in ladder if j <= J)]
-                table[c][d] = float(ok[-1]) if ok else 0.0
-        out[mode] = table
+    for mode in args.modes:
+        best = {(c, d): 0.0 for c in range(len(chosen)) for d in DIRECTIONS}
+        alive = list(best)
+        for J in ladder:
+            eps, pushes, keys = [], [], []
+            for c, d in alive:
+                for ps in _pushes(chosen[c], J / args.push_duration, DIRECTIONS[d], args.push_duration):
+                    eps.append(chosen[c])
+                    pushes.append(ps)
+                    keys.append((c, d))
+            res = _run(eps, pushes, mode=mode, nthread=args.nthread)
+            fell = {k: False for k in alive}
+            for k, r in zip(keys, res, strict=True):
+                fell[k] = fell[k] or _fall(r)
+            for k in alive:
+                if not fell[k]:
+                    best[k] = float(J)
+            alive = [k for k in alive if not fell[k]]
+            if not alive:
+                break
+        out[mode] = {f"{p.spec.step_length:g}/{p.spec.step_period:g}": {d: best[(c, d)] for d in DIRECTIONS}
+                     for c, p in enumerate(chosen)}
     return out
 
 
-def summary(tables: dict) -> dict:
+def summary(tables: dict, modes) -> dict:
     s: dict = {}
-    for mode in ("off", "on"):
+    for mode in modes:
         cells = [c for t in tables.values() for c in t["cells"] if c["walkable"]]
         push_falls = sum(len(v) for t in tables.values() for row in t["pushes"][mode].values()
                          for v in row.values())
@@ -189,7 +203,9 @@ def main() -> None:
     ap.add_argument("--sagittal", type=float, default=30.0, help="sagittal push force [N]")
     ap.add_argument("--lateral", type=float, default=20.0, help="lateral push force [N]")
     ap.add_argument("--push-duration", type=float, default=0.05, help="[s]")
+    ap.add_argument("--modes", nargs="+", default=["off", "on"], choices=sorted(MODES))
     ap.add_argument("--max-impulse", action="store_true", help="also the impulse ladder")
+    ap.add_argument("--impulse-only", action="store_true", help="only the impulse ladder")
     ap.add_argument("--impulse-cells", nargs="+", default=["0.1,0.6", "0.06,0.8"])
     ap.add_argument("--impulse-top", type=float, default=4.0, help="top of the ladder [N s]")
     ap.add_argument("--nthread", type=int, default=1)
@@ -207,8 +223,8 @@ def main() -> None:
             except Exception:  # noqa: BLE001 - out of reach / infeasible: not a grid cell that walks
                 continue
         tables[r] = robot_tables(r, ok, args)
-    doc = {"summary": summary(tables), "robots": tables, "wall_s": time.perf_counter() - t0,
-           "push_duration_s": args.push_duration, "sagittal_N": args.sagittal, "lateral_N": args.lateral}
+    doc = {"summary": {} if args.impulse_only else summary(tables, args.modes), "robots": tables, "wall_s": time.perf_counter() - t0,
+           "modes": args.modes, "push_duration_s": args.push_duration, "sagittal_N": args.sagittal, "lateral_N": args.lateral}
     text = json.dumps(json_safe(doc), indent=1, allow_nan=False)
     if args.out:
         atomic_write_text(args.out, text + "\n")

@@ -103,13 +103,13 @@ def _random_sensors(rng, ref, i, b):
     return Sensors(R=R, gyro=rng.normal(0.0, 0.2, (b, 3)), q=q, touch=touch)
 
 
-@pytest.mark.parametrize("gains", [BalanceGains(), BalanceGains(max_shift=0.02, gyro_pitch=0.01,
-                                                                 gyro_roll=0.01)])
+@pytest.mark.parametrize("gains", [BalanceGains(), BalanceGains(step=None),
+                                   BalanceGains(max_shift=0.02, gyro_pitch=0.01, gyro_roll=0.01)])
 def test_sub_batches_give_the_whole_batch_numbers(walk, gains):
     """Every episode's state is its own row: stepping disjoint parts of the batch (as after a
     fall, or one part per thread) gives the whole-batch numbers bit for bit."""
     robot, w, _ = walk
-    ref = balance_reference(robot, w.plan, w.targets.q, w.targets.p_world_torso)
+    ref = balance_reference(robot, w.plan, w.targets.q, w.targets.p_world_torso, stepping=True)
     geo = _geometry(robot)
     whole = BalanceController([ref] * 5, geo, gains, 0.005)
     parts = BalanceController([ref] * 5, geo, gains, 0.005)
@@ -125,6 +125,9 @@ def test_sub_batches_give_the_whole_batch_numbers(walk, gains):
         assert np.array_equal(a[3:4], mid)
     for k in ("vel", "ankle", "dz", "shift", "c_prev"):
         assert np.array_equal(getattr(whole, k), getattr(parts, k))
+    if gains.step is not None:
+        for k in ("off", "dcom", "adjusted", "max_offset"):
+            assert np.array_equal(getattr(whole.stepper, k), getattr(parts.stepper, k))
 
 
 def test_references_without_the_com_shift_equal_the_full_ones(walk):
@@ -133,6 +136,24 @@ def test_references_without_the_com_shift_equal_the_full_ones(walk):
     assert lean.dq_dcom is None and ref.dq_dcom is not None
     for k in ("q", "com_t", "foot_t", "J_com", "J_foot", "dq_dfoot", "com", "zmp", "omega"):
         assert np.array_equal(getattr(lean, k), getattr(ref, k))
-    with pytest.raises(InvalidParameter, match=r"^max_shift > 0 needs references built with com_shift=True$"):
-        BalanceController([lean], _geometry(robot), BalanceGains(max_shift=0.01), 0.005)
-    BalanceController([lean], _geometry(robot), BalanceGains(), 0.005)  # max_shift 0: fine
+    with pytest.raises(InvalidParameter, match=r"^max_shift > 0 or a re-planning step law needs "
+                       r"references built with com_shift=True$"):
+        BalanceController([lean], _geometry(robot), BalanceGains(max_shift=0.01, step=None), 0.005)
+    BalanceController([lean], _geometry(robot), BalanceGains(step=None), 0.005)  # max_shift 0: fine
+
+
+def test_stepping_references_supply_the_com_shift_ik(walk):
+    """Without the CoM-shift IK the stepping's references derive dq_dcom from the feet's
+    derivatives. Through the analytic Jacobians both it and the IK's own move the CoM by the unit
+    shift with both feet fixed, to first order: measured 1.2e-3 and 7e-4 (per unit) at most on
+    both robots; the two differ only in the redundant directions."""
+    robot, w, ref = walk
+    lean = balance_reference(robot, w.plan, w.targets.q, w.targets.p_world_torso, com_shift=False,
+                             stepping=True)
+    for dq in (ref.dq_dcom, lean.dq_dcom):
+        left = np.einsum("nkj,njc->nkc", ref.J_foot[:, 0], dq)[:, :2]  # torso-frame foot motion
+        right = np.einsum("nkj,njc->nkc", ref.J_foot[:, 1], dq)[:, :2]
+        torso = -left  # the left foot stays where it is in the world
+        com = torso + np.einsum("nkj,njc->nkc", ref.J_com, dq)[:, :2]
+        assert np.abs(com - np.eye(2)).max() < 3e-3
+        assert np.abs(torso + right).max() < 3e-3  # the right foot stays too

@@ -138,7 +138,10 @@ def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
 
     ``com_shift=False`` skips ``dq_dcom`` (two IK solves and CoM sums, about 40 % of the work),
     which only the CoM-shift law and the stepping's re-planned CoM use. ``stepping`` adds the
-    capture-point step law's data (4 more leg IKs of the walk).
+    capture-point step law's data (4 more leg IKs of the walk); with ``com_shift=False`` it then
+    supplies ``dq_dcom`` from those: moving the torso by ``d`` with the feet fixed moves both
+    feet by ``-d`` relative to it, and the CoM by ``d + J_com dq`` (agrees with the IK's
+    ``dq_dcom`` to 2 %, see the tests).
     """
     s = plan.samples()
     q = np.asarray(q, float)
@@ -185,6 +188,10 @@ def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
                                 s.right_pos + (f == 1) * d, R_r, q_upper=q, hip_yaw_pitch=hyp).q
                 dq_dxy[:, :, f, k] = (qs - q) / H_P
         step = step_reference(s.support, s.zmp, feet, omega, float(s.t[1] - s.t[0]), dq_dxy)
+        if dq_dcom is None:  # from the feet's derivatives: the torso moved by d = both feet by -d
+            dq_torso = -(dq_dxy[:, :, 0] + dq_dxy[:, :, 1])  # (N, J, 2)
+            dc_torso = np.eye(2) + J_com[:, :2] @ dq_torso  # CoM per torso shift (N, 2, 2)
+            dq_dcom = dq_torso @ np.linalg.inv(dc_torso)
     return BalanceReference(
         q=q, com_t=com_t, foot_t=foot_t, J_com=J_com, J_foot=J_foot, dq_dcom=dq_dcom, dq_dfoot=dq_dfoot,
         com=s.com_pos, com_vel=s.com_vel, zmp=s.zmp,

@@ -165,8 +165,7 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
     act_cols = [sm.robot.tree.joint(j) for j in sm.robot.constants.ACTUATOR_JOINTS.values()]
     frac = (np.arange(K) / K)[None, :, None]
     if feedback:
-        need_dcom = gains.max_shift > 0.0 or (gains.step is not None and gains.step.replan)
-        refs = [reference_of(p, need_dcom, gains.step is not None) for p in prepared]
+        refs = [reference_of(p, gains.max_shift > 0.0, gains.step is not None) for p in prepared]
         ctl = BalanceController(refs, foot_geometry(sm.robot), gains, sm.ctrl_dt)
         read = SensorReader(sm)
         n_walk = refs[0].q.shape[0]
