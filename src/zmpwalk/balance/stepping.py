@@ -68,7 +68,7 @@ class StepGains:
     max_out: float = 0.05
     max_in: float = 0.01
     max_speed: float = 0.5
-    freeze: float = 0.04
+    freeze: float = 0.1
     replan: bool = True
     joint_margin: float = 0.02
 
