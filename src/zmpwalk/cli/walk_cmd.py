@@ -44,8 +44,9 @@ adjustment (:mod:`zmpwalk.balance.stepping`: footholds moved when the ankles can
 DCM); ``--mass-scale K`` scales the torso's mass and inertia in the simulated model (0.5..2) and
 ``--friction MU`` sets the sole-floor sliding friction (0.05..2); the plan keeps the nominal robot.
 The ``--json`` object then also has ``feedback``, ``pushes`` (``t_s``, ``force_N``,
-``duration_s``, ``impulse_Ns``), ``capture_step``, ``mass_scale`` and ``friction`` (with the
-stepping also ``capture_steps``, the landings it moved, and ``max_step_offset_m``); ``fallen`` and
+``duration_s``, ``impulse_Ns``), ``mass_scale`` and ``friction``, with the feedback
+``capture_step`` (and with the stepping ``capture_steps``, the landings it moved, and
+``max_step_offset_m``); ``fallen`` and
 ``time_to_fall_s`` say whether and when it fell (a walk through the stepper stops at the fall, so
 its energy terms cover the walk up to it). The baseline height (``--height fixed``) is searched
 open loop and undisturbed, so both feedback modes walk at the same height. ``--feedback off``
@@ -439,7 +440,9 @@ def run(args: argparse.Namespace) -> int:
         report["height_rule"] = rule
     if baseline is not None:
         report["baseline_height"] = json_safe(baseline.as_dict())
-    report.update(feedback=feedback, capture_step=capture, pushes=[q.as_dict() for q in args.push],
+    report.update(feedback=feedback, pushes=[q.as_dict() for q in args.push],
                   mass_scale=args.mass_scale, friction=args.friction)
+    if feedback:  # the open-loop document stays as it was
+        report["capture_step"] = capture
     print(json.dumps(report, allow_nan=False) if args.json else walk_table(report))
     return _finish(result)
