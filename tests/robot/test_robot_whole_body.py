@@ -132,3 +132,23 @@ def test_per_sample_arm_poses_are_honoured():
     default = place_com(robot, com, pl, Rl, pr, Rr, tol=1e-7)
     shift = res.p_world_torso[:, 2] - default.p_world_torso[:, 2]
     assert shift[0] < -0.01 and abs(shift[-1]) < 0.001  # left arm raised: the torso goes down
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_unchecked_legs_return_the_angles_beyond_a_limit(name):
+    """check_limits=False (finite-difference derivatives at a limit, zmpwalk.balance.reference)
+    gives the IK's own angles where the checked solve raises JointLimitError; in range both agree."""
+    from zmpwalk.robot.ik import JointLimitError
+
+    robot = get_robot(name)
+    com, pl, Rl, pr, Rr = walking_poses(robot, np.random.default_rng(5), 20)
+    torso = place_com(robot, com, pl, Rl, pr, Rr).p_world_torso  # poses within the ranges
+    ok = solve_legs(robot, torso, np.eye(3), pl, Rl, pr, Rr)
+    same = solve_legs(robot, torso, np.eye(3), pl, Rl, pr, Rr, check_limits=False)
+    assert np.array_equal(ok.q, same.q)
+    low = torso - [0.0, 0.0, 0.08]  # crouched: the knees bend past their range
+    with pytest.raises(JointLimitError):
+        solve_legs(robot, low, np.eye(3), pl, Rl, pr, Rr)
+    q = solve_legs(robot, low, np.eye(3), pl, Rl, pr, Rr, check_limits=False).q
+    lo, hi = robot.tree.joint_range[:, 0], robot.tree.joint_range[:, 1]
+    assert ((q < lo - 1e-6) | (q > hi + 1e-6)).any()

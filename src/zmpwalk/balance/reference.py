@@ -185,7 +185,7 @@ def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
                 d = np.zeros(3)
                 d[k] = H_P
                 qs = solve_legs(robot, p_world_torso, np.eye(3), s.left_pos + (f == 0) * d, R_l,
-                                s.right_pos + (f == 1) * d, R_r, q_upper=q, hip_yaw_pitch=hyp).q
+                                s.right_pos + (f == 1) * d, R_r, q_upper=q, hip_yaw_pitch=hyp, check_limits=False).q
                 dq_dxy[:, :, f, k] = (qs - q) / H_P
         step = step_reference(s.support, s.zmp, feet, omega, float(s.t[1] - s.t[0]), dq_dxy)
         if dq_dcom is None:  # from the feet's derivatives: the torso moved by d = both feet by -d
