@@ -61,6 +61,9 @@ def register(subparsers) -> None:
     p.add_argument("--feedback", choices=("on", "off"), default="off",
                    help="balance feedback from the robot's sensors in every trial (default off: "
                    "open loop, as the paper)")
+    p.add_argument("--cpg-floor", choices=("on", "off"), default="on",
+                   help="keep the CPG's height at or above the lowest point of either speed's "
+                   "Fourier height (default on; off: the raw CPG output; abrupt/latched unchanged)")
     p.add_argument("--json", action="store_true", help="print the full result as JSON")
     p.add_argument("--plot", default=None, type=output_file, metavar="PATH",
                    help="PNG figure to write (trial 0)")
@@ -79,7 +82,7 @@ def run(args: argparse.Namespace) -> int:
     table, _ = load_table(args.table, args.robot)
     spec = TransitionSpec(args.robot, args.before, args.after, args.at, trials=args.trials,
                           duration=args.duration, seed=args.seed, table=table,
-                          feedback=args.feedback == "on")
+                          feedback=args.feedback == "on", cpg_floor=args.cpg_floor == "on")
     result = run_transition(spec, nthread=args.threads, progress=None if not args.quiet else False)
     if args.plot:
         from zmpwalk.transition.figure import save_transition_plot

@@ -25,16 +25,19 @@ from zmpwalk.transition.metrics import switch_metrics
 from zmpwalk.transition.perturb import Perturbation, draw, perturbed_model
 from zmpwalk.transition.sources import (
     Faded,
+    FloorGuard,
     SwitchedFourier,
     command_change,
     cpg_source,
     faded,
+    fourier_floor,
 )
 
 __all__ = [
     "DEFAULT_B2",
     "METHODS",
     "Faded",
+    "FloorGuard",
     "Perturbation",
     "SwitchedFourier",
     "TransitionResult",
@@ -47,6 +50,7 @@ __all__ = [
     "default_height",
     "draw",
     "faded",
+    "fourier_floor",
     "load_table",
     "perturbed_model",
     "plan_trial",

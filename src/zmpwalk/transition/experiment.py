@@ -39,10 +39,13 @@ from zmpwalk.transition.heights import HeightTable, speed_height
 from zmpwalk.transition.metrics import switch_metrics
 from zmpwalk.transition.sources import (
     CPG_BLEND_DURATION,
+    CPG_FLOOR_WIDTH,
     ONLINE_ETA_BIAS,
+    FloorGuard,
     SwitchedFourier,
     cpg_source,
     faded,
+    fourier_floor,
     learned_cpg,
 )
 from zmpwalk.validate import check_choice, check_int, check_range
@@ -71,6 +74,9 @@ class TransitionSpec:
         table: learned heights ``{(L, T): (C, b1, b2, a1, a2)}`` [m]; missing speeds get the default.
         feedback: simulate with the balance feedback (:func:`zmpwalk.sim.feedback.simulate_feedback`,
             the robot's own sensors) instead of open loop; the same for every method.
+        cpg_floor: keep the CPG's height at or above the lowest point of either speed's Fourier
+            height (:class:`zmpwalk.transition.sources.FloorGuard`); changes only the ``cpg``
+            method's numbers (False: the CPG's raw output, as before).
     """
 
     robot: str
@@ -82,6 +88,7 @@ class TransitionSpec:
     seed: int = 0
     table: HeightTable = field(default_factory=dict)
     feedback: bool = False
+    cpg_floor: bool = True
 
     def __post_init__(self) -> None:
         check_choice("robot", self.robot, ROBOT_NAMES)
@@ -167,6 +174,8 @@ def plan_trial(spec: TransitionSpec, method: str, trial: int = 0,
     f2 = FourierHeight.from_vector(v2, T2, t0=t_b - (k_b % 2) * T2)
     if method == "cpg":
         src = cpg_source(f1, f2, t_cmd, t_boundary=t_b)[0]
+        if spec.cpg_floor:
+            src = FloorGuard(src, fourier_floor(f1, f2))
     else:
         src = SwitchedFourier(f1, f2, t_cmd if method == "abrupt" else t_b)
     height = faded(src, v1[0], v2[0], gait.first_step_time, last_landing)
@@ -310,7 +319,9 @@ def run_transition(spec: TransitionSpec, *, nthread: int = 2,
         "cpg": None if learn is None else {
             "learn_converged": learn.converged, "learn_duration_s": learn.duration,
             "learn_final_error_m": learn.final_error, "online_eta_bias": ONLINE_ETA_BIAS,
-            "blend_duration_s": CPG_BLEND_DURATION},
+            "blend_duration_s": CPG_BLEND_DURATION,
+            "floor_m": (fourier_floor(*plans["cpg"][0].heights) if spec.cpg_floor else None),
+            "floor_width_m": CPG_FLOOR_WIDTH if spec.cpg_floor else None},
         "methods": {m: _summary(outcomes[m]) for m in methods},
         "wall_s": time.perf_counter() - t0,
     }

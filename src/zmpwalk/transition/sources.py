@@ -9,6 +9,14 @@
   height (paper Fig. 10). For the horizontal solve the planner gets future z by integrating a copy
   of the CPG forward with the planned teaching schedule (:class:`zmpwalk.cpg.CpgHeightSource`).
 
+The CPG's output is floored by :class:`FloorGuard` (default on, :data:`CPG_FLOOR_WIDTH`): it never
+goes below the lowest height either speed's own Fourier height reaches (:func:`fourier_floor`), the
+lowest height the plan is known to reach at those speeds. Measured without it (nao-v5, learned
+tables, (0.10, 0.8) -> (0.14, 0.4), change at 4 s): the old speed's step-harmonic amplitude
+(b2 = -7.2 mm) survives the frequency re-seed and the offset overshoots, so in the first second of
+the new steps z runs up to 10 mm below the new table's lowest point (222.6 vs 230.0 mm) and the
+stance ankle leaves its range (LAnklePitch 0.035-0.054 rad past -1.189 rad) in 10/10 trials.
+
 Every source is wrapped in :class:`Faded`: ``z = c + e(t) (z_src - c)`` with the envelope ``e`` of
 :class:`zmpwalk.gait.envelope.FadedHeight` (0 -> 1 over the 0.5 s before the first step, 1 -> 0
 over the 0.5 s after the last landing) and ``c`` the first speed's offset during the fade-in, the
@@ -44,6 +52,46 @@ ONLINE_ETA_BIAS = 4.0
 #: Cross-fade of the CPG's teaching signal at a command [s] (CpgModulator's default: half the
 #: shortest step of the grid; with 0 the output's velocity jumps, see CpgModulator).
 CPG_BLEND_DURATION = 0.2
+
+#: Width of :class:`FloorGuard`'s smooth corner [m]: heights ``CPG_FLOOR_WIDTH`` or more above the
+#: floor pass unchanged; below, the height bends C2-smoothly onto the floor (its curvature adds at
+#: most ``0.75 zd^2 / width`` to |zdd|).
+CPG_FLOOR_WIDTH = 0.003
+
+
+@dataclass(frozen=True)
+class FloorGuard:
+    """``source`` kept at or above ``floor`` [m] by a C2 smooth maximum (a HeightSource).
+
+    ``z_g = f + w h((z - f) / w)`` with ``h(x) = 0`` for ``x <= -1``, ``x`` for ``x >= 1`` and
+    ``2 u^3 - u^4`` (``u = (x + 1) / 2``) between: ``z_g >= f`` always, ``z_g = z`` wherever
+    ``z >= f + w``; ``zd_g = h' zd``, ``zdd_g = h'' zd^2 / w + h' zdd``. Pointwise in time, so
+    the planner's preview and the executed height are the same function of the source's.
+    """
+
+    source: Any
+    floor: float
+    width: float = CPG_FLOOR_WIDTH
+
+    def predict(self, t_now: float, t: np.ndarray):
+        z, zd, zdd = (np.asarray(v, float) for v in self.source.predict(t_now, t))
+        w = self.width
+        x = np.clip((z - self.floor) / w, -1.0, 1.0)
+        u = 0.5 * (x + 1.0)
+        h = np.where(z - self.floor >= w, (z - self.floor) / w, 2 * u**3 - u**4)
+        dh = np.where(z - self.floor >= w, 1.0, 3 * u**2 - 2 * u**3)
+        ddh = np.where(z - self.floor >= w, 0.0, 3 * u * (1 - u))
+        return self.floor + w * h, dh * zd, ddh * zd**2 / w + dh * zdd
+
+
+def fourier_floor(*heights: FourierHeight, samples: int = 2001) -> float:
+    """The lowest value [m] any of ``heights`` takes over one stride (``2 T``), sampled densely
+    (2001 points: within 0.01 mm of the true minimum for the table's harmonics)."""
+    lows = []
+    for f in heights:
+        t = f.t0 + np.linspace(0.0, 2.0 * f.period, samples)
+        lows.append(float(np.min(f.predict(0.0, t)[0])))
+    return min(lows)
 
 
 @dataclass(frozen=True)
