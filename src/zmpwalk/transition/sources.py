@@ -55,8 +55,12 @@ CPG_BLEND_DURATION = 0.2
 
 #: Width of :class:`FloorGuard`'s smooth corner [m]: heights ``CPG_FLOOR_WIDTH`` or more above the
 #: floor pass unchanged; below, the height bends C2-smoothly onto the floor (its curvature adds at
-#: most ``0.75 zd^2 / width`` to |zdd|).
-CPG_FLOOR_WIDTH = 0.003
+#: most ``0.75 zd^2 / width`` to |zdd|; a height exactly at the floor is lifted by 0.1875 width).
+#: Measured on the paper's change (10 trials, open loop, regenerated tables), CPG failures /
+#: peak |zdd| [m/s^2] nao-v5 | nao-rcss3d: 1.5 mm - | 1 fall / 16.0; 3 mm 0 / 10.0 | 2 falls / 9.0;
+#: 6 mm 0 / 6.1 | 1 fall / 4.8 (the same peak as without the floor on nao-v5). A corner below the
+#: floor (z unchanged down to the floor, at least 3 mm under it) leaves nao-v5's ankle range 10/10.
+CPG_FLOOR_WIDTH = 0.006
 
 
 @dataclass(frozen=True)
