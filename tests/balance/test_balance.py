@@ -12,14 +12,11 @@ from zmpwalk.balance import (
 )
 from zmpwalk.balance.reference import _com_and_feet, _jacobians
 from zmpwalk.errors import InvalidParameter
-from zmpwalk.robot import get_robot
-from zmpwalk.walking import WalkSpec, prepare_walk
 
 
-@pytest.fixture(scope="module", params=["nao-v5", "nao-rcss3d"])
-def walk(request):
-    robot = get_robot(request.param)
-    w = prepare_walk(WalkSpec(request.param, 0.06, 0.6, duration=4.0))
+@pytest.fixture(scope="module")
+def walk(planned_walk):
+    robot, w = planned_walk
     return robot, w, balance_reference(robot, w.plan, w.targets.q, w.targets.p_world_torso)
 
 
