@@ -44,20 +44,29 @@ def _walked(res) -> tuple[bool, float | None, float | None]:
     return ok, ratio, float(t["sum_tau2"])
 
 
+def gait_specs(scenario: dict) -> dict[str, WalkSpec]:
+    """The learned walk of a finished scenario record and the fixed height at its offset C."""
+    params = tuple(float(v) for v in scenario["params"].values())
+    base = {"robot": scenario["robot"], "step_length": scenario["step_length_m"],
+            "step_period": scenario["step_period_s"], "duration": scenario["duration_s"]}
+    return {"learned": WalkSpec(height=params, **base),
+            "offset": WalkSpec(height=(params[0],) + (0.0,) * (len(params) - 1), **base)}
+
+
+def scenario_key(scenario: dict) -> str:
+    """``L0.10_T0.6``: a scenario record's key in the robustness and savings documents."""
+    return f"L{scenario['step_length_m']:.2f}_T{scenario['step_period_s']:.1f}"
+
+
 def scenario_robustness(scenario: dict, n: int, seed: int, nthread: int = 1) -> dict:
     """The perturbed re-walks of one finished scenario record (``results.json`` form)."""
     from zmpwalk.sim.episode import prepare, simulate  # imports mujoco
     from zmpwalk.sim.model import load_sim_model
     from zmpwalk.transition.perturb import draw, perturbed_model
 
-    robot = scenario["robot"]
-    params = tuple(float(v) for v in scenario["params"].values())
-    base = {"robot": robot, "step_length": scenario["step_length_m"],
-            "step_period": scenario["step_period_s"], "duration": scenario["duration_s"]}
-    specs = {"learned": WalkSpec(height=params, **base),
-             "offset": WalkSpec(height=(params[0],) + (0.0,) * (len(params) - 1), **base)}
+    specs = gait_specs(scenario)
     draws = draw(n, seed)
-    sm = load_sim_model(robot)
+    sm = load_sim_model(scenario["robot"])
     models = [perturbed_model(sm, p) for p in draws]
     out: dict = {"n": n, "seed": seed, "perturbations": [p.as_dict() for p in draws]}
     per: dict[str, list] = {}
@@ -95,8 +104,7 @@ def robustness(doc: dict, n: int = N_WALKS, seed: int = 1, nthread: int = 1) -> 
     for i, s in enumerate(doc["scenarios"]):
         if s.get("status") != "ok" or not s.get("params"):
             continue
-        key = f"L{s['step_length_m']:.2f}_T{s['step_period_s']:.1f}"
-        recs[key] = scenario_robustness(s, n, seed + SEED_OFFSET + i, nthread)
+        recs[scenario_key(s)] = scenario_robustness(s, n, seed + SEED_OFFSET + i, nthread)
     all_learned = [r["learned"]["walked"] for r in recs.values()]
     return {
         "n": n, "covered": COVERED,

@@ -13,6 +13,7 @@ single 25 % number folds together.
 from __future__ import annotations
 
 from zmpwalk.errors import ZmpWalkError
+from zmpwalk.pipeline.robustness import gait_specs, scenario_key
 from zmpwalk.report.per_joint import per_joint_comparison, per_joint_tau2
 from zmpwalk.stats import mean_or_none
 from zmpwalk.walking import WalkSpec
@@ -41,15 +42,11 @@ def savings(doc: dict) -> dict:
     for s in doc["scenarios"]:
         if s.get("status") != "ok" or not s.get("params") or s.get("fallen_fixed_offset"):
             continue
-        params = tuple(float(v) for v in s["params"].values())
-        base = {"robot": s["robot"], "step_length": s["step_length_m"],
-                "step_period": s["step_period_s"], "duration": s["duration_s"]}
-        learned = _walk_per_joint(WalkSpec(height=params, **base))
-        fixed = _walk_per_joint(WalkSpec(height=(params[0],) + (0.0,) * (len(params) - 1), **base))
+        specs = gait_specs(s)
+        learned, fixed = _walk_per_joint(specs["learned"]), _walk_per_joint(specs["offset"])
         if learned is None or fixed is None:
             continue
-        key = f"L{s['step_length_m']:.2f}_T{s['step_period_s']:.1f}"
-        recs[key] = {"rows": per_joint_comparison(learned[0], fixed[0]),
+        recs[scenario_key(s)] = {"rows": per_joint_comparison(learned[0], fixed[0]),
                      "split_mismatch": max(learned[1], fixed[1])}
         for n in learned[0]:
             sums_l[n] = sums_l.get(n, 0.0) + learned[0][n]
