@@ -87,7 +87,8 @@ def test_server_command_stops_cleanly_on_sigterm(install, tmp_path):
     log = open(tmp_path / "server.log", "wb")
     proc = subprocess.Popen([sys.executable, "-m", "zmpwalk.cli.main", "league", "server",
                              "--venv", str(install.venv), "--aport", str(port), "--mport",
-                             str(mport)], stdout=log, stderr=subprocess.STDOUT)
+                             str(mport)], stdout=log, stderr=subprocess.STDOUT,
+                            start_new_session=True)  # its own group: a failed test kills the server too
     log.close()
 
     def output() -> str:
@@ -103,8 +104,11 @@ def test_server_command_stops_cleanly_on_sigterm(install, tmp_path):
         assert proc.wait(60) == 0, output()
         assert not _port_open("127.0.0.1", port)
     finally:
-        if proc.poll() is None:
-            proc.kill()
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)  # the CLI and its server child, whatever happened
+        except ProcessLookupError:
+            pass
+        proc.wait()
 
 
 def test_setup_is_idempotent(install):

@@ -85,8 +85,9 @@ def test_mismatched_inputs_are_named(walk):
 
 
 def test_capture_stepping_holds_a_lateral_push_the_ankles_cannot():
-    """nao-rcss3d 0.10 m / 0.8 s, 5 s walk at its baseline height (274.8 mm): 1 N s to the right
-    0.2 s into the left single support (towards the swinging foot). Measured: the ankle laws alone
+    """nao-rcss3d 0.10 m / 0.8 s, 5 s walk at a fixed 274.8 mm (the quintic gait's baseline height;
+    the motor-safe gait's is 275.1 mm): 1 N s to the right 0.2 s into the left single support
+    (towards the swinging foot). Measured: the ankle laws alone
     fall; with the capture-point stepping the right foot lands 50 mm further out (the reach limit)
     and the walk stays up."""
     p = prepare(WalkSpec("nao-rcss3d", 0.10, 0.8, height=(0.2748, 0.0, 0.0, 0.0, 0.0), duration=5.0))

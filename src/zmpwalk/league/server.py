@@ -17,6 +17,8 @@ from pathlib import Path
 from zmpwalk.errors import ZmpWalkError
 from zmpwalk.league.venv import find_install, server_executable
 
+STOP_GRACE_S = 10.0  # seconds a requested stop may take before it is asked again, then forced
+
 
 class ServerError(ZmpWalkError):
     """The server is not installed or did not start."""
@@ -109,13 +111,20 @@ def run_foreground(venv=None, host: str = "127.0.0.1", aport: int = 60000, mport
             proc.send_signal(signal.SIGINT)
 
     old = {s: signal.signal(s, forward) for s in (signal.SIGINT, signal.SIGTERM)}
+    stop_asked = None
     try:
         while True:
             try:
                 code = proc.wait(timeout=0.5)
                 break
             except subprocess.TimeoutExpired:
-                continue
+                if stopping and stop_asked is None:
+                    stop_asked = time.monotonic()
+                if stop_asked is not None and time.monotonic() - stop_asked > STOP_GRACE_S:
+                    # a stop was asked and the server still runs (a SIGINT that arrived while it
+                    # could not act on it is lost): ask again, then kill it after the same grace
+                    code = stop_server(proc, STOP_GRACE_S)
+                    break
     finally:
         for s, h in old.items():
             signal.signal(s, h)
