@@ -81,6 +81,9 @@ class Timeline:
         rolls: per side, the toe-off / heel-strike table aligned with ``feet`` (all zero for
             flat feet).
         params: the walk's shared settings (swing height, sole outline, foot roll).
+        swing_heights: None when every step uses ``params``' swing height; else per side the
+            swing apex [m] of each ``feet`` row (0 on the ground), from the steps' own gait
+            (:attr:`~zmpwalk.gait.params.StepCommand.gait`).
     """
 
     footsteps: tuple[Footstep, ...]
@@ -92,6 +95,7 @@ class Timeline:
     tail_period: float
     rolls: dict[str, FootRolls]
     params: GaitParams
+    swing_heights: dict[str, np.ndarray] | None = None
 
     @property
     def n_walking_steps(self) -> int:
@@ -136,57 +140,63 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
     sup = [(0.0, t_first, 0, 0, dbl)]
     feet: dict[str, list] = {s: [] for s in SIDES}
     rolls: dict[str, list] = {s: [] for s in SIDES}  # (lift, land, lift_time, land_time) per row
+    apex: dict[str, list] = {s: [] for s in SIDES}  # swing apex per row (0 on the ground)
     heel_in: dict[str, tuple[float, float]] = {s: (0.0, 0.0) for s in SIDES}  # pending heel roll
     last = {s: 0.0 for s in SIDES}
     footsteps = [Footstep("right", 0.0, -half, 0.0, 0.0), Footstep("left", 0.0, half, 0.0, 0.0)]
     boundaries = [0.0]
     other = {"left": "right", "right": "left"}
 
-    def swing_to(target, t0, t1, ds_before, ds_after):
+    def swing_to(target, t0, t1, ds_before, ds_after, before, q):
+        # before: the gait of the double support before the lift-off (its toe-off); q: this step's
         tol = REAR_FRONT_TOLERANCE
         rear = pos[swing][0] < pos[other[swing]][0] - tol and ds_before > 0.0
         front = target[0] > pos[other[swing]][0] + tol and ds_after > 0.0
-        toe = p.toe_off_angle if rear else 0.0
-        heel = p.heel_strike_angle if front else 0.0
+        toe = before.toe_off_angle if rear else 0.0
+        heel = q.heel_strike_angle if front else 0.0
         land_angle, land_time = heel_in[swing]
         feet[swing].append((last[swing], t0, pos[swing], pos[swing], 0))
-        rolls[swing].append((toe, land_angle, p.toe_off_fraction * ds_before if toe else 0.0, land_time))
+        rolls[swing].append((toe, land_angle, before.toe_off_fraction * ds_before if toe else 0.0,
+                             land_time))
+        apex[swing].append(0.0)
         feet[swing].append((t0, t1, pos[swing], target, 1))
         rolls[swing].append((toe, -heel, 0.0, 0.0))
-        heel_in[swing] = (-heel, p.heel_strike_fraction * ds_after if heel else 0.0)
+        apex[swing].append(q.swing_height)
+        heel_in[swing] = (-heel, q.heel_strike_fraction * ds_after if heel else 0.0)
         last[swing] = t1
         footsteps.append(Footstep(swing, float(target[0]), float(target[1]), t0, t1))
         pos[swing] = target
 
     # The ZMP moves to the front foot once it is flat and before the rear heel rises.
-    t, x_front, ds_prev = t_first, 0.0, 0.0
+    t, x_front, ds_prev, q_prev = t_first, 0.0, 0.0, p
     for st in seq.steps:
+        q = st.params(p)
         boundaries.append(t)
         T = st.step_period
-        t_ss = t + (1.0 - p.double_support_ratio) * T
-        ds = p.double_support_ratio * T
+        t_ss = t + (1.0 - q.double_support_ratio) * T
+        ds = q.double_support_ratio * T
         x_front += st.step_length
         target = np.array([x_front, lateral[swing]])
         ahead = target[0] > pos[support][0] + REAR_FRONT_TOLERANCE
-        heel_time = p.heel_strike_fraction * ds if ahead and p.heel_strike_angle > 0 else 0.0
-        toe_time = p.toe_off_fraction * ds if ahead and p.toe_off_angle > 0 else 0.0
+        heel_time = q.heel_strike_fraction * ds if ahead and q.heel_strike_angle > 0 else 0.0
+        toe_time = q.toe_off_fraction * ds if ahead and q.toe_off_angle > 0 else 0.0
         zmp.append((t, t_ss, heel_zmp(support), toe_zmp(support), code_of[support]))
         start = toe_zmp(support)
         sup += [(t, t_ss, 0, 0, code_of[support]), (t_ss, t + T, 0, 0, dbl)]
-        swing_to(target, t, t_ss, ds_prev, ds)
+        swing_to(target, t, t_ss, ds_prev, ds, q_prev, q)
         zmp.append((t_ss, t_ss + heel_time, start, start, dbl))
         zmp.append((t_ss + heel_time, t + T - toe_time, start, heel_zmp(swing), dbl))
         zmp.append((t + T - toe_time, t + T, heel_zmp(swing), heel_zmp(swing), dbl))
         swing, support = support, swing
         t += T
-        ds_prev = ds
-    # Closing step: the rear foot comes beside the front one.
+        ds_prev, q_prev = ds, q
+    # Closing step: the rear foot comes beside the front one (the last step's period and gait).
     boundaries.append(t)
     T_last = seq.steps[-1].step_period
-    t_ss = t + (1.0 - p.double_support_ratio) * T_last
+    t_ss = t + (1.0 - q_prev.double_support_ratio) * T_last
     zmp.append((t, t_ss, heel_zmp(support), toe_zmp(support), code_of[support]))
     sup.append((t, t_ss, 0, 0, code_of[support]))
-    swing_to(np.array([x_front, lateral[swing]]), t, t_ss, ds_prev, 0.0)
+    swing_to(np.array([x_front, lateral[swing]]), t, t_ss, ds_prev, 0.0, q_prev, q_prev)
     # Stop: ZMP back between the feet, then stand.
     boundaries.append(t_ss)
     t_stop = t_ss + p.stop_shift_duration
@@ -196,6 +206,7 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
     for s in SIDES:
         feet[s].append((last[s], np.inf, pos[s], pos[s], 0))
         rolls[s].append((0.0, heel_in[s][0], 0.0, heel_in[s][1]))
+        apex[s].append(0.0)
     need = t_stop + p.stop_hold_duration
     if need > duration + 1e-9:
         raise InvalidParameter(
@@ -214,6 +225,9 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
         rolls={s: _rolls([rl for r, rl in zip(feet[s], rolls[s], strict=True) if r[1] > r[0]])
                for s in SIDES},
         params=p,
+        swing_heights=None if all(st.gait is None for st in seq.steps) else {
+            s: np.array([h for r, h in zip(feet[s], apex[s], strict=True) if r[1] > r[0]], float)
+            for s in SIDES},
     )
 
 

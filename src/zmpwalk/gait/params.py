@@ -21,6 +21,12 @@ STEP_PERIOD_RANGE = (0.2, 2.0)
 MAX_ROLL_FRACTION = 0.8
 
 
+#: GaitParams fields one step may set for itself (:attr:`StepCommand.gait`): its double support,
+#: the toe-off and heel-strike rolls in that double support, and its swing's apex.
+STEP_GAIT_FIELDS = ("double_support_ratio", "toe_off_angle", "heel_strike_angle", "toe_off_fraction",
+                    "heel_strike_fraction", "swing_height")
+
+
 @dataclass(frozen=True)
 class StepCommand:
     """One walking step.
@@ -28,10 +34,16 @@ class StepCommand:
     Attributes:
         step_length: forward advance of this step's foothold over the previous one [m].
         step_period: duration of this step, single plus double support [s].
+        gait: None (the walk's own :class:`GaitParams`), or a GaitParams whose
+            :data:`STEP_GAIT_FIELDS` this step uses instead: its single / double support split,
+            its swing's apex, the heel-strike roll of its landing and the toe-off roll at the end
+            of its double support (the toe-off of the next step's lift-off happens in this step's
+            double support, so this step sets it). The other fields stay the walk's.
     """
 
     step_length: float
     step_period: float
+    gait: GaitParams | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(
@@ -40,6 +52,12 @@ class StepCommand:
         object.__setattr__(
             self, "step_period", check_range("step_period", self.step_period, *STEP_PERIOD_RANGE, "s")
         )
+        if self.gait is not None and not isinstance(self.gait, GaitParams):
+            raise InvalidParameter(f"step gait = {self.gait!r}; expected a GaitParams or None")
+
+    def params(self, walk: GaitParams) -> GaitParams:
+        """The GaitParams this step's own fields come from (its ``gait``, else ``walk``'s)."""
+        return walk if self.gait is None else self.gait
 
 
 @dataclass(frozen=True)
@@ -238,19 +256,22 @@ class StepSequence:
 
         Args:
             schedule: ``(t_from [s], step_length [m], step_period [s])`` rows in increasing
-                ``t_from``; a step uses the row in force at the time it starts.
+                ``t_from``, optionally with a fourth entry, the :attr:`StepCommand.gait` of the
+                row's steps (None: the walk's ``params``); a step uses the row in force at the
+                time it starts.
         """
-        rows = sorted((float(a), float(b), float(c)) for a, b, c in schedule)
+        rows = sorted(((float(r[0]), float(r[1]), float(r[2]), r[3] if len(r) > 3 else None)
+                       for r in schedule), key=lambda r: r[:3])
         if not rows:
             return cls(params, ())
-        cmds = [StepCommand(b, c) for _, b, c in rows]
+        cmds = [StepCommand(b, c, g) for _, b, c, g in rows]
         t = params.first_step_time
         steps: list[StepCommand] = []
         tail = params.stop_shift_duration + params.stop_hold_duration
         while True:
             i = max(j for j, r in enumerate(rows) if r[0] <= t) if t >= rows[0][0] else 0
             st = cmds[i]
-            ss = (1.0 - params.double_support_ratio) * st.step_period
+            ss = (1.0 - st.params(params).double_support_ratio) * st.step_period
             if t + st.step_period + ss + tail > duration + 1e-9:
                 break
             steps.append(st)

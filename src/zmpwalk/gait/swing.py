@@ -50,7 +50,7 @@ def foot_motion(feet: Segments, swing_height: float, t: np.ndarray, rolls: FootR
 
     Args:
         feet: one foot's horizontal segments (``code`` 1 on swings), from the timeline.
-        swing_height: apex height of the clearance bump [m].
+        swing_height: apex height of the clearance bump [m], or one per segment of ``feet``.
         t: query times, any shape ``S`` [s].
         rolls: the foot's roll table (None: flat feet).
         x_toe, x_heel: toe and heel lines ahead of the foot-frame origin [m] (``x_heel`` < 0).
@@ -83,7 +83,7 @@ def foot_motion(feet: Segments, swing_height: float, t: np.ndarray, rolls: FootR
     B = roll_offset(th_b, zero, zero, pivot_x(th_b, x_toe, x_heel))[0]
     p0, p1 = feet.p0[j], feet.p1[j]
     ax, bx = p0[..., 0] + A[..., 0], p1[..., 0] + B[..., 0]
-    h = np.where(swinging, swing_height, 0.0)
+    h = np.where(swinging, _apex(swing_height, j), 0.0)
     sw_x = np.stack([ax + (bx - ax) * f, (bx - ax) * df / dur, (bx - ax) * ddf / dur**2], -1)
     sw_y = np.stack([p0[..., 1] + (p1[..., 1] - p0[..., 1]) * f, (p1[..., 1] - p0[..., 1]) * df / dur,
                      (p1[..., 1] - p0[..., 1]) * ddf / dur**2], -1)
@@ -101,6 +101,12 @@ def foot_motion(feet: Segments, swing_height: float, t: np.ndarray, rolls: FootR
     return FootMotion(pos, vel, acc, pitch, rate, pacc)
 
 
+def _apex(swing_height, j: np.ndarray):
+    """The swing apex [m] at segment indices ``j``: the scalar itself, or its per-segment entry."""
+    h = np.asarray(swing_height, float)
+    return h[j] if h.ndim else swing_height
+
+
 def _flat_motion(feet: Segments, swing_height: float, t: np.ndarray) -> FootMotion:
     """Flat feet: the horizontal segments plus the clearance bump, pitch 0."""
     xy, vxy, axy = feet.evaluate(t)
@@ -108,7 +114,7 @@ def _flat_motion(feet: Segments, swing_height: float, t: np.ndarray) -> FootMoti
     swinging = feet.code[j] == 1
     b, db, ddb = bump6(s)
     dur = np.where(swinging, feet.t1[j] - feet.t0[j], 1.0)
-    h = np.where(swinging, swing_height, 0.0)
+    h = np.where(swinging, _apex(swing_height, j), 0.0)
     pos = np.concatenate([xy, (h * b)[..., None]], axis=-1)
     vel = np.concatenate([vxy, (h * db / dur)[..., None]], axis=-1)
     acc = np.concatenate([axy, (h * ddb / (dur * dur))[..., None]], axis=-1)
