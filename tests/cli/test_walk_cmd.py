@@ -299,6 +299,3 @@ def test_gait_param_option(capsys):
         assert main([*args, *bad]) == 2
         err = capsys.readouterr().err
         assert needle in err and err.count("\n") == 1, err
-    code = main(["walk", "--robot", "nao-v5", "--schedule", "0:0.06,0.6; 2:0.1,0.6", "--duration", "4",
-                 "--feedback", "off", "--gait-param", "swing_height=0.01"])
-    assert code == 2 and "--gait-param is for constant-speed walks" in capsys.readouterr().err

@@ -54,5 +54,51 @@ def test_bad_values_exit_2_with_one_line(capsys, extra, message):
 def test_schedule_takes_no_disturbance(capsys):
     rc = main(["walk", "--robot", "nao-v5", "--schedule", "0:0.06,0.6", "--push", "1:1,0,0:0.1"])
     out, err = capsys.readouterr()
-    assert rc == 2 and err == ("zmpwalk: error: --schedule walks open loop and undisturbed; expected "
-                               "no --feedback on, --push, --mass-scale or --friction with it\n")
+    assert rc == 2 and err == ("zmpwalk: error: --schedule walks undisturbed; expected no --push, "
+                               "--mass-scale or --friction with it\n")
+
+
+# --- issue 11: schedules with the feedback, foot roll and per-command gaits --------------------
+
+SCHEDULE = ["walk", "--robot", "nao-v5", "--schedule", "0:0.06,0.6; 2:0.10,0.6", "--duration", "6",
+            "--height", "fixed"]
+
+
+def test_schedule_with_feedback_and_a_segment_gait(capsys):
+    rc = main([*SCHEDULE, "--json", "--feedback", "on", "--segment-param", "2:swing_height=0.01",
+               "--segment-param", "2:double_support_ratio=0.05", "--height-rise", "step"])
+    rep = json.loads(capsys.readouterr().out)
+    assert rc == 0 and rep["status"] == "ok" and rep["fallen"] is False
+    assert rep["feedback"] is True and rep["capture_step"] is True and rep["height_rise"] == "step"
+    assert rep["gait_options"] == {"foot_roll": None, "motor_safe": True, "gait_params": {},
+                                   "segments": [{"t_s": 2.0, "params": {"double_support_ratio": 0.05,
+                                                                        "swing_height": 0.01}}]}
+    seg = rep["segments"]
+    assert [s["step_length_m"] for s in seg] == [0.06, 0.10]
+    assert max(s["peak_target_speed_ratio"] for s in seg) == rep["peak_target_speed_ratio"]
+    assert all(s["peak_target_speed_joint"] for s in seg)
+
+
+@pytest.mark.parametrize("extra, message", [
+    (["--segment-param", "2:swing_height"], r"argument --segment-param: '2:swing_height' is not "
+     r"T:NAME=VALUE\[,NAME=VALUE\.\.\.\], e\.g\. 9:foot_roll=1,toe_off_angle=0\.25"),
+    (["--segment-param", "2:zmp_offset_x=0.01"], r"argument --segment-param: '2:zmp_offset_x=0\.01': "
+     r"segment parameter zmp_offset_x at 2 s is shared by the whole walk; expected one of foot_roll, .*"),
+    (["--segment-param", "3:swing_height=0.01"], r"segment options at 3 s name no command; "
+     r"expected a command time of the schedule \(0, 2 s\)"),
+    (["--capture-step", "off"], r"--capture-step off is part of the balance feedback; expected "
+     r"--feedback on with it"),
+])
+def test_schedule_option_errors_exit_2(capsys, extra, message):
+    rc = main([*SCHEDULE, *extra])
+    out, err = capsys.readouterr()
+    assert rc == 2 and out == ""
+    assert err.count("\n") == 1 and re.fullmatch(r"zmpwalk: error: (" + message + ")\n", err), err
+
+
+def test_segment_options_need_a_schedule(capsys):
+    rc = main([*WALK, "--height-rise", "step"])
+    err = capsys.readouterr().err
+    assert rc == 2 and err == ("zmpwalk: error: --segment-param and --height-rise are options of a "
+                               "--schedule; expected --schedule with them (or --gait-param for a "
+                               "constant-speed walk)\n")

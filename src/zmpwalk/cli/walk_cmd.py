@@ -33,7 +33,15 @@ with a speed command changing at the given times, the height from the CPG
 the episode terms, ``schedule``, ``commands`` (per command: ``t_s``, ``step_length_m``,
 ``step_period_s``, ``height_m``, ``first_step_s``, ``steps``), ``segments`` (``sum_tau2`` per
 command's steps, adding up to the total), ``guard_lowered_m`` and ``files``. Malformed schedules
-exit 2 naming the entry.
+exit 2 naming the entry. Schedules walk open loop unless told ``--feedback on`` (then with the
+capture-point stepping unless ``--capture-step off``); ``--foot-roll``, ``--gait`` and
+``--gait-param`` apply to every step, ``--segment-param "T:NAME=VALUE,..."`` to the steps of the
+command at T only (:class:`zmpwalk.schedule.ScheduleGait`; ``foot_roll=1|0`` and the step fields of
+:data:`zmpwalk.gait.params.STEP_GAIT_FIELDS`), and with ``--height fixed`` each command's height is
+the fixed-height rule of its own gait; ``--height-rise step`` tells the CPG a higher C only at
+the command's first step. The ``segments`` entries also give each command's ``distance_m``,
+``commanded_distance_m`` and ``peak_target_speed_ratio`` (with its joint); with options the
+document has ``gait_options`` / ``height_rise``.
 
 Balance and disturbances (constant-speed walks): ``--feedback on|off`` switches the balance
 feedback (:mod:`zmpwalk.balance` on the batched stepper :mod:`zmpwalk.sim.feedback`; default
@@ -142,6 +150,24 @@ def gait_param_arg(text: str) -> tuple[str, float]:
         raise argparse.ArgumentTypeError(str(exc)) from None
 
 
+def segment_param_arg(text: str) -> tuple[float, tuple[tuple[str, float], ...]]:
+    """argparse type of ``--segment-param``: ``T:NAME=VALUE[,NAME=VALUE...]``, the step fields
+    of the schedule's command at ``T`` [s] (:func:`zmpwalk.schedule.walk.check_segment_params`)."""
+    from zmpwalk.schedule.walk import check_segment_params
+
+    head, sep, tail = text.partition(":")
+    pairs = [p.partition("=") for p in tail.split(",")] if sep else []
+    if not sep or not pairs or any(not eq or not n.strip() for n, eq, _ in pairs):
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is not T:NAME=VALUE[,NAME=VALUE...], e.g. 9:foot_roll=1,toe_off_angle=0.25")
+    try:
+        t = finite_float(head)
+        values = [(n.strip(), finite_float(v)) for n, _, v in pairs]
+        return check_segment_params([(t, values)])[0]
+    except (InvalidParameter, argparse.ArgumentTypeError) as exc:
+        raise argparse.ArgumentTypeError(f"{text!r}: {exc}") from None
+
+
 def size_arg(text: str) -> tuple[int, int]:
     """argparse type of ``--video-size``: ``WIDTHxHEIGHT`` in pixels, in the valid range."""
     from zmpwalk.validate import check_video_size
@@ -223,6 +249,17 @@ def register(subparsers) -> None:
                    "studies): swing_height [m], double_support_ratio, swing_ramp, zmp_offset_x [m], "
                    "toe_off_angle / heel_strike_angle [rad] (with --foot-roll on), toe_off_fraction, "
                    "heel_strike_fraction, zmp_travel_x [m]")
+    p.add_argument("--segment-param", type=segment_param_arg, action="append", default=None,
+                   metavar="T:NAME=VALUE,...",
+                   help="with --schedule: the gait of the command at T [s] only (repeatable; "
+                   "after --foot-roll and --gait-param): foot_roll=1|0 (the toe-off / heel-strike "
+                   "preset on / off), double_support_ratio, toe_off_angle, heel_strike_angle [rad], "
+                   "toe_off_fraction, heel_strike_fraction, swing_height [m]; e.g. "
+                   "'9:foot_roll=1,toe_off_angle=0.25'")
+    p.add_argument("--height-rise", choices=("command", "step"), default=None,
+                   help="with --schedule: when the CPG is told a higher C than the previous "
+                   "command's: at the command's time ('command', default) or at its first step "
+                   "('step': the CoM stays low until the last long step's rear leg has lifted)")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p.add_argument("--plot", default=None, type=output_file, metavar="PATH",
                    help="PNG plot to write")
@@ -330,16 +367,28 @@ def _finish(result) -> int:
 
 
 def _run_schedule(args: argparse.Namespace, heights) -> int:
-    from zmpwalk.schedule import format_schedule, run_schedule, schedule_document
+    from zmpwalk.schedule import ScheduleGait, format_schedule, run_schedule, schedule_document
     from zmpwalk.schedule.plot import save_schedule_plot
 
     if heights not in ("learned", None):
         raise InvalidParameter("--schedule takes --height learned or fixed; expected no "
                                "Fourier coefficients (each speed has its own)")
     _check_video(args)
+    feedback = args.feedback == "on"  # schedules walk open loop unless told
+    if args.capture_step is not None and not feedback:
+        raise InvalidParameter(f"--capture-step {args.capture_step} is part of the balance feedback; "
+                               "expected --feedback on with it")
+    segments: dict[float, list] = {}
+    for t, pairs in args.segment_param or ():
+        segments.setdefault(t, []).extend(pairs)  # repeated times merge (a name twice is refused)
+    gait = ScheduleGait({"auto": None, "on": True, "off": False}[args.foot_roll],
+                        args.gait == "motor-safe", tuple(args.gait_param or ()),
+                        tuple(segments.items()))
     with cannot_plan(f"{args.robot} on schedule {format_schedule(args.schedule)!r}"):
         sp, result = run_schedule(args.robot, args.schedule, args.duration,
-                                  "fixed" if heights is None else "learned")
+                                  "fixed" if heights is None else "learned", gait=gait,
+                                  feedback=feedback, capture_step=args.capture_step != "off",
+                                  rise=args.height_rise or "command")
     files = _write_files(args, result, args.robot, lambda path: save_schedule_plot(path, sp, result))
     report = schedule_document(sp, result, files)
     print(json.dumps(report, allow_nan=False) if args.json else schedule_table(report))
@@ -353,19 +402,20 @@ def run(args: argparse.Namespace) -> int:
     from zmpwalk.walking import WalkSpec
 
     if args.schedule is not None:
-        if args.feedback == "on" or args.push or args.mass_scale != 1.0 or args.friction is not None:
-            raise InvalidParameter("--schedule walks open loop and undisturbed; expected no "
-                                   "--feedback on, --push, --mass-scale or --friction with it")
+        if args.push or args.mass_scale != 1.0 or args.friction is not None:
+            raise InvalidParameter("--schedule walks undisturbed; expected no --push, "
+                                   "--mass-scale or --friction with it")
         if args.step_length is not None or args.step_period is not None:
             raise InvalidParameter("--schedule replaces --step-length and --step-period; "
                                    "expected one or the other")
-        if args.gait_param:
-            raise InvalidParameter("--gait-param is for constant-speed walks; expected no "
-                                   "--gait-param with --schedule")
         if args.sim_dt is not None:
             raise InvalidParameter("--sim-dt applies to constant-speed walks; expected no "
                                    "--sim-dt with --schedule")
         return _run_schedule(args, "learned" if args.height is _UNSET else args.height)
+    if args.segment_param or args.height_rise:
+        raise InvalidParameter("--segment-param and --height-rise are options of a --schedule; "
+                               "expected --schedule with them (or --gait-param for a constant-speed "
+                               "walk)")
     missing = [f for f, v in (("--step-length", args.step_length),
                               ("--step-period", args.step_period)) if v is None]
     if missing:

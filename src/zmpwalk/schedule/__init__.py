@@ -11,15 +11,18 @@ from zmpwalk.schedule.parse import Command, format_schedule, parse_schedule
 from zmpwalk.schedule.walk import (
     MIN_STEPS,
     ScheduledPlan,
+    ScheduleGait,
     command_heights,
     plan_schedule,
     run_schedule,
     segment_energy,
+    segment_motion,
 )
 
 __all__ = [
     "MIN_STEPS",
     "Command",
+    "ScheduleGait",
     "ScheduledPlan",
     "command_heights",
     "format_schedule",
@@ -28,4 +31,5 @@ __all__ = [
     "run_schedule",
     "schedule_document",
     "segment_energy",
+    "segment_motion",
 ]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from zmpwalk.jsonsafe import json_safe
 from zmpwalk.schedule.parse import format_schedule
-from zmpwalk.schedule.walk import ScheduledPlan, segment_energy
+from zmpwalk.schedule.walk import ScheduledPlan, segment_energy, segment_motion
 from zmpwalk.sim.model import SIM_DT
 
 
@@ -14,8 +14,19 @@ def schedule_document(sp: ScheduledPlan, result, files: dict[str, str] | None = 
     Keys: ``status``, ``message``, ``robot``, ``schedule`` (its text), ``duration_s``, ``sim_dt_s`` [s],
     ``height_rule``, ``height_model``, ``guard_lowered_m``, ``commands`` (per command: ``t_s``,
     ``step_length_m``, ``step_period_s``, ``height_m``, ``first_step_s``, ``steps``), every term
-    of ``result``, ``segments`` (:func:`segment_energy`; empty without a record) and ``files``.
+    of ``result``, ``segments`` (:func:`segment_energy` and :func:`segment_motion` per command;
+    empty without a record) and ``files``; with gait options (:class:`ScheduleGait`) also
+    ``gait_options`` (``foot_roll``, ``motor_safe``, ``gait_params``, ``segments``), and with
+    ``rise="step"`` ``height_rise``. A closed-loop walk's terms
+    carry ``feedback``, ``capture_step`` and the stepping's counts (as ``zmpwalk walk``'s).
     """
+    segments = []
+    if result.record is not None:
+        segments = [{**e, **m} for e, m in zip(segment_energy(sp, result.record),
+                                               segment_motion(sp, result.record), strict=True)]
+    extra = {} if sp.gait.is_default else {"gait_options": sp.gait.as_dict()}
+    if sp.rise != "command":
+        extra["height_rise"] = sp.rise
     return json_safe({
         "status": result.status, "message": result.message, "robot": sp.robot,
         "schedule": format_schedule(sp.commands), "duration_s": sp.duration,
@@ -27,6 +38,7 @@ def schedule_document(sp: ScheduledPlan, result, files: dict[str, str] | None = 
                      for c, h, b, n in zip(sp.commands, sp.heights, sp.boundaries, sp.steps,
                                            strict=True)],
         **result.terms,
-        "segments": segment_energy(sp, result.record) if result.record is not None else [],
+        "segments": segments,
+        **extra,
         "files": files or {},
     })
