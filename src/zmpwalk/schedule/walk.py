@@ -23,6 +23,13 @@ C) the CoM can stay a little too high for the first new steps. Measured: nao-v5,
 (:func:`zmpwalk.generalize.reach_guard`), the plan is checked with the whole-body IK and every
 command's C lowered together in 1 mm steps (at most 10 mm) until it is reachable; the plan
 records by how much (``lowered_m``).
+
+Gait options (opt-in, :class:`ScheduleGait`): foot roll, the gait and gait parameters for every
+step, and per command the step's own fields (:data:`zmpwalk.gait.params.STEP_GAIT_FIELDS`, carried
+by :attr:`zmpwalk.gait.params.StepCommand.gait`), so that e.g. only the 0.18 m steps roll their
+feet and only the 0.4 s steps shorten their double support; with fixed heights each command's C
+is the rule of its own gait. ``rise="step"`` tells the CPG a higher C at the command's first
+step. :func:`run_schedule` walks open loop by default or with the balance feedback.
 """
 
 from __future__ import annotations
