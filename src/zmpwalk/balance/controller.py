@@ -51,6 +51,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from zmpwalk.balance import stepping as st
+from zmpwalk.balance.capture import CaptureStepper
 from zmpwalk.balance.reference import BalanceReference
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.robot import Robot
@@ -200,19 +201,19 @@ class BalanceController:
         self._sign = np.array([1.0, -1.0])
         self._lo = geometry.lo + gains.margin
         self._hi = geometry.hi - gains.margin
-        self.stepper = None if gains.step is None else _Stepper(order, self.which, gains, geometry, dt)
+        self.stepper = None if gains.step is None else CaptureStepper(order, self.which, gains, geometry, dt)
 
-    def _sample(self, i: int, a: np.ndarray, rows: slice | np.ndarray) -> dict[str, np.ndarray]:
+    def _sample(self, i: int, sel: slice | np.ndarray) -> dict[str, np.ndarray]:
         """Sample ``i`` of the references of the active episodes, (b, ...) contiguous arrays."""
-        if self.identity and isinstance(rows, slice):
-            return {k: v[i, rows] for k, v in self.ref.items()}
-        u = self.which[a]
-        return {k: v[i][u] for k, v in self.ref.items()}
+        if isinstance(sel, slice):
+            return {k: v[i, sel] for k, v in self.ref.items()}
+        return {k: v[i][sel] for k, v in self.ref.items()}
 
     def step(self, i: int, active: np.ndarray, s: Sensors) -> np.ndarray:
         g, dt, a = self.g, self.dt, np.asarray(active)
         rows = batch_rows(a)
-        r = self._sample(i, a, rows)
+        sel = rows if self.identity and isinstance(rows, slice) else self.which[a]  # their plans
+        r = self._sample(i, sel)
         if self.stepper is not None:  # 6. the reference re-planned around the moved footholds
             self.stepper.replan(i, a, r)
         dq = s.q - r["q"]
@@ -238,7 +239,7 @@ class BalanceController:
         e = dc + (vel - r["com_vel"][:, :2]) / om
         dp = g.k_dcm * e  # p_d - p_ref
         if self.stepper is not None:  # 6. move the swinging foot (used from this period on)
-            self.stepper.adjust(i, a, r, e, w)
+            self.stepper.adjust(i, a, sel, r, e, w)
         # 2. CoM shift through the pendulum with the desired ZMP (with max_shift 0, the default,
         # the shift is clamped to zero every period: skipped, it adds nothing to the output)
         shift = None
@@ -299,86 +300,6 @@ class BalanceController:
         if shift is not None:
             out = np.einsum("bjk,bk->bj", r["dq_dcom"], shift) + out
         if self.stepper is not None:
-            out += self.stepper.joints(a, r)
+            self.stepper.add_joints(i, a, r, out)
         out[:, self._ankle_cols] += ank_out.reshape(len(a), 4)  # four distinct hinges
-        return out
-
-
-class _Stepper:
-    """State and arithmetic of law 6 (:mod:`zmpwalk.balance.stepping`) for the controller's batch:
-    foot offsets ``off`` (B, 2, 2) [m] and the re-planned CoM shift ``dcom`` (B, 2) [m], plus what
-    the walks did (``max_offset`` (B,) [m], ``adjusted`` (B,) landings with an offset > 1 mm)."""
-
-    def __init__(self, order: list[BalanceReference], which: np.ndarray, gains: BalanceGains,
-                 geometry: Geometry, dt: float) -> None:
-        if any(r.step is None for r in order):
-            raise InvalidParameter("capture-point stepping needs balance_reference(..., stepping=True)")
-        self.g, self.sg, self.geo, self.dt, self.which = gains, gains.step, geometry, dt, which
-        self.ref = {k: np.stack([getattr(r.step, k) for r in order]) for k in (
-            "swing", "tau", "share", "A", "A_land", "dq_dxy")}
-        B = len(which)
-        self.off = np.zeros((B, 2, 2))
-        self.dcom = np.zeros((B, 2))
-        self.max_offset = np.zeros(B)
-        self.adjusted = np.zeros(B, int)
-        self.prev_swing = np.full(B, -1)
-        self.s: dict = {}
-
-    def replan(self, i: int, a: np.ndarray, r: dict) -> None:
-        """Shift the sample's references ``r`` (in place) to the moved footholds."""
-        s = self.s = {k: v[self.which[a], i] for k, v in self.ref.items()}
-        off = self.off[a]
-        feet = r["feet"].copy()
-        feet[:, :, :2] += off
-        r["feet"] = feet
-        if self.sg.replan:
-            om = r["omega"][:, None]
-            dxi = np.einsum("bf,bfk->bk", s["A"], off)
-            dcom = self.dcom[a]
-            vel = om * (dxi - dcom)
-            r["zmp"] = r["zmp"] + np.einsum("bf,bfk->bk", s["share"], off)
-            com, com_vel = r["com"].copy(), r["com_vel"].copy()
-            com[:, :2] += dcom
-            com_vel[:, :2] += vel
-            r["com"], r["com_vel"] = com, com_vel
-            self.dcom[a] = dcom + self.dt * vel
-
-    def adjust(self, i: int, a: np.ndarray, r: dict, e: np.ndarray, w: np.ndarray) -> None:
-        """Move the swinging feet of the active episodes by the step law, given the DCM error
-        ``e`` (b, 2) against the re-planned reference and the load shares ``w`` (b, 2)."""
-        g, sg, s = self.g, self.sg, self.s
-        sw = s["swing"]
-        rows = np.arange(len(a))
-        swing = sw >= 0
-        f = np.where(swing, sw, 0)
-        stance = 1 - f
-        off = self.off[a]
-        own = off[rows, f]  # (b, 2) the swinging foot's offset
-        e_plain = e + (s["A"][rows, f][:, None] * own if sg.replan else 0.0)
-        foot = r["feet"][rows, stance, :2]
-        c_hi = np.maximum(foot + self.geo.hi[stance] - g.margin - r["zmp"], 0.0)
-        c_lo = np.maximum(r["zmp"] - (foot + self.geo.lo[stance] + g.margin), 0.0)
-        e_land = st.landing_error(e_plain, c_lo, c_hi, r["omega"], s["tau"], g.k_dcm)
-        target = st.target_offset(e_land, s["A_land"], f, sg)
-        new = st.rate_limit(own, target, sg.max_speed * self.dt)
-        move = swing & (s["tau"] > sg.freeze) & (w[rows, f] < g.min_load)
-        # joint ranges: a move that takes a swing-leg hinge within joint_margin of its end is not made
-        dq = np.einsum("bjk,bk->bj", s["dq_dxy"][rows, :, f], new - own)
-        q = r["q"] + np.einsum("bjfk,bfk->bj", s["dq_dxy"], off) + dq
-        lo, hi = self.geo.joint_range[:, 0] + sg.joint_margin, self.geo.joint_range[:, 1] - sg.joint_margin
-        bad = (((q < lo) & (dq < 0)) | ((q > hi) & (dq > 0))).any(axis=1)
-        move &= ~bad
-        off[rows[move], f[move]] = new[move]
-        landed = (self.prev_swing[a] >= 0) & (sw != self.prev_swing[a])
-        prev = np.maximum(self.prev_swing[a], 0)
-        self.adjusted[a] += landed & (np.linalg.norm(off[rows, prev], axis=1) > 1e-3)
-        self.prev_swing[a] = sw
-        self.off[a] = off
-        self.max_offset[a] = np.maximum(self.max_offset[a], np.linalg.norm(off, axis=2).max(axis=1))
-
-    def joints(self, a: np.ndarray, r: dict) -> np.ndarray:
-        """Hinge offsets (b, J) realising the foot offsets and the re-planned CoM shift."""
-        out = np.einsum("bjfk,bfk->bj", self.s["dq_dxy"], self.off[a])
-        if self.sg.replan:
-            out += np.einsum("bjk,bk->bj", r["dq_dcom"], self.dcom[a])
         return out
