@@ -1,33 +1,40 @@
-"""What the capture-point stepping (balance law 6) costs the closed loop, measured in one run.
+"""What the closed loop costs against the bare rollout, with and without the capture-point
+stepping (balance law 6), before and after a change, measured in one run.
 
 One batch of 8 nao-v5 walks (10 s, motor-safe default gait at the rule height; 0.06-0.14 m x
-0.6-0.8 s, 0.10/0.6 twice), prepared once, then in interleaved rounds (best of ``--repeats``):
-the bare ``mujoco.rollout`` of the planned inputs, ``simulate_feedback`` with the default gains
-(stepping on) and with ``BalanceGains(step=None)`` (stepping off), all in one thread, timed in
-process CPU seconds (load-robust on a shared machine). The balance references are built inside
-each ``simulate_feedback`` call, as a fresh walk does. Prints JSON with both ratios to the bare
-rollout (issue 10's goal: <= 1.5 with feedback on).
+0.6-0.8 s, 0.10/0.6 twice), prepared once per worker. Per worker process and round, all in one
+thread and timed in process CPU seconds (load-robust on a shared machine): the bare
+``mujoco.rollout`` of the planned inputs (one call), then ``simulate_feedback`` with the default
+gains (stepping on) and with ``BalanceGains(step=None)`` (stepping off), each twice: ``fresh``
+with the balance references built inside the call (the per-episode cache emptied first, as a
+fresh walk does) and ``cached`` reusing them (a push sweep or a repeated walk). The same rounds
+run on two source trees, ``before`` (``--before REV``, exported with ``git archive``; default
+main before this benchmark's speed-up) and ``after`` (this checkout), interleaved so a load
+change hits both alike; every time is the best over ``--repeats`` rounds. Prints JSON with the
+ratios to the bare rollout per tree (issue 10's goal: <= 1.5 with feedback on) and the 1-minute
+load average at the start and end.
+
+Usage: ``python benchmarks/bench_stepping_cost.py [--repeats 3] [--before REV]``.
 """
 
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import os
+import subprocess
+import sys
+import tempfile
 import time
-
-import mujoco
-import numpy as np
-from mujoco import rollout
-
-from zmpwalk.balance import BalanceGains
-from zmpwalk.sim.episode import _initial_state, prepare
-from zmpwalk.sim.feedback import simulate_feedback
-from zmpwalk.walking import WalkSpec
+from pathlib import Path
 
 CELLS = [(0.06, 0.6), (0.06, 0.8), (0.10, 0.6), (0.10, 0.8), (0.14, 0.6), (0.14, 0.8),
          (0.10, 0.6), (0.10, 0.6)]
+#: main before the stepping cost was cut (branch stepcost)
+BEFORE = "c21645b"
+ROOT = Path(__file__).resolve().parents[1]
+RUNS = ("bare_rollout", "stepping_on_fresh", "stepping_on_cached", "stepping_off_fresh",
+        "stepping_off_cached")
 
 
 def _cpu(fn) -> float:
@@ -36,30 +43,78 @@ def _cpu(fn) -> float:
     return time.process_time() - t
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeats", type=int, default=2)
-    args = ap.parse_args()
-    load0 = os.getloadavg()[0]
+def worker() -> dict:
+    """One round in this process's source tree: {run: CPU seconds}."""
+    import dataclasses
+
+    import mujoco
+    import numpy as np
+    from mujoco import rollout
+
+    from zmpwalk.balance import BalanceGains
+    from zmpwalk.sim import feedback as fb
+    from zmpwalk.sim.episode import _initial_state, prepare
+    from zmpwalk.walking import WalkSpec
+
     prep = [prepare(WalkSpec("nao-v5", L, T, None, 10.0)) for L, T in CELLS]
     sm = prep[0].sm
     init = np.repeat(_initial_state("nao-v5", sm.sim_dt)[None], len(prep), axis=0)
     u = np.stack([p.servo.u for p in prep])
-    off = dataclasses.replace(BalanceGains(), step=None)
-    runs = {"bare_rollout": lambda: rollout.rollout(sm.model, mujoco.MjData(sm.model), init, u),
-            "feedback_stepping_on": lambda: simulate_feedback(prep, feedback=True),
-            "feedback_stepping_off": lambda: simulate_feedback(prep, feedback=True, gains=off)}
-    best = {k: float("inf") for k in runs}
-    for _ in range(args.repeats):
-        for k, fn in runs.items():
-            best[k] = min(best[k], _cpu(fn))
+    gains = {"on": BalanceGains(), "off": dataclasses.replace(BalanceGains(), step=None)}
+    out = {"bare_rollout": _cpu(lambda: rollout.rollout(sm.model, mujoco.MjData(sm.model), init, u))}
+    for mode, g in gains.items():
+        fb._REFERENCES.clear()
+        out[f"stepping_{mode}_fresh"] = _cpu(lambda g=g: fb.simulate_feedback(prep, feedback=True, gains=g))
+        out[f"stepping_{mode}_cached"] = _cpu(lambda g=g: fb.simulate_feedback(prep, feedback=True, gains=g))
+    return out
+
+
+def _tree(rev: str, into: Path) -> Path:
+    """The ``src`` folder of revision ``rev`` exported into ``into``."""
+    archive = subprocess.run(["git", "-C", str(ROOT), "archive", rev, "src"], check=True,
+                             capture_output=True).stdout
+    subprocess.run(["tar", "-x", "-C", str(into)], input=archive, check=True)
+    return into / "src"
+
+
+def _round(src: Path) -> dict:
+    env = {**os.environ, "PYTHONPATH": str(src), "OMP_NUM_THREADS": "1"}
+    out = subprocess.run([sys.executable, __file__, "--worker"], env=env, check=True,
+                         capture_output=True, text=True).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def _summary(best: dict) -> dict:
     bare = best["bare_rollout"]
-    print(json.dumps({
-        "batch": len(prep), "cells": CELLS, "nthread": 1, "cpu_s": best,
-        "ratio_stepping_on": best["feedback_stepping_on"] / bare,
-        "ratio_stepping_off": best["feedback_stepping_off"] / bare, "goal": 1.5,
-        "load_average_1min_at_start": load0, "load_average_1min_at_end": os.getloadavg()[0],
-        "mujoco": mujoco.__version__}, indent=2))
+    return {"cpu_s": best, **{f"ratio_{k}": best[k] / bare for k in RUNS[1:]}}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--before", default=BEFORE, help="git revision of the 'before' tree")
+    ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
+    args = ap.parse_args()
+    if args.worker:
+        print(json.dumps(worker()))
+        return
+    load0 = os.getloadavg()[0]
+    with tempfile.TemporaryDirectory() as tmp:
+        trees = {"before": _tree(args.before, Path(tmp)), "after": ROOT / "src"}
+        best: dict[str, dict] = {k: {} for k in trees}
+        for _ in range(args.repeats):  # interleaved rounds
+            for name, src in trees.items():
+                for key, t in _round(src).items():
+                    best[name][key] = min(best[name].get(key, float("inf")), t)
+    out = {"batch": len(CELLS), "cells": CELLS, "nthread": 1, "repeats": args.repeats,
+           "before_rev": args.before, "goal": 1.5, "cpu_count": os.cpu_count(),
+           "load_average_1min_at_start": load0,
+           **{name: _summary(b) for name, b in best.items()},
+           "load_average_1min_at_end": os.getloadavg()[0]}
+    import mujoco
+
+    out["mujoco"] = mujoco.__version__
+    print(json.dumps(out, indent=2))
 
 
 if __name__ == "__main__":

@@ -36,7 +36,7 @@ from zmpwalk.balance.stepping import StepReference, step_reference
 from zmpwalk.gait import WalkPlan
 from zmpwalk.robot import Robot, rot_z
 from zmpwalk.robot.kinematics import axis_rotation, com_sum, forward_kinematics, site_pose
-from zmpwalk.robot.whole_body import solve_legs
+from zmpwalk.robot.whole_body import solve_legs, solve_legs_moved
 
 GRAVITY = 9.81
 #: Finite-difference step of the torso shift and foot lift [m].
@@ -168,12 +168,14 @@ def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
             dq[:, :, k] = (qs - q) / H_P
             dc[:, :, k] = ((p_world_torso + shift + _com(robot, qs) - base)[:, :2]) / H_P
         dq_dcom = dq @ np.linalg.inv(dc)
-    up = np.array([0.0, 0.0, H_P])
-    dq_dfoot = np.stack([
-        (solve_legs(robot, p_world_torso, np.eye(3), s.left_pos + (side == 0) * up, R_l,
-                    s.right_pos + (side == 1) * up, R_r, q_upper=q, hip_yaw_pitch=hyp,
-                    check_limits=False).q - q) / H_P
-        for side in (0, 1)], axis=2)
+    # each foot lifted (dq_dfoot) and, for the stepping, moved along x and y (dq_dxy) by H_P,
+    # the other foot fixed: one leg IK per move (solve_legs_moved)
+    keys = [(f, k) for f in range(2) for k in ((2, 0, 1) if stepping else (2,))]  # (foot, axis)
+    solved = dict(zip(keys, solve_legs_moved(
+        robot, p_world_torso, np.eye(3), s.left_pos, R_l, s.right_pos, R_r,
+        [(f, H_P * np.eye(3)[k]) for f, k in keys], q_upper=q, hip_yaw_pitch=hyp,
+        check_limits=False), strict=True))
+    dq_dfoot = np.stack([(solved[f, 2] - q) / H_P for f in (0, 1)], axis=2)
     z = s.com_pos[:, 2] - 0.5 * (s.left_pos[:, 2] + s.right_pos[:, 2])
     omega = np.sqrt(GRAVITY / z)
     feet = np.stack([s.left_pos, s.right_pos], axis=1)
@@ -182,11 +184,7 @@ def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
         dq_dxy = np.zeros((n, J, 2, 2))
         for f in range(2):
             for k in range(2):
-                d = np.zeros(3)
-                d[k] = H_P
-                qs = solve_legs(robot, p_world_torso, np.eye(3), s.left_pos + (f == 0) * d, R_l,
-                                s.right_pos + (f == 1) * d, R_r, q_upper=q, hip_yaw_pitch=hyp, check_limits=False).q
-                dq_dxy[:, :, f, k] = (qs - q) / H_P
+                dq_dxy[:, :, f, k] = (solved[f, k] - q) / H_P
         step = step_reference(s.support, s.zmp, feet, omega, float(s.t[1] - s.t[0]), dq_dxy)
         if dq_dcom is None:  # from the feet's derivatives: the torso moved by d = both feet by -d
             dq_torso = -(dq_dxy[:, :, 0] + dq_dxy[:, :, 1])  # (N, J, 2)

@@ -113,20 +113,29 @@ def step_reference(support: np.ndarray, zmp: np.ndarray, feet: np.ndarray, omega
                    / np.maximum(np.einsum("nk,nk->n", seg, seg), 1e-12), 0.0, 1.0)
     left = np.where(support == 1, 1.0, np.where(support == 2, 0.0, left))
     share = np.stack([left, 1.0 - left], axis=1)
-    A = np.empty((n, 2))
-    A[-1] = share[-1]
-    decay = np.exp(-omega * dt)
+    # the recursions in Python floats (the same IEEE operations as on NumPy rows, without their
+    # per-call overhead: 4 ms instead of 15 ms for a 10 s walk)
+    decay = np.exp(-omega * dt).tolist()
+    sh = share.tolist()
+    rows = [sh[-1]] * n
+    a0, a1 = sh[-1]
     for i in range(n - 2, -1, -1):
-        A[i] = decay[i] * A[i + 1] + (1.0 - decay[i]) * share[i]
-    tau = np.zeros(n)
-    A_land = np.ones(n)
+        d, (s0, s1) = decay[i], sh[i]
+        c = 1.0 - d
+        a0, a1 = d * a0 + c * s0, d * a1 + c * s1
+        rows[i] = [a0, a1]
+    A = np.array(rows, dtype=float).reshape(n, 2)
+    tau = [0.0] * n
+    A_land = [1.0] * n
+    sup, sw = support.tolist(), swing.tolist()
     end = n  # first sample of the next phase, scanning backwards
     for i in range(n - 1, -1, -1):
-        if i < n - 1 and support[i] != support[i + 1]:
+        if i < n - 1 and sup[i] != sup[i + 1]:
             end = i + 1
-        if swing[i] >= 0:
+        if sw[i] >= 0:
             tau[i] = (end - i) * dt
-            A_land[i] = A[min(end, n - 1), swing[i]]
+            A_land[i] = rows[min(end, n - 1)][sw[i]]
+    tau, A_land = np.array(tau, dtype=float), np.array(A_land, dtype=float)
     return StepReference(swing=swing, tau=tau, share=share, A=A, A_land=A_land, dq_dxy=dq_dxy)
 
 

@@ -74,22 +74,31 @@ def _feet_in_torso(p_t, R_t, feet):
     return out
 
 
+def _independent_leg_solver(robot: Robot, n: int, hip_yaw_pitch, check_limits: bool):
+    """``solve(leg, p, R) -> LegSolution`` of one leg in the torso frame where the legs are
+    solved independently (nao-rcss3d; nao-v5 with the shared HipYawPitch imposed), else None."""
+    if robot.shared_hip_yaw_pitch:
+        if hip_yaw_pitch is None:
+            return None
+        q0 = check_array_finite("hip_yaw_pitch", np.broadcast_to(np.asarray(hip_yaw_pitch, float), (n,)))
+        return lambda leg, p, R: solve_leg_unchecked(leg, p, R, q0, check_limits)
+    if hip_yaw_pitch is not None:
+        raise InvalidParameter(f"{robot.name} has independent HipYawPitch joints; hip_yaw_pitch must be None")
+    return lambda leg, p, R: solve_leg_yaw_free(leg, p, R, check_limits)
+
+
 def _solve_torso_frame(robot: Robot, feet_t, q: np.ndarray, hip_yaw_pitch,
                        check_limits: bool = True) -> LegsSolution:
     n = q.shape[0]
     legs = [robot.legs[s] for s in SIDES]
-    if robot.shared_hip_yaw_pitch:
-        if hip_yaw_pitch is None:
-            exact = [solve_leg_unchecked(leg, p, R, None, False).q[:, 0] for leg, (p, R) in zip(legs, feet_t, strict=True)]
-            q0 = 0.5 * (exact[0] + exact[1])
-        else:
-            q0 = check_array_finite("hip_yaw_pitch", np.broadcast_to(np.asarray(hip_yaw_pitch, float), (n,)))
+    solve = _independent_leg_solver(robot, n, hip_yaw_pitch, check_limits)
+    if solve is None:  # nao-v5, the shared HipYawPitch at the mean of both legs' exact angles
+        exact = [solve_leg_unchecked(leg, p, R, None, False).q[:, 0] for leg, (p, R) in zip(legs, feet_t, strict=True)]
+        q0 = 0.5 * (exact[0] + exact[1])
         sols = [solve_leg_unchecked(leg, p, R, q0, check_limits)
                 for leg, (p, R) in zip(legs, feet_t, strict=True)]
     else:
-        if hip_yaw_pitch is not None:
-            raise InvalidParameter(f"{robot.name} has independent HipYawPitch joints; hip_yaw_pitch must be None")
-        sols = [solve_leg_yaw_free(leg, p, R, check_limits) for leg, (p, R) in zip(legs, feet_t, strict=True)]
+        sols = [solve(leg, p, R) for leg, (p, R) in zip(legs, feet_t, strict=True)]
     for leg, sol in zip(legs, sols, strict=True):
         q[:, leg.joint_index] = sol.q
     return LegsSolution(
@@ -136,6 +145,53 @@ def solve_legs(
     R_t = as_rotations("R_world_torso", R_world_torso, n)
     return _solve_torso_frame(robot, _feet_in_torso(p_t, R_t, feet), _upper(robot, q_upper, n), hip_yaw_pitch,
                               check_limits)
+
+
+def solve_legs_moved(
+    robot: Robot,
+    p_world_torso,
+    R_world_torso,
+    p_world_lfoot,
+    R_world_lfoot,
+    p_world_rfoot,
+    R_world_rfoot,
+    moves,
+    q_upper=None,
+    hip_yaw_pitch=None,
+    check_limits: bool = True,
+) -> list[np.ndarray]:
+    """Joint vectors (N, J) of :func:`solve_legs` with one foot moved, one per ``moves`` entry
+    ``(foot, d)`` (foot 0 left / 1 right, ``d`` (3,) [m] world frame): each equals
+    ``solve_legs(...)`` with that foot's position ``p + d`` and the other ``p + 0``, bit for bit.
+    Where the legs are solved independently (nao-rcss3d; nao-v5 with ``hip_yaw_pitch`` imposed)
+    the unmoved leg is solved once for all moves and the inputs are checked once (the
+    finite-difference derivatives of :mod:`zmpwalk.balance.reference`); else each move is a
+    full :func:`solve_legs`. Arguments as there."""
+    moves = [(int(f), np.asarray(d, float)) for f, d in moves]
+    n, feet = _inputs(p_world_lfoot, R_world_lfoot, p_world_rfoot, R_world_rfoot)
+    p_t = as_points("p_world_torso", p_world_torso, n)
+    R_t = as_rotations("R_world_torso", R_world_torso, n)
+    q = _upper(robot, q_upper, n)
+    solve = _independent_leg_solver(robot, n, hip_yaw_pitch, check_limits)
+    if solve is None:
+        out = []
+        for f, d in moves:
+            moved = [(p + d if g == f else p + 0.0 * d, R) for g, (p, R) in enumerate(feet)]
+            out.append(_solve_torso_frame(robot, _feet_in_torso(p_t, R_t, moved), q.copy(), None,
+                                          check_limits).q)
+        return out
+    legs = [robot.legs[s] for s in SIDES]
+    # the unmoved positions as the caller's p + 0 * d (which turns -0.0 into 0.0)
+    base_t = _feet_in_torso(p_t, R_t, [(p + 0.0, R) for p, R in feet])
+    base = q.copy()
+    for leg, (p, R) in zip(legs, base_t, strict=True):
+        base[:, leg.joint_index] = solve(leg, p, R).q
+    out = []
+    for f, d in moves:
+        qs = base.copy()
+        qs[:, legs[f].joint_index] = solve(legs[f], _to_torso(R_t, feet[f][0] + d - p_t), base_t[f][1]).q
+        out.append(qs)
+    return out
 
 
 @dataclass(frozen=True)
