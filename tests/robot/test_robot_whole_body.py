@@ -11,6 +11,7 @@ from zmpwalk.errors import Infeasible, InvalidParameter
 from zmpwalk.robot import get_robot, place_com, rot_z, solve_legs, static_com_height
 from zmpwalk.robot.ik import solve_leg
 from zmpwalk.robot.kinematics import forward_kinematics, rotation_angle, site_pose
+from zmpwalk.robot.whole_body import solve_legs_moved
 
 
 def walking_poses(robot, rng, n):
@@ -152,3 +153,20 @@ def test_unchecked_legs_return_the_angles_beyond_a_limit(name):
     q = solve_legs(robot, low, np.eye(3), pl, Rl, pr, Rr, check_limits=False).q
     lo, hi = robot.tree.joint_range[:, 0], robot.tree.joint_range[:, 1]
     assert ((q < lo - 1e-6) | (q > hi + 1e-6)).any()
+
+
+@pytest.mark.parametrize("name, hip_yaw_pitch", [("nao-v5", 0.0), ("nao-v5", None), ("nao-rcss3d", None)])
+def test_moving_one_foot_gives_solve_legs_bit_for_bit(name, hip_yaw_pitch):
+    """solve_legs_moved (one leg IK per move, the unmoved leg once; a full solve per move where
+    the shared HipYawPitch couples the legs) equals solve_legs of the moved feet exactly."""
+    robot = get_robot(name)
+    com, pl, Rl, pr, Rr = walking_poses(robot, np.random.default_rng(7), 300)
+    torso = place_com(robot, com, pl, Rl, pr, Rr).p_world_torso
+    moves = [(0, [1e-3, 0.0, 0.0]), (1, [0.0, 0.0, 1e-3]), (1, [0.0, -1e-3, 0.0]), (0, [2e-3, 0.0, -1e-3])]
+    got = solve_legs_moved(robot, torso, np.eye(3), pl, Rl, pr, Rr, moves, hip_yaw_pitch=hip_yaw_pitch,
+                           check_limits=False)
+    for (f, d), q in zip(moves, got, strict=True):
+        d = np.array(d)
+        want = solve_legs(robot, torso, np.eye(3), pl + (f == 0) * d, Rl, pr + (f == 1) * d, Rr,
+                          hip_yaw_pitch=hip_yaw_pitch, check_limits=False).q
+        assert np.array_equal(q, want)
