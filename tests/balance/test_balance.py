@@ -12,6 +12,7 @@ from zmpwalk.balance import (
 )
 from zmpwalk.balance.reference import _com_and_feet, _jacobians
 from zmpwalk.errors import InvalidParameter
+from zmpwalk.robot.kinematics import forward_kinematics
 
 
 @pytest.fixture(scope="module")
@@ -36,6 +37,52 @@ def test_jacobians_match_finite_differences(walk):
         (cp, fp), (cm, fm) = _com_and_feet(robot, qp), _com_and_feet(robot, qm)
         assert np.abs(J_com[:, :, j] - (cp - cm) / (2 * h)).max() < 1e-8  # measured 2e-11
         assert np.abs(J_foot[:, :, :, j] - (fp - fm) / (2 * h)).max() < 1e-8
+
+
+def _jacobians_per_sample_layout(robot, q, legs):
+    """The Jacobians on the (N, body, ...) layout with einsum, matmul and np.cross (the form
+    before the (body, component, N) one of reference._jacobians)."""
+    tree = robot.tree
+    poses = forward_kinematics(tree, q)
+    n, J = q.shape
+    nb = len(tree.body_names)
+    p = np.zeros((n, nb, 3))
+    R = np.zeros((n, nb, 3, 3))
+    p[:, poses.index], R[:, poses.index] = poses.p, poses.R
+    x = p + np.einsum("nbij,bj->nbi", R, tree.com)
+    sub_m = tree.mass.astype(float).copy()
+    sub_mx = tree.mass[None, :, None] * x
+    for b in range(nb - 1, 0, -1):
+        sub_m[tree.parent[b]] += sub_m[b]
+        sub_mx[:, tree.parent[b]] += sub_mx[:, b]
+    M = robot.total_mass
+    feet, J_foot, J_com = [], np.zeros((n, 2, 3, J)), np.zeros((n, 3, J))
+    body_of = {int(tree.joint_index[b]): b for b in range(nb) if tree.joint_index[b] >= 0}
+    for f, side in enumerate(("left", "right")):
+        fb, off = tree.sites[robot.constants.FOOT_SITES[side]]
+        pf = p[:, fb] + R[:, fb] @ off
+        feet.append(pf)
+        chain, b = set(), fb
+        while b > 0:
+            chain.add(b)
+            b = int(tree.parent[b])
+        for j in legs:
+            b = body_of[int(j)]
+            if b in chain:
+                J_foot[:, f, :, j] = np.cross(R[:, b] @ tree.axis[b], pf - p[:, b])
+    for j in legs:
+        b = body_of[int(j)]
+        a = R[:, b] @ tree.axis[b]
+        J_com[:, :, j] = sub_m[b] / M * np.cross(a, sub_mx[:, b] / sub_m[b] - p[:, b])
+    return sub_mx[:, 0] / M, np.stack(feet, axis=1), J_com, J_foot
+
+
+def test_jacobians_equal_the_per_sample_layout_bit_for_bit(walk):
+    robot, w, ref = walk
+    got = _jacobians(robot, w.targets.q, ref.leg_hinges)
+    want = _jacobians_per_sample_layout(robot, w.targets.q, ref.leg_hinges)
+    for a, b in zip(got, want, strict=True):
+        assert a.flags.c_contiguous and np.array_equal(a, b) and np.array_equal(np.signbit(a), np.signbit(b))
 
 
 def test_on_the_plan_the_estimate_is_the_planned_com(walk):

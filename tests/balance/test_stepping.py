@@ -49,6 +49,27 @@ def test_swing_timing(walk):
     assert np.all(s.A_land[first] == s.A[first[-1] + 1, 1])  # the right foot's weight at landing
 
 
+def test_step_reference_equals_its_per_sample_loops(walk):
+    """The recursion in Python floats and the vectorised timing give the per-sample NumPy loops'
+    numbers bit for bit."""
+    _, _, ref = walk
+    s, n, dt = ref.step, len(ref.support), 0.005
+    support, swing = ref.support, s.swing
+    A = np.empty((n, 2))
+    A[-1] = s.share[-1]
+    decay = np.exp(-ref.omega * dt)
+    for i in range(n - 2, -1, -1):
+        A[i] = decay[i] * A[i + 1] + (1.0 - decay[i]) * s.share[i]
+    tau, A_land, end = np.zeros(n), np.ones(n), n
+    for i in range(n - 1, -1, -1):
+        if i < n - 1 and support[i] != support[i + 1]:
+            end = i + 1
+        if swing[i] >= 0:
+            tau[i] = (end - i) * dt
+            A_land[i] = A[min(end, n - 1), swing[i]]
+    assert np.array_equal(s.A, A) and np.array_equal(s.tau, tau) and np.array_equal(s.A_land, A_land)
+
+
 def test_landing_error_decays_inside_the_sole_and_diverges_beyond():
     e = np.array([[0.01, 0.05]])
     c = np.array([[0.03, 0.03]])

@@ -71,7 +71,7 @@ class CaptureStepper:
 
     def _quick_constants(self, order) -> dict[str, np.ndarray]:
         """Per plan sample (N, P, ...): may the swing foot move (swinging, ``tau > freeze``), which
-        foot swings (0 in double support), the planned stance sole's CoP range ``c_lo``,
+        foot swings (0 in double support), the planned stance sole's CoP range ``-c_lo``,
         ``c_hi`` (N, P, 2) about the planned ZMP (the expressions of :meth:`_law`) and the
         landing factors ``decay``, ``grow`` (N, P, 1)."""
         g, geo = self.g, self.geo
@@ -85,7 +85,7 @@ class CaptureStepper:
         return {
             "may_move": (swing >= 0) & (tau > self.sg.freeze), "foot": f,
             "c_hi": np.maximum(foot + geo.hi[stance] - g.margin - zmp, 0.0),
-            "c_lo": np.maximum(zmp - (foot + geo.lo[stance] + g.margin), 0.0),
+            "minus_c_lo": -np.maximum(zmp - (foot + geo.lo[stance] + g.margin), 0.0),
             "decay": np.exp(-(g.k_dcm - 1.0) * om_tau), "grow": np.exp(om_tau)}
 
     def _step_data(self, i: int, a: np.ndarray) -> dict[str, np.ndarray]:
@@ -122,19 +122,18 @@ class CaptureStepper:
         """Move the swinging feet of the active episodes ``a`` by the step law, given the DCM error
         ``e`` (b, 2) against the re-planned reference and the load shares ``w`` (b, 2); ``sel``
         selects their plans in the (N, P, ...) arrays (``which[a]``, or a slice of rows)."""
-        q = {k: v[i, sel] for k, v in self.quick.items()}
-        sw = self.ref["swing"][i, sel]
-        free = np.where(q["foot"] == 0, w[:, 0], w[:, 1]) < self.g.min_load
-        cand = q["may_move"] & free
-        if cand.any():  # the landing error of the plan's references (rows not live)
-            held = np.minimum(np.maximum(e, -q["c_lo"]), q["c_hi"])
-            e_land = held * q["decay"] + (e - held) * q["grow"]
+        qk = self.quick
+        cand = qk["may_move"][i, sel]
+        if cand.any():  # swinging, not frozen: unloaded, and the plan's landing error (rows not live)
+            cand = cand & (np.where(qk["foot"][i, sel] == 0, w[:, 0], w[:, 1]) < self.g.min_load)
+            held = np.minimum(np.maximum(e, qk["minus_c_lo"][i, sel]), qk["c_hi"][i, sel])
+            e_land = held * qk["decay"][i, sel] + (e - held) * qk["grow"][i, sel]
             cand &= ~(np.abs(e_land) <= self._deadband).all(axis=1)
         full = cand | self.live[a]
         if full.any():
             sub = _rows(full)
             self._law(i, a[sub], {k: r[k][sub] for k in ("feet", "zmp", "omega", "q")}, e[sub], w[sub])
-        self.prev_swing[a] = sw
+        self.prev_swing[a] = self.ref["swing"][i, sel]
 
     def _law(self, i: int, a: np.ndarray, r: dict, e: np.ndarray, w: np.ndarray) -> None:
         """The step law on episodes ``a`` (module docstring of :mod:`~zmpwalk.balance.stepping`)."""

@@ -75,31 +75,56 @@ class BalanceReference:
     step: StepReference | None = None
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``a x b`` of (3, N) component rows (the products and differences of ``np.cross``)."""
+    return np.stack([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
+def _times(R: np.ndarray, R_aos: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """``R v`` (3, N) of a rotation, (3, 3, N) ``R`` and the same (N, 3, 3) ``R_aos``, and a
+    (3,) vector: for a vector along an axis the scaled column of R (``+ 0.0`` as the product's
+    zero terms give: exact in any summation order), else ``R_aos @ v`` itself."""
+    nz = np.flatnonzero(v)
+    if len(nz) == 1:
+        return R[:, nz[0]] * v[nz[0]] + 0.0
+    return (R_aos @ v).T
+
+
 def _jacobians(robot: Robot, q: np.ndarray, legs: np.ndarray):
-    """Torso-frame CoM (N, 3), feet (N, 2, 3) and their hinge Jacobians (N, 3, J), (N, 2, 3, J)."""
+    """Torso-frame CoM (N, 3), feet (N, 2, 3) and their hinge Jacobians (N, 3, J), (N, 2, 3, J).
+
+    Computed on the forward kinematics' (body, component, sample) layout, every entry a
+    contiguous (N,) row (the link CoMs ``p + R c`` by one einsum on the (N, body, 3, 3) layout),
+    the hinge axes ``R a`` as columns of R (the NAO's hinges but HipYawPitch lie along a body
+    axis), the cross products as ``np.cross`` forms them: the same numbers as the (N, ...) form
+    with matmul and np.cross (tests/balance/test_balance.py)."""
     tree = robot.tree
     poses = forward_kinematics(tree, q)
     n, J = q.shape
     nb = len(tree.body_names)
-    p = np.zeros((n, nb, 3))
-    R = np.zeros((n, nb, 3, 3))
-    p[:, poses.index], R[:, poses.index] = poses.p, poses.R
+    assert np.array_equal(poses.index, np.arange(nb))
+    P = poses.p.transpose(1, 2, 0)  # (nb, 3, N) views of the kinematics' own arrays
+    R = poses.R.transpose(1, 2, 3, 0)  # (nb, 3, 3, N)
     mass = tree.mass
-    x = p + np.einsum("nbij,bj->nbi", R, tree.com)  # link CoMs
+    # link CoMs: the einsum on the (N, nb, 3, 3) layout (its summation order is the platform's)
+    R_aos = np.ascontiguousarray(poses.R)
+    x = poses.p + np.einsum("nbij,bj->nbi", R_aos, tree.com)
+    x = x.transpose(1, 2, 0)  # (nb, 3, N)
     sub_m = mass.astype(float).copy()
-    sub_mx = mass[None, :, None] * x
+    sub_mx = mass[:, None, None] * x
     for b in range(nb - 1, 0, -1):  # bodies come after their parents
         par = int(tree.parent[b])
         sub_m[par] += sub_m[b]
-        sub_mx[:, par] += sub_mx[:, b]
+        sub_mx[par] += sub_mx[b]
     M = robot.total_mass
-    com = sub_mx[:, 0] / M
-    feet, J_foot = [], np.zeros((n, 2, 3, J))
-    J_com = np.zeros((n, 3, J))
+    com = sub_mx[0] / M
     body_of = {int(tree.joint_index[b]): b for b in range(nb) if tree.joint_index[b] >= 0}
+    axes = {int(j): _times(R[b], R_aos[:, b], tree.axis[b]) for j in legs for b in [body_of[int(j)]]}
+    feet, J_foot = [], np.zeros((2, 3, J, n))
+    J_com = np.zeros((3, J, n))
     for f, side in enumerate(("left", "right")):
         fb, off = tree.sites[robot.constants.FOOT_SITES[side]]
-        pf = p[:, fb] + R[:, fb] @ off
+        pf = P[fb] + _times(R[fb], R_aos[:, fb], off)
         feet.append(pf)
         chain = set()
         b = fb
@@ -109,13 +134,12 @@ def _jacobians(robot: Robot, q: np.ndarray, legs: np.ndarray):
         for j in legs:
             b = body_of[int(j)]
             if b in chain:
-                a = R[:, b] @ tree.axis[b]
-                J_foot[:, f, :, j] = np.cross(a, pf - p[:, b])
+                J_foot[f, :, j] = _cross(axes[int(j)], pf - P[b])
     for j in legs:
         b = body_of[int(j)]
-        a = R[:, b] @ tree.axis[b]
-        J_com[:, :, j] = sub_m[b] / M * np.cross(a, sub_mx[:, b] / sub_m[b] - p[:, b])
-    return com, np.stack(feet, axis=1), J_com, J_foot
+        J_com[:, j] = sub_m[b] / M * _cross(axes[int(j)], sub_mx[b] / sub_m[b] - P[b])
+    return (np.ascontiguousarray(com.T), np.ascontiguousarray(np.stack(feet).transpose(2, 0, 1)),
+            np.ascontiguousarray(J_com.transpose(2, 0, 1)), np.ascontiguousarray(J_foot.transpose(3, 0, 1, 2)))
 
 
 def _com_and_feet(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -113,8 +113,8 @@ def step_reference(support: np.ndarray, zmp: np.ndarray, feet: np.ndarray, omega
                    / np.maximum(np.einsum("nk,nk->n", seg, seg), 1e-12), 0.0, 1.0)
     left = np.where(support == 1, 1.0, np.where(support == 2, 0.0, left))
     share = np.stack([left, 1.0 - left], axis=1)
-    # the recursions in Python floats (the same IEEE operations as on NumPy rows, without their
-    # per-call overhead: 4 ms instead of 15 ms for a 10 s walk)
+    # the recursion in Python floats (the same IEEE operations as on NumPy rows, without their
+    # per-call overhead)
     decay = np.exp(-omega * dt).tolist()
     sh = share.tolist()
     rows = [sh[-1]] * n
@@ -125,17 +125,12 @@ def step_reference(support: np.ndarray, zmp: np.ndarray, feet: np.ndarray, omega
         a0, a1 = d * a0 + c * s0, d * a1 + c * s1
         rows[i] = [a0, a1]
     A = np.array(rows, dtype=float).reshape(n, 2)
-    tau = [0.0] * n
-    A_land = [1.0] * n
-    sup, sw = support.tolist(), swing.tolist()
-    end = n  # first sample of the next phase, scanning backwards
-    for i in range(n - 1, -1, -1):
-        if i < n - 1 and sup[i] != sup[i + 1]:
-            end = i + 1
-        if sw[i] >= 0:
-            tau[i] = (end - i) * dt
-            A_land[i] = rows[min(end, n - 1)][sw[i]]
-    tau, A_land = np.array(tau, dtype=float), np.array(A_land, dtype=float)
+    # end: the first sample of the next support phase (n in the last one)
+    starts = np.flatnonzero(support[1:] != support[:-1]) + 1
+    end = np.append(starts, n)[np.searchsorted(starts, np.arange(n), side="right")]
+    swinging = swing >= 0
+    tau = np.where(swinging, (end - np.arange(n)) * dt, 0.0)
+    A_land = np.where(swinging, A[np.minimum(end, n - 1), np.maximum(swing, 0)], 1.0)
     return StepReference(swing=swing, tau=tau, share=share, A=A, A_land=A_land, dq_dxy=dq_dxy)
 
 

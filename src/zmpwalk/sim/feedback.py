@@ -57,21 +57,28 @@ _QA = np.array([10, 6, 7, 6, 5, 11, 7, 11, 5])    # yy, xy, xz, xy, xx, yz, xz, 
 _QB = np.array([15, 3, 2, 3, 15, 1, 2, 1, 10])    # zz, wz, wy, wz, zz, wx, wy, wx, yy
 _QS = np.array([1.0, -1.0, 1.0, 1.0, 1.0, -1.0, -1.0, 1.0, 1.0])
 _DIAG = np.array([0, 4, 8])
+#: The products' weights: column c has 2 at _QA[c] and 2 _QS[c] at _QB[c], zeros elsewhere.
+_W = np.zeros((16, 9))
+_W[_QA, np.arange(9)] = 2.0
+_W[_QB, np.arange(9)] = 2.0 * _QS
 
 
 def quat_to_matrix(q: np.ndarray) -> np.ndarray:
     """Rotation matrices (b, 3, 3) of unit quaternions (b, 4) ``(w, x, y, z)``.
 
     ``R = [[1 - 2(y^2 + z^2), 2(xy - wz), 2(xz + wy)], [2(xy + wz), 1 - 2(x^2 + z^2), 2(yz - wx)],
-    [2(xz - wy), 2(yz + wx), 1 - 2(x^2 + y^2)]]``, every entry from one product table (a few array
-    operations for the whole batch; ``a + (-1) b`` is ``a - b`` exactly).
+    [2(xz - wy), 2(yz + wx), 1 - 2(x^2 + y^2)]]``, every entry from one product table and one
+    matrix product with two nonzero weights +-2 per entry: ``2 a +- 2 b`` rounds as
+    ``2 (a +- b)`` (power-of-two weights are exact, the zero weights add exact zeros), so the
+    entries equal the formula's in any summation order (tests/sim/test_feedback.py; an entry that
+    is exactly zero may come out as +0 where the formula gives -0).
     """
     q = np.asarray(q, float)
-    P = (q[..., :, None] * q[..., None, :]).reshape(q.shape[:-1] + (16,))
-    R = 2.0 * (P[..., _QA] + _QS * P[..., _QB])
-    R[..., _DIAG] = 1.0 - R[..., _DIAG]
+    P = (q[..., :, None] * q[..., None, :]).reshape(-1, 16)
+    R = P @ _W
+    R[:, _DIAG] = 1.0 - R[:, _DIAG]
     # C order as np.stack gives: the einsums downstream round by memory layout
-    return np.ascontiguousarray(R).reshape(q.shape[:-1] + (3, 3))
+    return R.reshape(q.shape[:-1] + (3, 3))
 
 
 class SensorReader:
