@@ -40,6 +40,9 @@ SEED = (0, 2**31 - 1)
 #: CMA-ES generations and candidates per generation.
 ITERATIONS = (1, 10000)
 POPSIZE = (2, 1000)
+#: Walks that score each learning trial (1 = the nominal walk alone; each more walk is one more
+#: episode per trial, so 16 is already 16x the physics of a run).
+SCORE_WALKS = (1, 16)
 #: Video frame width and height [px] (multiples of 8; the offscreen buffer is 1280 x 720).
 VIDEO_WIDTH = (16, 1280)
 VIDEO_HEIGHT = (16, 720)

@@ -63,6 +63,11 @@ def test_reproduce_quick_both_robots(tmp_path, capsys):
     ([*LEARN, "--out", "x", "--cost", "watts"], "argument --cost: invalid choice: 'watts' (choose from 'tau2', 'joule')"),
     (["reproduce", "--robot", "nao"], "argument --robot: invalid choice: 'nao' (choose from 'nao-v5', 'nao-rcss3d', 'all')"),
     ([*LEARN, "--out", "x", "--evaluator", "nope"], "evaluator = 'nope' is not of the form 'module:function'"),
+    ([*LEARN, "--out", "x", "--score-walks", "0"],
+     "argument --score-walks: score_walks = 0 is out of range; expected 1 <= score_walks <= 16"),
+    (["reproduce", "--score-walks", "17"],
+     "argument --score-walks: score_walks = 17 is out of range; expected 1 <= score_walks <= 16"),
+    ([*LEARN, "--out", "x", "--score-walks", "2.5"], "argument --score-walks: '2.5' is not an integer"),
 ])
 def test_errors_are_one_line_exit_2(argv, message, capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)

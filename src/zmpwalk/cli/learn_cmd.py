@@ -7,7 +7,7 @@ from pathlib import Path
 
 from zmpwalk.cli.common import finite_float, int_in, output_dir, scheduler_url
 from zmpwalk.errors import CheckpointError, ZmpWalkError
-from zmpwalk.limits import ITERATIONS, POPSIZE, SEED, WORKERS, describe
+from zmpwalk.limits import ITERATIONS, POPSIZE, SCORE_WALKS, SEED, WORKERS, describe
 from zmpwalk.robot.registry import ROBOT_NAMES as ROBOT_CHOICES
 
 #: What ``learn`` writes under --out (checked before any work).
@@ -28,6 +28,11 @@ def _common(p) -> None:
     p.add_argument("--cost", choices=("tau2", "joule"), default="tau2",
                    help="energy to minimise: sum of squared torques [N^2 m^2] (the paper's) or "
                    "Joule winding losses [J] (default tau2)")
+    p.add_argument("--score-walks", type=int_in("score_walks", SCORE_WALKS), default=1, metavar="K",
+                   help=f"walks that score each trial, {describe(SCORE_WALKS)}: the nominal walk and "
+                   "K-1 seeded perturbed ones (torso mass +-5 %%, friction 0.7-1.0, the same draws "
+                   "for every trial), averaged; a fall in any walk is a fall (default 1: the "
+                   "nominal walk alone)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--evaluator", default=None, help=argparse.SUPPRESS)  # tests: module:function
 
@@ -107,7 +112,8 @@ def run_learn(args: argparse.Namespace) -> int:
     from zmpwalk.pipeline import learn_scenario
 
     scenario = Scenario(args.robot, args.step_length, args.step_period)
-    config = CmaConfig(popsize=args.popsize, iterations=args.iterations, seed=args.seed, cost=args.cost)
+    config = CmaConfig(popsize=args.popsize, iterations=args.iterations, seed=args.seed, cost=args.cost,
+                       score_walks=args.score_walks)
     checkpoint = Path(args.out) / "checkpoint.pkl"
     if args.resume and not checkpoint.exists():
         raise _nothing_to_resume("at", str(checkpoint))
@@ -144,7 +150,7 @@ def run_reproduce(args: argparse.Namespace) -> int:
     from zmpwalk.pipeline import reproduce
 
     robots = ROBOT_CHOICES if args.robot == "all" else (args.robot,)
-    config = CmaConfig(seed=args.seed, cost=args.cost)
+    config = CmaConfig(seed=args.seed, cost=args.cost, score_walks=args.score_walks)
     if args.resume and not any(any((Path(args.out) / r / "checkpoints").glob("*.pkl"))
                                for r in robots):
         raise _nothing_to_resume("under", str(Path(args.out) / "<robot>" / "checkpoints"))

@@ -24,7 +24,7 @@ import numpy as np
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.learn.bounds import ParamSpace
 from zmpwalk.learn.objective import COSTS
-from zmpwalk.limits import ITERATIONS, POPSIZE, SEED
+from zmpwalk.limits import ITERATIONS, POPSIZE, SCORE_WALKS, SEED
 from zmpwalk.validate import check_choice, check_int, check_range
 
 
@@ -40,6 +40,10 @@ class CmaConfig:
             6 mm of an amplitude with the default box).
         cost: "tau2" (sum of squared torques, the paper's) or "joule".
         fixed_budget: episodes of the best-fixed-height search (two rounds of half each).
+        score_walks: walks that score each trial, K (1..16): the nominal walk and K - 1 seeded
+            perturbed ones, averaged (:mod:`zmpwalk.learn.score_walks`); 1 = the nominal walk
+            alone (and then absent from :meth:`as_dict`, so documents of K = 1 stay those of
+            earlier versions).
     """
 
     popsize: int = 8
@@ -48,10 +52,11 @@ class CmaConfig:
     sigma0: float = 0.2
     cost: str = "tau2"
     fixed_budget: int = 12
+    score_walks: int = 1
 
     def __post_init__(self) -> None:
         for name, (lo, hi) in (("popsize", POPSIZE), ("iterations", ITERATIONS), ("seed", SEED),
-                               ("fixed_budget", (2, 1000))):
+                               ("fixed_budget", (2, 1000)), ("score_walks", SCORE_WALKS)):
             object.__setattr__(self, name, check_int(name, getattr(self, name), lo, hi))
         check_range("sigma0", self.sigma0, 0.0, 1.0, lo_open=True)
         check_choice("cost", self.cost, COSTS)
@@ -62,7 +67,10 @@ class CmaConfig:
         return self.popsize * self.iterations
 
     def as_dict(self) -> dict:
-        return asdict(self)
+        out = asdict(self)
+        if out["score_walks"] == 1:
+            del out["score_walks"]
+        return out
 
 
 @contextlib.contextmanager

@@ -1,7 +1,9 @@
 """Batch evaluators: a list of trials -> a list of plain result dicts, in the same order.
 
 A **trial** is the tuple ``(robot, step_length [m], step_period [s], height, duration [s])`` with
-``height`` = ``(C, b1, b2, a1, a2)`` [m] or ``None`` (the robot's fixed-height rule); a **result**
+``height`` = ``(C, b1, b2, a1, a2)`` [m] or ``None`` (the robot's fixed-height rule), optionally
+followed by a model error ``(torso_mass_ratio, friction)`` (a perturbed scoring walk,
+:mod:`zmpwalk.learn.score_walks`; the plan stays nominal); a **result**
 is ``{"status": str, "message": str, "terms": dict}``, the fields of
 :class:`zmpwalk.sim.episode.EpisodeResult`. Both are plain data so that they pickle small and
 cheaply to worker processes and Dask workers.
@@ -61,18 +63,37 @@ def run_batch(name: str, trials: Sequence[Trial]) -> list[dict]:
 
 
 def mujoco_batch(trials: Sequence[Trial]) -> list[dict]:
-    """MuJoCo episodes for ``trials`` (one :func:`run_episodes` call, ``nthread=1``, early exit)."""
+    """MuJoCo episodes for ``trials`` (one :func:`run_episodes` call, ``nthread=1``, early exit).
+
+    A trial with a model error is walked on :func:`_perturbed_model` of it; equal plans (the K
+    scoring walks of one trial) are planned and solved once.
+    """
     from zmpwalk.sim.episode import run_episodes
 
     specs = [
-        WalkSpec(robot=r, step_length=sl, step_period=sp,
-                 height=None if h is None else tuple(float(v) for v in h), duration=d)
-        for r, sl, sp, h, d in trials
+        WalkSpec(robot=t[0], step_length=t[1], step_period=t[2],
+                 height=None if t[3] is None else tuple(float(v) for v in t[3]), duration=t[4])
+        for t in trials
     ]
+    models = None
+    if any(len(t) > 5 and t[5] is not None for t in trials):
+        models = [_perturbed_model(t[0], *map(float, t[5])) if len(t) > 5 and t[5] is not None
+                  else None for t in trials]
     return [
         {"status": str(res.status), "message": str(res.message), "terms": _plain(res.terms)}
-        for res in run_episodes(specs, nthread=1, early_exit_s=EARLY_EXIT_S)
+        for res in run_episodes(specs, nthread=1, early_exit_s=EARLY_EXIT_S, models=models)
     ]
+
+
+@functools.lru_cache(maxsize=64)
+def _perturbed_model(robot: str, torso_mass_ratio: float, friction: float):
+    """The robot's model with one model error (cached: one run reuses its K - 1 draws)."""
+    from zmpwalk.perturbations import Perturbation
+    from zmpwalk.sim.model import load_sim_model
+    from zmpwalk.sim.perturb import perturbed_model
+
+    return perturbed_model(load_sim_model(robot),
+                           Perturbation(torso_mass_ratio=torso_mass_ratio, friction=friction))
 
 
 def _plain(terms) -> dict:
@@ -100,7 +121,7 @@ def fake_episode(trial: Trial) -> dict:
     lower), the IK fails when the peak height exceeds ``R + 12 mm``, and the walk comes up short
     when ``|b1| > 12 mm``.
     """
-    robot, step_length, step_period, height, duration = trial
+    robot, step_length, step_period, height, duration = trial[:5]
     try:
         rule = _rule(robot, float(step_length), float(step_period), float(duration))
     except ZmpWalkError as exc:
@@ -117,6 +138,11 @@ def fake_episode(trial: Trial) -> dict:
         "distance_m": d_cmd, "commanded_distance_m": d_cmd, "fallen": False,
         "time_to_fall_s": duration, "zmp_rms_error_m": 0.005, "tracking_rms_rad": 0.01,
     }
+    if len(trial) > 5 and trial[5] is not None:  # a model error: a heavier torso costs, and
+        mass, friction = map(float, trial[5])  # low friction makes low walks fall earlier
+        for k in ("sum_tau2", "joule_energy_J", "mech_work_J"):
+            terms[k] *= 1.0 + 4.0 * (mass - 1.0) + 0.1 * (1.0 - friction) * 1e3 * (rule - C)
+        rule += 0.02 * (1.0 - friction)
     terms["cot"] = terms["joule_energy_J"] / (5.0 * 9.81 * d_cmd) if d_cmd > 0 else math.inf
     if C < rule - 0.035:
         t_fall = max(0.0, duration * (1.0 - (rule - 0.035 - C) / 0.005))

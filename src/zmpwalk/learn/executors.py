@@ -46,10 +46,14 @@ def default_workers() -> int:
 
 
 def _key(trial: Trial) -> tuple:
-    """A hashable identity of a trial: floats as floats, the height as a tuple (or None)."""
-    robot, step_length, step_period, height, duration = trial
+    """A hashable identity of a trial: floats as floats, the height as a tuple (or None), and a
+    model error (a 6th element) as a tuple when there is one."""
+    robot, step_length, step_period, height, duration = trial[:5]
     h = None if height is None else tuple(float(v) for v in height)
-    return (str(robot), float(step_length), float(step_period), h, float(duration))
+    key = (str(robot), float(step_length), float(step_period), h, float(duration))
+    if len(trial) > 5 and trial[5] is not None:
+        key += (tuple(float(v) for v in trial[5]),)
+    return key
 
 
 def chunks(trials: Sequence[Trial], n_chunks: int) -> list[list[Trial]]:

@@ -9,6 +9,10 @@ Phases (each one batch of trials, so many scenarios can share one executor batch
    fixed-height walk at the learned offset C (the paper's baseline);
 4. ``done``: :meth:`ScenarioRun.result` gives the record written to ``results.json``.
 
+With ``config.score_walks`` = K > 1 every trial of every phase is asked as K walks (the nominal
+one and K - 1 perturbed, :mod:`~zmpwalk.learn.score_walks`), all in the phase's one batch, and
+told back merged into one result per trial, so the phases and costs above are unchanged.
+
 The object pickles whole (pycma's state and the random state included): the driver checkpoints it
 after every ``tell``.
 """
@@ -25,9 +29,11 @@ from zmpwalk.learn.bounds import PARAM_NAMES, ParamSpace, space_for
 from zmpwalk.learn.cmaes import CmaConfig, CmaSearch
 from zmpwalk.learn.grid import Scenario
 from zmpwalk.learn.objective import COST_TERM, scale_of, trial_cost
+from zmpwalk.learn.score_walks import SEED_OFFSET, aggregate, expand, perturbations
 
+#: Terms kept in each record (``score_walks``/``sum_tau2_walks`` only with K > 1 scoring walks).
 RECORD_TERMS = ("sum_tau2", "joule_energy_J", "fallen", "time_to_fall_s", "distance_m",
-                "commanded_distance_m", "cot")
+                "commanded_distance_m", "cot", "score_walks", "sum_tau2_walks")
 
 
 def make_record(result: dict, outcome: str | None = None) -> dict:
@@ -90,9 +96,14 @@ class ScenarioRun:
         return self.phase == "done"
 
     @property
+    def walks(self) -> int:
+        """K, the walks that score each trial (1 for checkpoints of earlier versions too)."""
+        return int(getattr(self.config, "score_walks", 1))
+
+    @property
     def total_episodes(self) -> int:
-        """Episodes of the whole run (for progress bars)."""
-        return self.config.fixed_budget + self.config.trials + 2 if self.space_ok else 0
+        """Episodes (walks) of the whole run (for progress bars)."""
+        return (self.config.fixed_budget + self.config.trials + 2) * self.walks if self.space_ok else 0
 
     def same_setup(self, other: ScenarioRun) -> bool:
         return (self.scenario, self.config, self.space) == (other.scenario, other.config, other.space)
@@ -109,7 +120,11 @@ class ScenarioRun:
             return []
         if self._pending is None:
             self._pending = self._next_batch()
-        return [self.scenario.trial(p) for _, p in self._pending]
+        trials = [self.scenario.trial(p) for _, p in self._pending]
+        if self.walks == 1:
+            return trials
+        perts = perturbations(self.walks, self.config.seed)
+        return [w for t in trials for w in expand(t, perts)]
 
     def _next_batch(self) -> list[tuple[str, np.ndarray]]:
         budget = self.config.fixed_budget
@@ -130,10 +145,14 @@ class ScenarioRun:
         """Hand back the results of :meth:`ask`'s trials, in order; advances the phase."""
         if self._pending is None:
             raise InvalidParameter("tell() without a pending ask()")
-        if len(results) != len(self._pending):
-            raise InvalidParameter(f"tell() got {len(results)} results for {len(self._pending)} trials")
+        k = self.walks
+        if len(results) != k * len(self._pending):
+            raise InvalidParameter(f"tell() got {len(results)} results for {len(self._pending)} trials "
+                                   f"of {k} walk(s) each; expected {k * len(self._pending)}")
         pending, self._pending = self._pending, None
         self.episodes += len(results)
+        if k > 1:
+            results = [aggregate(results[i:i + k]) for i in range(0, len(results), k)]
         self.wall_time_s += float(wall_time_s)
         if self.phase == "start":
             self._tell_start(pending, results)
@@ -237,4 +256,18 @@ class ScenarioRun:
                 learned.get("sum_tau2") == rec.get("sum_tau2") and learned.get("status") == rec.get("status")),
             "fixed_height_search": [{"C": c, "cost": k} | r for c, k, r in self.fixed],
         })
+        if self.walks > 1:
+            out["score_walks"] = self._score_summary(learned, offset)
         return out
+
+    def _score_summary(self, learned: dict, offset: dict) -> dict:
+        """With K > 1: the scoring walks' draws and the learned gait's nominal walk apart."""
+        perts = perturbations(self.walks, self.config.seed)
+        lw, ow = learned.get("sum_tau2_walks") or [None], offset.get("sum_tau2_walks") or [None]
+        return {
+            "walks": self.walks, "statistic": "mean over the walks; a fall in any walk is a fall",
+            "seed": self.config.seed + SEED_OFFSET,
+            "perturbations": [{"torso_mass_ratio": m, "friction": f} for m, f in perts],
+            "sum_tau2_learned_nominal": lw[0], "sum_tau2_fixed_offset_nominal": ow[0],
+            "reduction_vs_offset_nominal": _reduction(lw[0], ow[0]),
+        }

@@ -337,26 +337,38 @@ def _simulate_chunked(prepared, m, init, u, nthread, record, chunk_s) -> list[Ep
 
 def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1, record: bool = False,
                  sim_dt: float | None = None,
-                 early_exit_s: float | None = None) -> list[EpisodeResult]:
+                 early_exit_s: float | None = None,
+                 models: Sequence[mujoco.MjModel | None] | None = None) -> list[EpisodeResult]:
     """Simulate episodes (deterministic; per-episode failures become a status, never raise).
 
     ``early_exit_s``: see :func:`simulate` (a fallen walk stops at the end of its chunk).
+    ``models``: optional per-spec model variants (None: the robot's model), e.g. perturbed
+    (:func:`zmpwalk.sim.perturb.perturbed_model`); equal specs are planned and solved once.
 
     Episodes of the same robot and duration share one ``mujoco.rollout`` call over ``nthread``
     threads (results do not depend on ``nthread``).
     """
+    if models is not None and len(models) != len(specs):
+        raise InvalidParameter(f"{len(models)} models for {len(specs)} specs; expected one each")
     results: list[EpisodeResult | None] = [None] * len(specs)
     groups: dict[tuple, list[tuple[int, PreparedEpisode]]] = {}
+    done: dict[WalkSpec, PreparedEpisode | ZmpWalkError] = {}
     for i, spec in enumerate(specs):
-        try:
-            p = prepare(spec, sim_dt)
-        except ZmpWalkError as exc:
-            results[i] = _failed(spec, exc)
+        if spec not in done:
+            try:
+                done[spec] = prepare(spec, sim_dt)
+            except ZmpWalkError as exc:
+                done[spec] = exc
+        p = done[spec]
+        if isinstance(p, ZmpWalkError):
+            results[i] = _failed(spec, p)
             continue
         groups.setdefault((spec.robot, p.servo.u.shape[0]), []).append((i, p))
     for items in groups.values():
+        m = None if models is None else [models[i] if models[i] is not None else p.sm.model
+                                         for i, p in items]
         for (i, _), res in zip(items, simulate([p for _, p in items], nthread=nthread,
-                                               record=record, early_exit_s=early_exit_s),
+                                               record=record, early_exit_s=early_exit_s, models=m),
                                strict=True):
             results[i] = res
     return results  # type: ignore[return-value]
