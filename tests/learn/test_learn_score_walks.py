@@ -136,3 +136,19 @@ def test_mujoco_perturbed_trial_is_the_perturbed_models_walk():
     direct = simulate([prepare(spec)], models=[m], early_exit_s=1.0)[0]
     assert mixed[1]["terms"]["sum_tau2"] == pytest.approx(float(direct.terms["sum_tau2"]), rel=0, abs=0)
     assert mixed[1]["terms"]["sum_tau2"] != alone["terms"]["sum_tau2"]
+
+
+def test_cli_learn_score_walks_writes_k_into_config_and_record(tmp_path, capsys):
+    import json
+
+    from zmpwalk.cli.main import main
+
+    out = tmp_path / "l"
+    assert main(["learn", "--robot", "nao-v5", "--step-length", "0.10", "--step-period", "0.4",
+                 "--out", str(out), "--iterations", "2", "--workers", "1", "--quiet",
+                 "--score-walks", "2", "--evaluator", FAKE]) == 0
+    capsys.readouterr()
+    doc = json.loads((out / "results.json").read_text())
+    s = doc["scenarios"][0]
+    assert doc["config"]["score_walks"] == 2 and s["score_walks"]["walks"] == 2
+    assert s["episodes"] == 2 * (12 + 16 + 2)

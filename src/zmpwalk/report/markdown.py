@@ -127,7 +127,11 @@ def write_report(doc: dict, folder, extra_lines: list[str] | None = None) -> Pat
         f"({cfg['popsize'] * cfg['iterations']} trials) per scenario, seed {cfg['seed']}, "
         f"sigma0 {cfg['sigma0']} (normalised), cost `{cfg['cost']}`; best fixed height from "
         f"{cfg['fixed_budget']} episodes. Executor: {doc['executor']}. Wall time "
-        f"{doc['wall_time_s']:.1f} s ({sm['scenarios_ok']}/{sm['scenarios']} scenarios finished).",
+        f"{doc['wall_time_s']:.1f} s ({sm['scenarios_ok']}/{sm['scenarios']} scenarios finished)."
+        + (f" Each trial scored as the mean `{cfg['cost']}` over {cfg['score_walks']} walks (the nominal "
+           f"one and {cfg['score_walks'] - 1} seeded perturbed ones, the same for every trial; a fall in "
+           "any walk is a fall); the energies below are those means." if cfg.get("score_walks", 1) > 1
+           else ""),
         "",
         "## Headline, measured beside the paper",
         "",
