@@ -51,11 +51,20 @@ def test_bad_values_exit_2_with_one_line(capsys, extra, message):
     assert err.count("\n") == 1 and re.fullmatch(r"zmpwalk: error: " + message + "\n", err), err
 
 
-def test_schedule_takes_no_disturbance(capsys):
-    rc = main(["walk", "--robot", "nao-v5", "--schedule", "0:0.06,0.6", "--push", "1:1,0,0:0.1"])
+def test_schedule_takes_disturbances(capsys):
+    """A schedule is pushed and its model varied like a constant-speed walk (open loop here)."""
+    rc = main(["walk", "--robot", "nao-v5", "--schedule", "0:0.06,0.6; 2:0.08,0.6", "--duration", "6",
+               "--height", "fixed", "--push", "2.5:20,0,0:0.05", "--mass-scale", "1.05", "--json"])
+    rep = json.loads(capsys.readouterr().out)
+    assert rc == 0 and rep["status"] == "ok" and rep["feedback"] is False
+    assert rep["mass_scale"] == 1.05 and rep["friction"] is None
+    assert rep["pushes"] == [{"t_s": 2.5, "force_N": [20.0, 0.0, 0.0], "duration_s": 0.05,
+                              "impulse_Ns": pytest.approx(1.0)}]
+    rc = main(["walk", "--robot", "nao-v5", "--schedule", "0:0.06,0.6; 2:0.08,0.6", "--duration", "6",
+               "--height", "fixed", "--push", "7:20,0,0:0.05"])
     out, err = capsys.readouterr()
-    assert rc == 2 and err == ("zmpwalk: error: --schedule walks undisturbed; expected no --push, "
-                               "--mass-scale or --friction with it\n")
+    assert rc == 2 and out == "" and err == ("zmpwalk: error: push time = 7 s is out of range; expected "
+                                             "0 <= T < 6 s (the walk's duration)\n")
 
 
 # --- issue 11: schedules with the feedback, foot roll and per-command gaits --------------------

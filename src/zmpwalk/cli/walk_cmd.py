@@ -39,7 +39,9 @@ capture-point stepping unless ``--capture-step off``); ``--foot-roll``, ``--gait
 command at T only (:class:`zmpwalk.schedule.ScheduleGait`; ``foot_roll=1|0`` and the step fields of
 :data:`zmpwalk.gait.params.STEP_GAIT_FIELDS`), and with ``--height fixed`` each command's height is
 the fixed-height rule of its own gait; ``--height-rise step`` tells the CPG a higher C only at
-the command's first step. The ``segments`` entries also give each command's ``distance_m``,
+the command's first step. ``--push``, ``--mass-scale`` and ``--friction`` disturb a schedule
+as a constant-speed walk (the terms then carry ``pushes``, ``mass_scale``, ``friction``). The
+``segments`` entries also give each command's ``distance_m``,
 ``commanded_distance_m`` and ``peak_target_speed_ratio`` (with its joint); with options the
 document has ``gait_options`` / ``height_rise``.
 
@@ -388,7 +390,8 @@ def _run_schedule(args: argparse.Namespace, heights) -> int:
         sp, result = run_schedule(args.robot, args.schedule, args.duration,
                                   "fixed" if heights is None else "learned", gait=gait,
                                   feedback=feedback, capture_step=args.capture_step != "off",
-                                  rise=args.height_rise or "command")
+                                  rise=args.height_rise or "command", pushes=args.push,
+                                  mass_scale=args.mass_scale, friction=args.friction)
     files = _write_files(args, result, args.robot, lambda path: save_schedule_plot(path, sp, result))
     report = schedule_document(sp, result, files)
     print(json.dumps(report, allow_nan=False) if args.json else schedule_table(report))
@@ -402,9 +405,6 @@ def run(args: argparse.Namespace) -> int:
     from zmpwalk.walking import WalkSpec
 
     if args.schedule is not None:
-        if args.push or args.mass_scale != 1.0 or args.friction is not None:
-            raise InvalidParameter("--schedule walks undisturbed; expected no --push, "
-                                   "--mass-scale or --friction with it")
         if args.step_length is not None or args.step_period is not None:
             raise InvalidParameter("--schedule replaces --step-length and --step-period; "
                                    "expected one or the other")

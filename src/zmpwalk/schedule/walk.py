@@ -370,14 +370,18 @@ def segment_motion(sp: ScheduledPlan, record, robot=None) -> list[dict]:
 
 def run_schedule(robot: str, commands, duration: float, heights: str = "learned", model=None,
                  *, record: bool = True, gait: ScheduleGait | None = None,
-                 feedback: bool = False, capture_step: bool = True, rise: str = "command"):
+                 feedback: bool = False, capture_step: bool = True, rise: str = "command",
+                 pushes=(), mass_scale: float = 1.0, friction: float | None = None):
     """Plan and simulate the scheduled walk; returns ``(ScheduledPlan, EpisodeResult)``.
 
     ``gait`` and ``rise`` as in :func:`plan_schedule`. ``feedback``: walk closed loop with the balance
     feedback (:func:`zmpwalk.sim.feedback.simulate_feedback`, its capture-point stepping on with
     ``capture_step``); the default walks open loop (:func:`zmpwalk.sim.episode.simulate`). The
     balance references follow the scheduled plan sample by sample (footholds, ZMP, CoM and its
-    height), so nothing in the controller assumes one speed.
+    height), so nothing in the controller assumes one speed. ``pushes``
+    (:class:`~zmpwalk.sim.disturbance.Push`, times from the walk's start), ``mass_scale`` and
+    ``friction`` disturb the simulated robot as in ``zmpwalk walk`` (the plan keeps the nominal
+    robot); a disturbed open-loop walk runs on the same stepper without the controller.
 
     Raises:
         the errors of :func:`plan_schedule`, and Unreachable / Infeasible from the IK.
@@ -392,14 +396,29 @@ def run_schedule(robot: str, commands, duration: float, heights: str = "learned"
     spec = WalkSpec(robot, last.step_length, last.step_period, tuple(sp.heights[-1]),
                     sp.duration, foot_roll=g.foot_roll, motor_safe=g.motor_safe,
                     gait_params=g.gait_params)
+    pushes = tuple(pushes)
+    variant = mass_scale != 1.0 or friction is not None
+    if variant:
+        from zmpwalk.sim.disturbance import check_variant
+
+        check_variant(mass_scale, friction)
+    for q in pushes:
+        if not 0.0 <= q.t < sp.duration:
+            raise InvalidParameter(f"push time = {q.t:g} s is out of range; expected 0 <= T < "
+                                   f"{sp.duration:g} s (the walk's duration)")
     prepared = prepare_plan(spec, sp.plan)
-    if not feedback:
+    if not (feedback or pushes or variant):
         return sp, simulate([prepared], record=record)[0]
     from zmpwalk.balance import BalanceGains
+    from zmpwalk.sim.disturbance import model_variant
     from zmpwalk.sim.feedback import simulate_feedback
 
     gains = BalanceGains() if capture_step else BalanceGains(step=None)
-    result = simulate_feedback([prepared], feedback=True, gains=gains, record=record)[0]
+    models = [model_variant(prepared.sm, mass_scale, friction)] if variant else None
+    result = simulate_feedback([prepared], feedback=feedback, gains=gains, pushes=[pushes],
+                               models=models, record=record)[0]
     if result.status == "ok":
-        result.terms["capture_step"] = bool(capture_step)
+        if feedback:
+            result.terms["capture_step"] = bool(capture_step)
+        result.terms.update(mass_scale=float(mass_scale), friction=friction)
     return sp, result
