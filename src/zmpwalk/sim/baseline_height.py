@@ -30,7 +30,7 @@ def _search(spec, nthread: int) -> BaselineHeight:
 
     rule = float(fixed_height(spec.robot, spec.step_length, spec.step_period, spec.duration,
                               foot_roll=spec.foot_roll, motor_safe=spec.motor_safe,
-                              gait_params=spec.gait_params))
+                              gait_params=spec.gait_params, multibody=spec.multibody))
     return scan_baseline(rule, lambda hs: _stays_up([replace(spec, height=(h, 0.0, 0.0, 0.0, 0.0))
                                                      for h in hs], nthread))
 

@@ -18,6 +18,17 @@ trailing leg at the end of double support are what stretch a leg most.
 
 Found by bisection on the height (each probe = plan + whole-body IK of a 10 s walk, ~20 ms);
 results are cached per (robot, step length, step period, duration).
+
+**The walk's own chain.** The probes plan the pendulum walk; the episode walks the multi-body
+corrected plan (:attr:`~zmpwalk.walking.WalkSpec.multibody`, on by default), whose joint targets
+differ slightly. With ``multibody`` the height found is checked once on the corrected chain; if
+that leaves a joint range (nao-rcss3d at 0.18 m / 0.6 s: LAnklePitch 1.57e-5 rad beyond its limit
+at the pendulum rule, in a window of reach 0.05 mm wide between the ankle and the hip limits),
+the rule takes the highest height within the bisection's tolerance (:data:`HEIGHT_TOLERANCE`
+above and below, every :data:`FINE_STEP`) that passes the rule on the pendulum plan *and* keeps
+the corrected chain in reach, and raises :class:`~zmpwalk.errors.Infeasible` naming both when
+there is none. Where the corrected chain is in reach at the rule (every walk that could be walked
+before), the rule is unchanged.
 """
 
 from __future__ import annotations
@@ -47,6 +58,8 @@ SCAN_START_ABOVE = 0.01
 #: Downward scan step and depth of the search [m].
 SCAN_STEP = 0.0025
 SCAN_DEPTH = 0.08
+#: Step of the corrected chain's search around the pendulum rule [m] (HEIGHT_TOLERANCE / 10).
+FINE_STEP = 2e-5
 
 
 def min_knee_flexion(robot: Robot, q: np.ndarray) -> float:
@@ -90,7 +103,7 @@ def _search(ok, top: float, what: str) -> float:
 @functools.lru_cache(maxsize=256)
 def _fixed_height(name: str, step_length: float, step_period: float, duration: float,
                   margin: float, speed: float, foot_roll: bool, motor_safe: bool,
-                  gait_params: tuple = ()) -> float:
+                  gait_params: tuple = (), multibody: bool = True) -> float:
     robot = get_robot(name)
     top = float(static_com_height(robot, step_length, SCAN_START_KNEE)) + SCAN_START_ABOVE
     cache: dict[float, tuple[float, float]] = {}
@@ -103,30 +116,77 @@ def _fixed_height(name: str, step_length: float, step_period: float, duration: f
 
     knee_what = (f"keeps the walk in reach, within the joint limits and the knees flexed by {margin:g} rad "
                  f"at step length {step_length:g} m, period {step_period:g} s")
+    def passes(h):
+        return probe(h)[0] >= margin and probe(h)[1] <= speed
+
+    h = None
     if math.isfinite(speed):
         try:
-            return _search(lambda h: probe(h)[0] >= margin and probe(h)[1] <= speed, top, knee_what)
+            h = _search(passes, top, knee_what)
         except Infeasible:
             # No height keeps the motors' speeds; the search probed every SCAN_STEP of the range.
             # Take the one closest to the limits among those with the knee margin.
-            kept = [(v[1], -h) for h, v in cache.items() if v[0] >= margin]
+            kept = [(v[1], -c) for c, v in cache.items() if v[0] >= margin]
             if kept:
-                return -min(kept)[1]
-    return _search(lambda h: probe(h)[0] >= margin, top, knee_what)
+                h = -min(kept)[1]
+
+            def passes(c):  # the knee margin alone, as for the height taken
+                return probe(c)[0] >= margin
+    else:
+        def passes(c):
+            return probe(c)[0] >= margin
+    if h is None:
+        h = _search(passes, top, knee_what)
+    if not multibody:
+        return h
+    return _on_walk_chain(robot, step_length, step_period, duration, foot_roll, motor_safe,
+                          gait_params, h, passes)
+
+
+def _corrected_error(robot: Robot, step_length: float, step_period: float, duration: float,
+                     foot_roll: bool, motor_safe: bool, gait_params, h: float) -> str | None:
+    """None when the multi-body corrected walk at ``h`` plans and stays in reach, else why not."""
+    try:
+        plan_and_targets(robot, step_length, step_period, (h, 0.0, 0.0, 0.0, 0.0), duration,
+                         multibody=True, foot_roll=foot_roll, motor_safe=motor_safe,
+                         gait_params=gait_params)
+    except (Unreachable, Infeasible) as exc:
+        return str(exc)
+    return None
+
+
+def _on_walk_chain(robot, step_length, step_period, duration, foot_roll, motor_safe, gait_params,
+                   h: float, passes) -> float:
+    """``h`` when the corrected chain is in reach there, else the highest height within
+    +-HEIGHT_TOLERANCE (every FINE_STEP) passing both (module docstring)."""
+    args = (robot, step_length, step_period, duration, foot_roll, motor_safe, gait_params)
+    why = _corrected_error(*args, h)
+    if why is None:
+        return h
+    n = int(round(HEIGHT_TOLERANCE / FINE_STEP))
+    for k in range(n, -n - 1, -1):
+        c = h + k * FINE_STEP
+        if k and passes(c) and _corrected_error(*args, c) is None:
+            return c
+    raise Infeasible(
+        f"no fixed height within {HEIGHT_TOLERANCE * 1e3:g} mm of the rule's {h:.5f} m keeps the "
+        f"multi-body corrected walk in reach at step length {step_length:g} m, period "
+        f"{step_period:g} s (at {h:.5f} m: {why})")
 
 
 def fixed_height(robot: Robot | str, step_length: float, step_period: float,
                  duration: float = 10.0, knee_margin: float = FIXED_HEIGHT_KNEE_MARGIN,
                  speed_limit_fraction: float | None = None,
                  foot_roll: bool | None = None, motor_safe: bool = MOTOR_SAFE_DEFAULT,
-                 gait_params=()) -> float:
+                 gait_params=(), multibody: bool = True) -> float:
     """The fixed walking CoM height [m] of the rule in the module docstring (within 0.2 mm).
 
     ``speed_limit_fraction``: None takes :data:`SPEED_LIMIT_FRACTION` with ``motor_safe`` and
     ``inf`` (the motors' speeds ignored: the knee margin alone, the quintic gait's rule) without;
     ``foot_roll`` and ``motor_safe`` (cruise swing) as in
     :func:`~zmpwalk.walking.gait_setup.robot_gait`; ``gait_params`` as in
-    :func:`~zmpwalk.walking.chain.plan_speed`.
+    :func:`~zmpwalk.walking.chain.plan_speed`; ``multibody``: the walk's chain is the multi-body
+    corrected one (the :class:`~zmpwalk.walking.WalkSpec` default; see the module docstring).
     """
     name = robot if isinstance(robot, str) else robot.name
     if speed_limit_fraction is None:
@@ -135,4 +195,4 @@ def fixed_height(robot: Robot | str, step_length: float, step_period: float,
         foot_roll = foot_roll_default(name, step_length, step_period)
     return _fixed_height(name, float(step_length), float(step_period), float(duration),
                          float(knee_margin), float(speed_limit_fraction), bool(foot_roll),
-                         bool(motor_safe), tuple(gait_params))
+                         bool(motor_safe), tuple(gait_params), bool(multibody))

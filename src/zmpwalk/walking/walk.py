@@ -51,7 +51,7 @@ def height_terms(spec: WalkSpec) -> np.ndarray:
         return np.array(spec.height)
     C = fixed_height(spec.robot, spec.step_length, spec.step_period, spec.duration,
                      foot_roll=spec.foot_roll, motor_safe=spec.motor_safe,
-                     gait_params=spec.gait_params)
+                     gait_params=spec.gait_params, multibody=spec.multibody)
     return np.array([C, 0.0, 0.0, 0.0, 0.0])
 
 
