@@ -198,6 +198,11 @@ class BalanceController:
         self.c_prev = np.zeros((B, 2, 3))
         self.started = np.zeros(B, bool)
         self._ankle_cols = geometry.ankle.reshape(4)
+        # the ankle offsets' place in the output: out + ank @ scatter adds each offset to its
+        # hinge exactly (one weight 1 per column, the rest exact zeros)
+        self._ankle_scatter = np.zeros((4, len(geometry.joint_range)))
+        self._ankle_scatter[np.arange(4), self._ankle_cols] = 1.0
+        self._all_started = False
         self._sign = np.array([1.0, -1.0])
         self._lo = geometry.lo + gains.margin
         self._hi = geometry.hi - gains.margin
@@ -224,10 +229,12 @@ class BalanceController:
         total = np.add.reduce(F, axis=1, keepdims=True)
         w = np.where(total > g.min_force, F / np.maximum(total, 1e-9), 0.5)
         c = np.einsum("bf,bfk->bk", w, c_f)[:, :2]
-        new = ~self.started[rows]
-        if new.any():  # first sample of an episode: no velocity yet
-            self.c_prev[a[new]] = c_f[new]
-            self.started[a[new]] = True
+        if not self._all_started:
+            new = ~self.started[rows]
+            if new.any():  # first sample of an episode: no velocity yet
+                self.c_prev[a[new]] = c_f[new]
+                self.started[a[new]] = True
+            self._all_started = bool(self.started.all())
         raw_v = np.einsum("bf,bfk->bk", w, (c_f - self.c_prev[rows]) / dt)[:, :2]
         self.c_prev[rows] = c_f
         alpha = dt / (g.tau_v + dt)
@@ -258,8 +265,9 @@ class BalanceController:
             self.shift_vel[rows] = shift_vel
         # 3. ankle admittance from each foot's measured CoP
         p_d = r["zmp"] + dp
-        with np.errstate(invalid="ignore", divide="ignore"):
-            cop = np.einsum("bfz,fzk->bfk", s.touch, self.geo.points) / F[..., None]
+        # an unloaded foot's CoP is NaN (0 / 0 as the division gives it, without its warning)
+        cop = np.divide(np.einsum("bfz,fzk->bfk", s.touch, self.geo.points), F[..., None],
+                        out=np.full((len(a), 2, 2), np.nan), where=F[..., None] != 0.0)
         target = _clip(p_d[:, None] - r["feet"][:, :, :2], self._lo, self._hi)
         err = target - cop  # np.nan_to_num: NaN (an unloaded foot) -> 0, +-inf -> +-max
         np.copyto(err, 0.0, where=np.isnan(err))
@@ -301,5 +309,5 @@ class BalanceController:
             out = np.einsum("bjk,bk->bj", r["dq_dcom"], shift) + out
         if self.stepper is not None:
             self.stepper.add_joints(i, a, r, out)
-        out[:, self._ankle_cols] += ank_out.reshape(len(a), 4)  # four distinct hinges
+        out += ank_out.reshape(len(a), 4) @ self._ankle_scatter  # four distinct hinges
         return out
