@@ -184,16 +184,18 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
         a, i0 = obs.active, obs.period * K
         rows = batch_rows(a)
         out = np.zeros((len(a), n * K, nc))
-        out[..., :nu] = u[rows, i0:i0 + n * K]
+        planned = u[rows, i0:i0 + n * K]
         j = obs.period - n_pre
         if feedback and 0 <= j < n_walk:
             new = ctl.step(j, a, read(obs.state, obs.sensordata))[:, act_cols]
             old = offset[rows]
             d = new - old
-            out[..., :nu] += old[:, None] + frac * d[:, None] + ratio * (d / sm.ctrl_dt)[:, None]
+            out[..., :nu] = planned + (old[:, None] + frac * d[:, None] + ratio * (d / sm.ctrl_dt)[:, None])
             offset[rows] = new
         elif feedback:
-            out[..., :nu] += offset[rows][:, None]
+            out[..., :nu] = planned + offset[rows][:, None]
+        else:
+            out[..., :nu] = planned
         if push_periods and not push_periods.isdisjoint(range(obs.period, obs.period + n)):
             pos = {int(b): r for r, b in enumerate(a)}
             for b, first, end, f in table:
@@ -204,14 +206,19 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
         return out
 
     t_walk = p0 * sm.sim_dt
-    za, pz = sm.sensor["torso_zaxis"][0] + 2, sm.sensor["torso_pos"][0] + 2
+    # fallen: the torso's up axis below 0.6 (z of torso_zaxis) or its height below FALL_HEIGHT
+    fall_cols = np.array([sm.sensor["torso_zaxis"][0] + 2, sm.sensor["torso_pos"][0] + 2])
+    fall_below = np.array([0.6, FALL_HEIGHT])
 
     def stop(state: np.ndarray, sens: np.ndarray) -> np.ndarray:
         # the batch shares one clock (lockstep from the same start): the time of row 0 is everyone's
         walking = state[0, :, 0] > t_walk
         if not walking[-1]:  # still in the prelude
             return np.zeros(len(state), bool)
-        return (walking & ((sens[..., za] < 0.6) | (sens[..., pz] < FALL_HEIGHT))).any(axis=1)
+        low = sens[..., fall_cols] < fall_below  # (b, steps, 2)
+        if walking[0]:  # the whole call after the prelude
+            return low.any(axis=(1, 2))
+        return (walking[:, None] & low).any(axis=(1, 2))
 
     init = np.repeat(_initial_state(prepared[0].spec.robot)[None], B, axis=0)
     try:
