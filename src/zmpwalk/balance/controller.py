@@ -189,6 +189,10 @@ class BalanceController:
             keys.append("dq_dcom")
         self.ref = {k: np.ascontiguousarray(np.stack([getattr(r, k) for r in order], axis=1))
                     for k in keys}
+        # law 5's desired split in planned single support: 1 on the left foot, 0 on the right
+        self.ref["split_fixed"] = self.ref["support"] != 0
+        self.ref["split_value"] = np.where(self.ref["support"] == 1, 1.0, 0.0)
+        self._rate_gain = np.array([gains.ankle_pitch, -gains.ankle_roll])
         B = len(refs)
         self.shift = np.zeros((B, 2))
         self.shift_vel = np.zeros((B, 2))
@@ -275,9 +279,8 @@ class BalanceController:
         loaded = w > g.min_load
         single = loaded[:, :1] != loaded[:, 1:]  # exactly one of the two feet
         ank = self.ankle[rows]
-        rate = np.zeros_like(ank)
-        rate[..., 0] = g.ankle_pitch * err[..., 0]
-        rate[..., 1] = np.where(single, -g.ankle_roll * err[..., 1], 0.0)
+        rate = err * self._rate_gain  # (A_p err_x, -A_r err_y), the roll in single support only
+        rate[..., 1] = np.where(single, rate[..., 1], 0.0)
         leak = np.where(loaded, 1.0 / g.ankle_leak, 1.0 / g.swing_leak)[..., None]
         ank = ank + dt * (np.where(loaded[..., None], rate, 0.0) - leak * ank)
         ank = _clip(ank, -g.max_ankle, g.max_ankle)
@@ -295,8 +298,7 @@ class BalanceController:
         seg = feet_xy[:, 0] - feet_xy[:, 1]
         alpha = _clip(np.einsum("bk,bk->b", p_d - feet_xy[:, 1], seg)
                       / np.maximum(np.einsum("bk,bk->b", seg, seg), 1e-9), 0.0, 1.0)
-        sup = r["support"]
-        alpha = np.where(sup == 1, 1.0, np.where(sup == 2, 0.0, alpha))
+        alpha = np.where(r["split_fixed"], r["split_value"], alpha)
         tot = total[:, 0]
         diff_err = (F[:, 0] - F[:, 1]) - (2.0 * alpha - 1.0) * tot
         on = tot > g.min_force
