@@ -98,3 +98,18 @@ def test_capture_stepping_holds_a_lateral_push_the_ankles_cannot():
     assert ankles.terms["fallen"] and "capture_steps" not in ankles.terms
     assert not stepping.terms["fallen"] and stepping.terms["capture_steps"] >= 1
     assert 0.03 < stepping.terms["max_step_offset_m"] <= np.hypot(0.05, 0.05) + 1e-9  # in the reach box
+
+
+def test_a_stepping_episode_and_an_idle_one_share_a_batch_on_any_thread_count():
+    """Law 6 runs in full only for the episodes it acts on (zmpwalk.balance.capture): in a batch
+    of a pushed walk (the capture step of the test above) and an unpushed one, each episode's
+    terms equal those of running it alone, on 1 and 2 threads, bit for bit."""
+    p = prepare(WalkSpec("nao-rcss3d", 0.10, 0.8, height=(0.2748, 0.0, 0.0, 0.0, 0.0), duration=5.0))
+    t = [f.t_land for f in p.plan.footsteps if f.t_land >= 2.0][0] + 0.2
+    push = (Push(t, (0.0, -20.0, 0.0), 0.05),)
+    until = t + 1.0
+    alone = [simulate_feedback([p], pushes=[ps], until_s=until)[0] for ps in (push, ())]
+    assert alone[0].terms["capture_steps"] >= 1 and alone[1].terms["capture_steps"] == 0
+    for nthread in (1, 2):
+        both = simulate_feedback([p, p], pushes=[push, ()], until_s=until, nthread=nthread)
+        assert [r.terms for r in both] == [r.terms for r in alone]
