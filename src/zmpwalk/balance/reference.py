@@ -162,7 +162,9 @@ def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
 
     ``com_shift=False`` skips ``dq_dcom`` (two IK solves and CoM sums, about 40 % of the work),
     which only the CoM-shift law and the stepping's re-planned CoM use. ``stepping`` adds the
-    capture-point step law's data (4 more leg IKs of the walk); with ``com_shift=False`` it then
+    capture-point step law's data (4 more one-leg IKs of the walk: each foot moved along x and
+    y; like the 2 foot lifts, only the moved leg is re-solved, :func:`solve_legs_moved`, the
+    unmoved leg's solve shared); with ``com_shift=False`` it then
     supplies ``dq_dcom`` from those: moving the torso by ``d`` with the feet fixed moves both
     feet by ``-d`` relative to it, and the CoM by ``d + J_com dq`` (agrees with the IK's
     ``dq_dcom`` to 2 %, see the tests).
