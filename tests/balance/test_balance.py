@@ -1,5 +1,7 @@
 """Balance references and laws (pure NumPy): exact on the plan, Jacobians, signs, validation."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -148,7 +150,8 @@ def _random_sensors(rng, ref, i, b):
 
 
 @pytest.mark.parametrize("gains", [BalanceGains(), BalanceGains(step=None),
-                                   BalanceGains(max_shift=0.02, gyro_pitch=0.01, gyro_roll=0.01)])
+                                   BalanceGains(max_shift=0.02, gyro_pitch=0.01, gyro_roll=0.01),
+                                   BalanceGains(swing_z=10.0, swing_level=1.0)])
 def test_sub_batches_give_the_whole_batch_numbers(walk, gains):
     """Every episode's state is its own row: stepping disjoint parts of the batch (as after a
     fall, or one part per thread) gives the whole-batch numbers bit for bit."""
@@ -167,7 +170,7 @@ def test_sub_batches_give_the_whole_batch_numbers(walk, gains):
         mid = parts.step(i, np.array([3]), Sensors(s.R[3:4], s.gyro[3:4], s.q[3:4], s.touch[3:4]))
         assert np.array_equal(a[:2], lo) and np.array_equal(a[[2, 4]], hi)
         assert np.array_equal(a[3:4], mid)
-    for k in ("vel", "ankle", "dz", "shift", "c_prev"):
+    for k in ("vel", "ankle", "dz", "shift", "c_prev", "lift"):
         assert np.array_equal(getattr(whole, k), getattr(parts, k))
     if gains.step is not None:
         for k in ("off", "dcom", "adjusted", "max_offset"):
@@ -201,3 +204,118 @@ def test_stepping_references_supply_the_com_shift_ik(walk):
         com = torso + np.einsum("nkj,njc->nkc", ref.J_com, dq)[:, :2]
         assert np.abs(com - np.eye(2)).max() < 3e-3
         assert np.abs(torso + right).max() < 3e-3  # the right foot stays too
+
+
+def _rot_x(a):
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+
+def _rot_y(a):
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+
+
+def test_swing_height_law_raises_a_swing_foot_that_is_low(walk):
+    """Law 7: on the plan (upright torso, planned angles) the measured height of the swing foot
+    is the planned one, so nothing moves; with the torso rolled left side up by 0.01 rad the right
+    (swinging) foot sits ~1 mm lower than planned (0.01 rad times the 0.1 m between the feet) and
+    the law raises it, through the right leg only."""
+    robot, w, ref = walk
+    geo = _geometry(robot)
+    i = np.flatnonzero(ref.support == 1)[20]  # left single support: the right foot swings
+    touch = np.zeros((1, 2, 4))
+    touch[0, 0] = 11.0
+    gains = BalanceGains(step=None, swing_z=10.0, force_diff=0.0)
+    ctl = BalanceController([ref], geo, gains, 0.005)
+    ctl.step(i, np.array([0]), Sensors(np.eye(3)[None], np.zeros((1, 3)), ref.q[i][None], touch))
+    assert np.abs(ctl.lift).max() < 1e-9  # measured ~1e-17 (the IK's torso-frame feet)
+    ctl = BalanceController([ref], geo, gains, 0.005)
+    out = ctl.step(i, np.array([0]), Sensors(_rot_x(0.01)[None], np.zeros((1, 3)), ref.q[i][None],
+                                             touch))
+    spacing = ref.feet[i, 0, 1] - ref.feet[i, 1, 1]
+    expected = 0.005 * 10.0 * np.sin(0.01) * spacing  # one period of K_h * error
+    assert ctl.lift[0, 0] == 0.0
+    assert ctl.lift[0, 1] == pytest.approx(expected, rel=0.05)  # cos/height terms: < 1 %
+    plain = BalanceController([ref], geo, replace(gains, swing_z=0.0), 0.005).step(
+        i, np.array([0]), Sensors(_rot_x(0.01)[None], np.zeros((1, 3)), ref.q[i][None], touch))
+    left = [robot.tree.joint(j) for j in robot.constants.LEG_JOINTS["left"]]
+    right = [robot.tree.joint(j) for j in robot.constants.LEG_JOINTS["right"]]
+    assert np.array_equal(out[0, left], plain[0, left])  # the law moves the swing leg only
+    assert np.allclose(out[0, right] - plain[0, right], ref.dq_dfoot[i, right, 1] * expected, rtol=0.05)
+
+
+def test_swing_height_lift_is_limited_and_leaks_after_the_swing(walk):
+    robot, w, ref = walk
+    i = np.flatnonzero(ref.support == 1)[20]
+    touch = np.zeros((1, 2, 4))
+    touch[0, 0] = 11.0
+    ctl = BalanceController([ref], _geometry(robot), BalanceGains(step=None, swing_z=1e3, max_lift=0.002), 0.005)
+    for _ in range(20):
+        ctl.step(i, np.array([0]), Sensors(_rot_x(0.05)[None], np.zeros((1, 3)), ref.q[i][None], touch))
+    assert ctl.lift[0, 1] == pytest.approx(0.002)  # clipped at max_lift
+    j = 40  # standing: no foot swings, the lift leaks with T_h = 0.05 s
+    touch[0, 1] = 11.0
+    ctl.step(j, np.array([0]), Sensors(np.eye(3)[None], np.zeros((1, 3)), ref.q[j][None], touch))
+    assert ctl.lift[0, 1] == pytest.approx(0.002 * (1.0 - 0.005 / 0.05))
+
+
+def test_unloaded_sole_is_levelled_against_the_torso_tilt(walk):
+    """Law 8: the unloaded foot's ankle offsets converge (T_swing = 0.05 s) to minus the torso's
+    pitch and roll; the loaded foot's do not take the tilt."""
+    robot, w, ref = walk
+    geo = _geometry(robot)
+    i = np.flatnonzero(ref.support == 1)[20]
+    touch = np.zeros((1, 2, 4))
+    touch[0, 0] = 11.0  # the left foot loaded, centred CoP
+    ctl = BalanceController([ref], geo, BalanceGains(step=None, swing_level=1.0), 0.005)
+    R = (_rot_y(0.008) @ _rot_x(-0.005))[None]  # within max_level (0.01 rad)
+    for _ in range(200):  # 1 s = 20 time constants
+        out = ctl.step(i, np.array([0]), Sensors(R, np.zeros((1, 3)), ref.q[i][None], touch))
+    pitch, roll = geo.ankle[1]
+    assert ctl.ankle[0, 1, 0] == pytest.approx(-0.008, abs=1e-4)  # small-angle read of R: 2e-5
+    assert ctl.ankle[0, 1, 1] == pytest.approx(0.005, abs=1e-4)
+    assert out[0, pitch] == pytest.approx(ctl.ankle[0, 1, 0]) and out[0, roll] == pytest.approx(ctl.ankle[0, 1, 1])
+    off = BalanceController([ref], geo, BalanceGains(step=None), 0.005)
+    for _ in range(200):
+        off.step(i, np.array([0]), Sensors(R, np.zeros((1, 3)), ref.q[i][None], touch))
+    assert np.abs(off.ankle[0, 1]).max() < 1e-12  # without the law the unloaded foot stays at 0
+    big = BalanceController([ref], geo, BalanceGains(step=None, swing_level=1.0), 0.005)
+    for _ in range(200):  # a push-sized tilt: levelled only up to max_level
+        big.step(i, np.array([0]), Sensors(_rot_x(0.1)[None], np.zeros((1, 3)), ref.q[i][None], touch))
+    assert big.ankle[0, 1, 1] == pytest.approx(-0.01, abs=1e-6)
+
+
+def test_new_gains_are_validated():
+    with pytest.raises(InvalidParameter, match=r"^swing_z = -1 is out of range"):
+        BalanceGains(swing_z=-1.0)
+    with pytest.raises(InvalidParameter, match=r"^lift_leak = 0 s is out of range; expected 0 < lift_leak"):
+        BalanceGains(lift_leak=0.0)
+    with pytest.raises(InvalidParameter, match=r"^force_diff_stand = -1 is out of range"):
+        BalanceGains(force_diff_stand=-1.0)
+
+
+def test_standing_runs_are_the_long_double_supports():
+    from zmpwalk.balance.controller import _standing
+
+    sup = np.array([[0, 0, 0, 0, 1, 1, 0, 0, 2, 0, 0, 0]]).T  # runs of 4, 2 and 3 double-support samples
+    assert _standing(sup, 3).ravel().tolist() == [True] * 4 + [False] * 5 + [True] * 3
+    assert not _standing(sup, 5).any()
+
+
+def test_force_difference_uses_the_standing_gain_only_while_standing(walk):
+    """With ``force_diff_stand`` the force law integrates with that gain in the long double
+    supports before and after the walk, and with ``force_diff`` in the walk's own."""
+    robot, w, ref = walk
+    geo = _geometry(robot)
+    touch = np.zeros((1, 2, 4))
+    touch[0, 0], touch[0, 1] = 10.0, 3.0  # the left foot overloaded
+    walking_ds = np.flatnonzero((ref.support[1:] == 0) & (ref.support[:-1] != 0))[1] + 1
+    for i, gain in ((40, 1e-4), (walking_ds, 1e-3)):
+        got = []
+        for g in (BalanceGains(force_diff=1e-3, force_diff_stand=1e-4, step=None),
+                  BalanceGains(force_diff=gain, step=None)):
+            ctl = BalanceController([ref], geo, g, 0.005)
+            ctl.step(i, np.array([0]), Sensors(np.eye(3)[None], np.zeros((1, 3)), ref.q[i][None], touch))
+            got.append(ctl.dz[0])
+        assert got[0] == got[1] and got[0] != 0.0

@@ -39,6 +39,18 @@ simulator's CoM. Control period ``dt`` = 5 ms (the NAO's DCM runs at 10-12 ms). 
    the moved footholds (the CoM part realised through ``dq_dcom``). Every law above then uses the
    re-planned reference and the moved feet.
 
+7. Swing-foot height (``gains.swing_z`` > 0): the planned swing foot's height above the stance
+   foot, measured ``h = e_z . R (f_t,sw - f_t,st)`` (IMU + encoders), against the plan's
+   ``h* = z_sw - z_st``: ``l_sw' = K_h (h* - h)``, applied as a leg-length change of the swing
+   leg through ``dq_dfoot``; every foot not swinging in the plan leaks its ``l`` with ``T_h``.
+   The plan's clearance bump leaves the foot within 0.5 mm of the floor for the last ~60 ms of a
+   swing, so a leg that sags under the servos' finite stiffness or a tilted torso lands it
+   that much early (measured 35-60 ms early on main), with the CoP between the feet in planned
+   single support; the law lands it on time.
+8. Sole levelling (``gains.swing_level`` > 0): an unloaded foot's ankle offsets relax (with
+   ``T_swing``) to ``-swing_level`` times the torso's measured pitch and roll instead of to 0, so
+   the swinging sole meets the floor flat instead of on an edge or corner.
+
 Positive ankle pitch presses the toes (moves the CoP forward), positive ankle roll lifts the
 sole's left edge (moves the CoP right): hence the signs.
 """
@@ -71,6 +83,11 @@ class BalanceGains:
         min_force: total sole force below which the robot is airborne [N].
         force_diff: K_f [m / (N s)]. force_leak: T_z [s]. max_dz: leg-length limit [m].
         step: the capture-point step law's parameters (law 6), None for no stepping.
+        swing_z: K_h of the swing-foot height law 7 [1/s] (0: off). lift_leak: T_h [s].
+        max_lift: its limit [m]. force_diff_stand: K_f in the double supports of at least
+            ``stand_min`` [s] (standing before and after the walk) [m / (N s)]; None: ``force_diff``. swing_level: law 8's share of the torso tilt the unloaded
+            feet's ankles take out [-] (0: off, 1: the whole tilt). max_level: the largest tilt
+            it takes out [rad] (a push tilts the torso far more than a walk does).
     """
 
     k_dcm: float = 2.0
@@ -90,15 +107,26 @@ class BalanceGains:
     force_leak: float = 1.0
     max_dz: float = 0.015
     step: st.StepGains | None = st.StepGains()
+    swing_z: float = 0.0
+    swing_level: float = 0.0
+    max_level: float = 0.01
+    force_diff_stand: float | None = None
+    stand_min: float = 0.3
+    lift_leak: float = 0.05
+    max_lift: float = 0.005
 
     def __post_init__(self) -> None:
         check_range("k_dcm", self.k_dcm, 1.0, 20.0, "", lo_open=True)
         for name in ("max_shift", "ankle_pitch", "ankle_roll", "max_ankle", "gyro_pitch",
-                     "gyro_roll", "margin", "min_force", "force_diff", "max_dz"):
+                     "gyro_roll", "margin", "min_force", "force_diff", "max_dz", "swing_z",
+                     "max_lift", "swing_level", "max_level"):
             check_range(name, getattr(self, name), 0.0, None, "")
-        for name in ("ankle_leak", "swing_leak", "tau_v", "force_leak"):
+        for name in ("ankle_leak", "swing_leak", "tau_v", "force_leak", "lift_leak"):
             check_range(name, getattr(self, name), 0.0, None, "s", lo_open=True)
         check_range("min_load", self.min_load, 0.0, 1.0, "")
+        if self.force_diff_stand is not None:
+            check_range("force_diff_stand", self.force_diff_stand, 0.0, None, "")
+        check_range("stand_min", self.stand_min, 0.0, None, "s", lo_open=True)
 
 
 @dataclass(frozen=True)
@@ -159,6 +187,19 @@ def _clip(x: np.ndarray, lo, hi) -> np.ndarray:
 _BIG = np.finfo(float).max
 
 
+def _standing(support: np.ndarray, min_samples: float) -> np.ndarray:
+    """(N, P) bool: the samples of double-support runs (code 0) at least ``min_samples`` long, per
+    plan column of ``support (N, P)``."""
+    out = np.zeros(support.shape, bool)
+    for c in range(support.shape[1]):
+        col = support[:, c] == 0
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], col.astype(np.int8), [0]])))
+        for a, b in zip(edges[::2], edges[1::2], strict=True):
+            if b - a >= min_samples:
+                out[a:b, c] = True
+    return out
+
+
 class BalanceController:
     """The laws of the module docstring for a batch of B walks sharing one control clock.
 
@@ -193,12 +234,15 @@ class BalanceController:
         self.ref["split_fixed"] = self.ref["support"] != 0
         self.ref["split_value"] = np.where(self.ref["support"] == 1, 1.0, 0.0)
         self._rate_gain = np.array([gains.ankle_pitch, -gains.ankle_roll])
+        if gains.force_diff_stand is not None:  # law 5's gain in the standing double supports
+            self.ref["standing"] = _standing(self.ref["support"], gains.stand_min / dt)
         B = len(refs)
         self.shift = np.zeros((B, 2))
         self.shift_vel = np.zeros((B, 2))
         self.ankle = np.zeros((B, 2, 2))
         self.vel = np.zeros((B, 2))
         self.dz = np.zeros(B)
+        self.lift = np.zeros((B, 2))
         self.c_prev = np.zeros((B, 2, 3))
         self.started = np.zeros(B, bool)
         self._ankle_cols = geometry.ankle.reshape(4)
@@ -282,7 +326,12 @@ class BalanceController:
         rate = err * self._rate_gain  # (A_p err_x, -A_r err_y), the roll in single support only
         rate[..., 1] = np.where(single, rate[..., 1], 0.0)
         leak = np.where(loaded, 1.0 / g.ankle_leak, 1.0 / g.swing_leak)[..., None]
-        ank = ank + dt * (np.where(loaded[..., None], rate, 0.0) - leak * ank)
+        rest = 0.0
+        if g.swing_level > 0.0:  # 8. unloaded feet relax to the sole level against the torso tilt
+            tilt = np.stack([-s.R[:, 2, 0], s.R[:, 2, 1]], axis=1)  # (b, 2) torso pitch, roll [rad]
+            tilt = _clip(tilt, -g.max_level, g.max_level)
+            rest = np.where(loaded[..., None], 0.0, -g.swing_level * tilt[:, None, :])
+        ank = ank + dt * (np.where(loaded[..., None], rate, 0.0) - leak * (ank - rest))
         ank = _clip(ank, -g.max_ankle, g.max_ankle)
         self.ankle[rows] = ank
         # 4. gyro damping on the loaded ankles (skipped with zero gains, the default)
@@ -303,13 +352,35 @@ class BalanceController:
         diff_err = (F[:, 0] - F[:, 1]) - (2.0 * alpha - 1.0) * tot
         on = tot > g.min_force
         dz = self.dz[rows]
-        dz = dz + dt * (np.where(on, g.force_diff * diff_err, 0.0) - dz / g.force_leak)
+        k_f = g.force_diff if g.force_diff_stand is None else np.where(
+            r["standing"], g.force_diff_stand, g.force_diff)
+        dz = dz + dt * (np.where(on, k_f * diff_err, 0.0) - dz / g.force_leak)
         dz = _clip(dz, -g.max_dz, g.max_dz)
         self.dz[rows] = dz
-        out = np.einsum("bjk,bk->bj", r["dq_dfoot"], 0.5 * dz[:, None] * self._sign)
+        legs = 0.5 * dz[:, None] * self._sign
+        # 7. swing-foot height: the swinging foot's measured height above the stance foot
+        # (IMU + encoders) against the plan's; a foot lower than planned is raised
+        if g.swing_z > 0.0:
+            legs = legs + self._swing_lift(rows, a, r, s.R, f_t)
+        out = np.einsum("bjk,bk->bj", r["dq_dfoot"], legs)
         if shift is not None:
             out = np.einsum("bjk,bk->bj", r["dq_dcom"], shift) + out
         if self.stepper is not None:
             self.stepper.add_joints(i, a, r, out)
         out += ank_out.reshape(len(a), 4) @ self._ankle_scatter  # four distinct hinges
         return out
+
+    def _swing_lift(self, rows, a, r, R, f_t) -> np.ndarray:
+        """Law 7's leg-length offsets (b, 2) [m]: the planned swing foot's height error integrated
+        (``h' = K_h (z*_sw - z_sw)``), every other foot's offset leaking with ``T_h``."""
+        g, dt = self.g, self.dt
+        sup = r["support"]
+        swinging = np.stack([sup == 2, sup == 1], axis=1)  # (b, 2): left swings in right support
+        rel = np.einsum("bk,bk->b", R[:, 2], f_t[:, 0] - f_t[:, 1])  # z_left - z_right, world
+        plan = r["feet"][:, 0, 2] - r["feet"][:, 1, 2]
+        err = np.stack([plan - rel, rel - plan], axis=1)  # per foot: planned minus measured height
+        lift = self.lift[rows]
+        lift = lift + dt * np.where(swinging, g.swing_z * err, -lift / g.lift_leak)
+        lift = _clip(lift, -g.max_lift, g.max_lift)
+        self.lift[rows] = lift
+        return lift
