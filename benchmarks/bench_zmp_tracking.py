@@ -24,7 +24,9 @@ Prints one JSON object (also written atomically with ``--out``). Usage::
         [--mode NAME:field=value,...]... [--nthread 2] [--duration 10]
 
 ``--mode`` replaces the default modes, e.g. ``--mode open:multibody=off`` ``--mode
-fb:multibody=on,feedback=on`` (values: on/off, true/false, numbers). The recorded walks run in one rollout per robot and length over
+fb:multibody=on,feedback=on`` (values: on/off, true/false, none, numbers); with ``feedback=on``,
+:class:`~zmpwalk.balance.BalanceGains` fields set the gains, e.g. ``--mode
+old:feedback=on,swing_z=0,swing_level=0,force_diff=0.0005,force_diff_stand=none``. The recorded walks run in one rollout per robot and length over
 ``--nthread`` threads, the rule walk once when it is also the baseline.
 """
 
@@ -40,6 +42,7 @@ import time
 import numpy as np
 
 from zmpwalk.atomic import atomic_write_json
+from zmpwalk.balance import BalanceGains
 from zmpwalk.errors import ZmpWalkError
 from zmpwalk.jsonsafe import json_safe
 from zmpwalk.robot import get_robot
@@ -53,8 +56,9 @@ LENGTHS = (0.06, 0.10, 0.14, 0.18)
 PERIODS = (0.4, 0.6, 0.8)
 DEFAULT_MODES = {"pendulum": {"multibody": False}, "multibody": {"multibody": True},
                  "feedback": {"multibody": True, "feedback": True}}
-#: Mode keys that are simulation options, not WalkSpec fields.
+#: Mode keys that are simulation options, not WalkSpec fields (plus the BalanceGains fields).
 SIM_OPTIONS = ("feedback",)
+GAIN_FIELDS = tuple(f.name for f in dataclasses.fields(BalanceGains) if f.name != "step")
 
 
 def _value(text: str):
@@ -63,6 +67,8 @@ def _value(text: str):
         return True
     if t in ("off", "false", "no"):
         return False
+    if t == "none":
+        return None
     try:
         return float(t) if any(c in t for c in ".e") else int(t)
     except ValueError:
@@ -72,26 +78,36 @@ def _value(text: str):
 def parse_mode(text: str) -> tuple[str, dict]:
     """``NAME:field=value,...`` -> ``(NAME, {field: value})`` (fields checked against WalkSpec)."""
     name, _, rest = text.partition(":")
-    fields = {f.name for f in dataclasses.fields(WalkSpec)} | set(SIM_OPTIONS)
+    fields = {f.name for f in dataclasses.fields(WalkSpec)} | set(SIM_OPTIONS) | set(GAIN_FIELDS)
     out = {}
     for item in filter(None, (s.strip() for s in rest.split(","))):
         key, _, val = item.partition("=")
         if key not in fields:
-            raise SystemExit(f"--mode {text!r}: {key!r} is not a WalkSpec field; expected one of "
+            raise SystemExit(f"--mode {text!r}: {key!r} is not a WalkSpec or BalanceGains field; expected one of "
                              f"{sorted(fields)}")
         out[key] = _value(val)
     return name.strip(), out
 
 
-def _simulate(prepared, nthread: int, feedback: bool):
-    if not feedback:
+def _simulate(prepared, nthread: int, feedback):
+    """``feedback``: False (open loop), True (the default gains) or a :class:`BalanceGains`."""
+    if feedback is False:
         return simulate(prepared, nthread=nthread, record=True)
     from zmpwalk.sim.feedback import simulate_feedback
 
-    return simulate_feedback(prepared, feedback=True, nthread=nthread, record=True)
+    gains = None if feedback is True else feedback
+    return simulate_feedback(prepared, feedback=True, gains=gains, nthread=nthread, record=True)
 
 
-def _rows(specs: list[WalkSpec], nthread: int, feedback: bool = False) -> list[dict]:
+def _feedback_of(over: dict):
+    """A mode's feedback: False, True (default gains) or the BalanceGains its gain fields give."""
+    if not over.get("feedback", False):
+        return False
+    gains = {k: v for k, v in over.items() if k in GAIN_FIELDS}
+    return BalanceGains(**gains) if gains else True
+
+
+def _rows(specs: list[WalkSpec], nthread: int, feedback=False) -> list[dict]:
     """One table row per spec; the episodes of one robot run in one batch over ``nthread``."""
     out: list[dict | None] = [None] * len(specs)
     prepared, where = [], []
@@ -148,7 +164,8 @@ def run(robots, modes: dict, duration: float, nthread: int) -> dict:
                 cells.append(cell)
                 for name, over in modes.items():
                     spec = WalkSpec(robot, L, T, duration=duration,
-                                    **{k: v for k, v in over.items() if k not in SIM_OPTIONS})
+                                    **{k: v for k, v in over.items()
+                                       if k not in SIM_OPTIONS and k not in GAIN_FIELDS})
                     try:
                         rule = fixed_height(robot, L, T, duration)
                     except ZmpWalkError as exc:
@@ -157,12 +174,12 @@ def run(robots, modes: dict, duration: float, nthread: int) -> dict:
                     b = baseline_height(spec, nthread=nthread)
                     cell["modes"][name] = {"rule": {"height_m": rule},
                                            "baseline": {"height_m": b.height, "search": b.as_dict()}}
-                    fb = bool(over.get("feedback", False))
+                    fb = _feedback_of(over)
                     for kind, h in (("rule", rule), ("baseline", b.height)):
                         jobs.append((cell, name, kind, (dataclasses.replace(spec, height=(h, 0.0, 0.0, 0.0, 0.0)), fb)))
     unique = list(dict.fromkeys(j[3] for j in jobs))  # the rule is often the baseline: once
     rows = {}
-    for fb in (False, True):
+    for fb in dict.fromkeys(u[1] for u in unique):
         todo = [u for u in unique if u[1] == fb]
         rows.update(zip(todo, _rows([u[0] for u in todo], nthread, fb), strict=True))
     for cell, name, kind, key in jobs:

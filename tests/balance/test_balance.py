@@ -268,7 +268,7 @@ def test_unloaded_sole_is_levelled_against_the_torso_tilt(walk):
     i = np.flatnonzero(ref.support == 1)[20]
     touch = np.zeros((1, 2, 4))
     touch[0, 0] = 11.0  # the left foot loaded, centred CoP
-    ctl = BalanceController([ref], geo, BalanceGains(step=None, swing_level=1.0), 0.005)
+    ctl = BalanceController([ref], geo, BalanceGains(step=None, swing_level=1.0, swing_z=0.0), 0.005)
     R = (_rot_y(0.008) @ _rot_x(-0.005))[None]  # within max_level (0.01 rad)
     for _ in range(200):  # 1 s = 20 time constants
         out = ctl.step(i, np.array([0]), Sensors(R, np.zeros((1, 3)), ref.q[i][None], touch))
@@ -276,11 +276,11 @@ def test_unloaded_sole_is_levelled_against_the_torso_tilt(walk):
     assert ctl.ankle[0, 1, 0] == pytest.approx(-0.008, abs=1e-4)  # small-angle read of R: 2e-5
     assert ctl.ankle[0, 1, 1] == pytest.approx(0.005, abs=1e-4)
     assert out[0, pitch] == pytest.approx(ctl.ankle[0, 1, 0]) and out[0, roll] == pytest.approx(ctl.ankle[0, 1, 1])
-    off = BalanceController([ref], geo, BalanceGains(step=None), 0.005)
+    off = BalanceController([ref], geo, BalanceGains(step=None, swing_level=0.0), 0.005)
     for _ in range(200):
         off.step(i, np.array([0]), Sensors(R, np.zeros((1, 3)), ref.q[i][None], touch))
     assert np.abs(off.ankle[0, 1]).max() < 1e-12  # without the law the unloaded foot stays at 0
-    big = BalanceController([ref], geo, BalanceGains(step=None, swing_level=1.0), 0.005)
+    big = BalanceController([ref], geo, BalanceGains(step=None, swing_level=1.0, swing_z=0.0), 0.005)
     for _ in range(200):  # a push-sized tilt: levelled only up to max_level
         big.step(i, np.array([0]), Sensors(_rot_x(0.1)[None], np.zeros((1, 3)), ref.q[i][None], touch))
     assert big.ankle[0, 1, 1] == pytest.approx(-0.01, abs=1e-6)

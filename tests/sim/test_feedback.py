@@ -86,13 +86,13 @@ def test_mismatched_inputs_are_named(walk):
 
 def test_capture_stepping_holds_a_lateral_push_the_ankles_cannot():
     """nao-rcss3d 0.10 m / 0.8 s, 5 s walk at a fixed 274.8 mm (the quintic gait's baseline height;
-    the motor-safe gait's is 275.1 mm): 1 N s to the right 0.2 s into the left single support
-    (towards the swinging foot). Measured: the ankle laws alone
-    fall; with the capture-point stepping the right foot lands 50 mm further out (the reach limit)
-    and the walk stays up."""
+    the motor-safe gait's is 275.1 mm): 1.2 N s to the right 0.2 s into the left single support
+    (towards the swinging foot). Measured: the ankle laws alone fall (since the swing-foot laws 7/8
+    they hold 1.0 N s here, and fall at 1.2 and 1.4); with the capture-point stepping the right foot
+    lands 50 mm further out (the reach limit) and the walk stays up."""
     p = prepare(WalkSpec("nao-rcss3d", 0.10, 0.8, height=(0.2748, 0.0, 0.0, 0.0, 0.0), duration=5.0))
     t = [f.t_land for f in p.plan.footsteps if f.t_land >= 2.0][0] + 0.2
-    push = [[Push(t, (0.0, -20.0, 0.0), 0.05)]]
+    push = [[Push(t, (0.0, -24.0, 0.0), 0.05)]]
     ankles = simulate_feedback([p], gains=BalanceGains(step=None), pushes=push, until_s=t + 2.0)[0]
     stepping = simulate_feedback([p], pushes=push, until_s=t + 2.0)[0]
     assert ankles.terms["fallen"] and "capture_steps" not in ankles.terms

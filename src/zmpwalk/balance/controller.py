@@ -31,7 +31,12 @@ simulator's CoM. Control period ``dt`` = 5 ms (the NAO's DCM runs at 10-12 ms). 
    ``F_l* = alpha F``, ``alpha`` the position of ``p_d`` on the segment between the feet (0 or 1
    in planned single support), and the leg-length difference ``dz = z_l - z_r`` (foot heights
    relative to the torso) follows ``dz' = K_f ((F_l - F_r) - (F_l* - F_r*)) - dz / T_z``, applied
-   as ``+-dz / 2`` through ``dq_dfoot``: a foot that carries too much is raised.
+   as ``+-dz / 2`` through ``dq_dfoot``: a foot that carries too much is raised. The loop is an
+   integrator through a very stiff contact: at K_f = 5e-4 m/(N s) (the gain before issue 10's CoP
+   work) the load flipped between the feet at a high rate in the long double supports before and
+   after the walk (23.8 mm CoP RMS in the first second standing at nao-rcss3d 0.06 m / 0.8 s;
+   nao-v5 0.06 m / 0.8 s still flipped at 2.5e-4 and not at 2e-4); in those (double supports of
+   at least ``stand_min``) it runs at ``force_diff_stand`` = 1e-4, in the walk's own at 3.5e-4.
 
 6. Capture-point step adjustment (``gains.step``, :mod:`zmpwalk.balance.stepping`): where the
    measured DCM leaves what the stance sole's CoP can hold, the swinging foot is moved towards
@@ -46,10 +51,14 @@ simulator's CoM. Control period ``dt`` = 5 ms (the NAO's DCM runs at 10-12 ms). 
    The plan's clearance bump leaves the foot within 0.5 mm of the floor for the last ~60 ms of a
    swing, so a leg that sags under the servos' finite stiffness or a tilted torso lands it
    that much early (measured 35-60 ms early on main), with the CoP between the feet in planned
-   single support; the law lands it on time.
+   single support; the law lands it within about 30 ms. ``max_lift`` (2 mm) bounds it: a push
+   towards the swinging foot tilts the torso and lowers that foot, and it must land to catch.
 8. Sole levelling (``gains.swing_level`` > 0): an unloaded foot's ankle offsets relax (with
    ``T_swing``) to ``-swing_level`` times the torso's measured pitch and roll instead of to 0, so
-   the swinging sole meets the floor flat instead of on an edge or corner.
+   the swinging sole meets the floor flat instead of on an edge or corner; the tilt it takes
+   out is clipped to ``max_level`` (0.01 rad): a walk tilts the torso by a few mrad, a push by
+   far more, and a sole levelled against a push's tilt lands askew once the torso rights itself
+   (unclipped, 8 of 30 lateral test pushes fell).
 
 Positive ankle pitch presses the toes (moves the CoP forward), positive ankle roll lifts the
 sole's left edge (moves the CoP right): hence the signs.
@@ -103,17 +112,17 @@ class BalanceGains:
     min_load: float = 0.2
     margin: float = 0.005
     min_force: float = 5.0
-    force_diff: float = 0.0005
+    force_diff: float = 0.00035
     force_leak: float = 1.0
     max_dz: float = 0.015
     step: st.StepGains | None = st.StepGains()
-    swing_z: float = 0.0
-    swing_level: float = 0.0
+    swing_z: float = 10.0
+    swing_level: float = 1.0
     max_level: float = 0.01
-    force_diff_stand: float | None = None
+    force_diff_stand: float | None = 0.0001
     stand_min: float = 0.3
     lift_leak: float = 0.05
-    max_lift: float = 0.005
+    max_lift: float = 0.002
 
     def __post_init__(self) -> None:
         check_range("k_dcm", self.k_dcm, 1.0, 20.0, "", lo_open=True)
