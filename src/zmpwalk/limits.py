@@ -53,3 +53,6 @@ def describe(rng: tuple[float, float], unit: str = "") -> str:
     lo, hi = rng
     text = f"{lo:g}..{hi:g}" if isinstance(lo, float) or isinstance(hi, float) else f"{lo}..{hi}"
     return f"{text} {unit}".rstrip()
+#: MuJoCo integrators a walk can be simulated with (``zmpwalk.sim.model.INTEGRATORS``; here so that
+#: the CLI's choices need no MuJoCo import).
+INTEGRATORS = ("implicitfast", "euler")

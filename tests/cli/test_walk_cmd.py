@@ -255,6 +255,16 @@ def test_sim_dt_study_option(capsys):
     assert err.count("\n") == 1
 
 
+def test_integrator_study_option(capsys):
+    assert main([*WALK, "--json"]) == 0
+    assert "integrator" not in _strict_json(capsys.readouterr().out)  # the default document
+    assert main([*WALK, "--json", "--integrator", "euler", "--sim-dt", "0.000625"]) == 0
+    rep = _strict_json(capsys.readouterr().out)
+    assert rep["integrator"] == "euler" and rep["sim_dt_s"] == 0.000625 and rep["status"] == "ok"
+    assert main([*WALK, "--integrator", "rk4"]) == 2
+    assert "invalid choice: 'rk4'" in capsys.readouterr().err
+
+
 def test_gait_motor_safe_and_foot_roll_options(capsys):
     """The default ``--gait motor-safe`` walks at the speed-keeping rule's height and says so;
     ``--gait quintic`` at the knee-only rule's; foot roll off by default; ``--foot-roll on`` is

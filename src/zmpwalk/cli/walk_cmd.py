@@ -8,7 +8,8 @@ returns under its own name (``sum_tau2``, ``joule_energy_J``, ``mech_work_J``, `
 ``distance_m``, ``fallen``, ``time_to_fall_s``, ``zmp_rms_error_m``, ``tracking_rms_rad``, ...),
 plus ``status``, ``message``, the walk (``robot``, ``step_length_m``, ``step_period_s``,
 ``duration_s``), the physics step ``sim_dt_s`` [s] (``--sim-dt S``, a study option for
-convergence checks; default the project's), the height used (``height_m``: ``[C, b1, b2, a1, a2]``, ``height_rule``:
+convergence checks; default the project's; ``integrator`` too when ``--integrator`` names
+another than the project's), the height used (``height_m``: ``[C, b1, b2, a1, a2]``, ``height_rule``:
 ``"fixed"``, ``"rule"`` or ``"given"``), ``foot_roll`` (toe-off and heel-strike used;
 ``--foot-roll``), ``gait`` (``--gait``), ``peak_target_speed_ratio`` (the fastest joint target over its motor's speed
 limit, before the servo clips it) and the files written. JSON has no infinity or NaN: such a
@@ -80,7 +81,7 @@ from dataclasses import replace
 
 from zmpwalk.cli.common import finite_float, float_list, output_file
 from zmpwalk.errors import Infeasible, InvalidParameter, Unreachable, ZmpWalkError
-from zmpwalk.limits import EPISODE_DURATION, HEIGHT_AMPLITUDE_MAX, HEIGHT_C_MAX
+from zmpwalk.limits import EPISODE_DURATION, HEIGHT_AMPLITUDE_MAX, HEIGHT_C_MAX, INTEGRATORS
 from zmpwalk.robot.registry import ROBOT_NAMES
 
 #: ``--height`` not given: ``fixed`` for a constant-speed walk, ``learned`` for a schedule.
@@ -237,6 +238,11 @@ def register(subparsers) -> None:
                    "project's, zmpwalk.sim.model.SIM_DT); it must divide the 5 ms control "
                    "period, e.g. 0.0025, 0.000625; constant-speed walks only (the baseline "
                    "height of --height fixed is still chosen at the default step)")
+    p.add_argument("--integrator", choices=INTEGRATORS, default=None,
+                   help="MuJoCo integrator, a study option for convergence checks (default: the "
+                   "project's, zmpwalk.sim.model.INTEGRATOR): 'implicitfast' integrates the "
+                   "servos' damping implicitly, 'euler' explicitly; constant-speed walks only "
+                   "(the baseline height of --height fixed is still chosen with the default)")
     p.add_argument("--foot-roll", choices=("auto", "on", "off"), default="auto",
                    help="toe-off and heel-strike: 'on', 'off', or 'auto' (default: the robot's "
                    "default for the speed, zmpwalk.walking.gait_setup.foot_roll_default)")
@@ -411,6 +417,9 @@ def run(args: argparse.Namespace) -> int:
         if args.sim_dt is not None:
             raise InvalidParameter("--sim-dt applies to constant-speed walks; expected no "
                                    "--sim-dt with --schedule")
+        if args.integrator is not None:
+            raise InvalidParameter("--integrator applies to constant-speed walks; expected no "
+                                   "--integrator with --schedule")
         return _run_schedule(args, "learned" if args.height is _UNSET else args.height)
     if args.segment_param or args.height_rise:
         raise InvalidParameter("--segment-param and --height-rise are options of a --schedule; "
@@ -464,6 +473,8 @@ def run(args: argparse.Namespace) -> int:
         from zmpwalk.sim.model import check_sim_dt
 
         extra["sim_dt"] = check_sim_dt(args.sim_dt)
+    if args.integrator is not None:
+        extra["integrator"] = args.integrator
     _check_video(args)
     with cannot_plan(what):
         if feedback or args.push or variant:
@@ -471,7 +482,7 @@ def run(args: argparse.Namespace) -> int:
             from zmpwalk.sim.disturbance import model_variant
             from zmpwalk.sim.feedback import simulate_feedback
 
-            p = episode.prepare(spec, extra.get("sim_dt"))
+            p = episode.prepare(spec, extra.get("sim_dt"), extra.get("integrator"))
             models = [model_variant(p.sm, args.mass_scale, args.friction)] if variant else None
             gains = BalanceGains() if capture else BalanceGains(step=None)
             result = simulate_feedback([p], feedback=feedback, gains=gains, pushes=[args.push],

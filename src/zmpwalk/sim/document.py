@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from zmpwalk.jsonsafe import json_safe
-from zmpwalk.sim.model import SIM_DT
+from zmpwalk.sim.model import INTEGRATOR, SIM_DT
 from zmpwalk.walking import WalkSpec, height_terms
 from zmpwalk.walking.gait_setup import foot_roll_default
 
@@ -18,7 +18,9 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
     ``foot_roll`` (toe-off and heel-strike used), ``gait_params`` (only when the walk sets
     any, :attr:`~zmpwalk.walking.WalkSpec.gait_params`), ``gait`` (``"motor-safe"``, the default, or ``"quintic"``),
     every term of ``result`` under its own name, ``files`` (what was written), and
-    ``height_model`` when ``model_spec`` is given. Non-finite values are None.
+    ``height_model`` when ``model_spec`` is given, ``integrator`` when the walk ran with another
+    than the project's (:data:`zmpwalk.sim.model.INTEGRATOR`; ``--integrator``, a study option).
+    Non-finite values are None.
     """
     report = {
         "status": result.status,
@@ -41,4 +43,7 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
         report["gait_params"] = dict(spec.gait_params)
     if model_spec is not None:
         report["height_model"] = model_spec
+    integrator = getattr(result, "integrator", None)
+    if integrator is not None and integrator != INTEGRATOR:  # the default document keeps its keys
+        report["integrator"] = integrator
     return json_safe(report)

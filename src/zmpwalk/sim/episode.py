@@ -96,6 +96,7 @@ class EpisodeResult:
     terms: dict = field(default_factory=dict)
     record: EpisodeRecord | None = None
     sim_dt: float | None = None  #: physics step it ran at [s] (None: it did not run)
+    integrator: str | None = None  #: the integrator it ran with (None: it did not run)
 
 
 @dataclass(frozen=True)
@@ -134,13 +135,16 @@ def _initial_state(robot: str, sim_dt: float = SIM_DT) -> np.ndarray:
 
 def prepare_targets(spec: WalkSpec, plan: WalkPlan, targets: JointTargets,
                     correction: MultibodyCorrection | None = None,
-                    sim_dt: float | None = None) -> PreparedEpisode:
+                    sim_dt: float | None = None, integrator: str | None = None) -> PreparedEpisode:
     """Servo inputs (prelude from the keyframe included) for ``targets`` of ``plan``.
 
     ``sim_dt`` [s]: the physics step (default :data:`zmpwalk.sim.model.SIM_DT`; a study option,
-    e.g. for convergence checks); it must divide the 5 ms control period.
+    e.g. for convergence checks); it must divide the 5 ms control period. ``integrator``: a name
+    of :data:`zmpwalk.sim.model.INTEGRATORS` (default :data:`~zmpwalk.sim.model.INTEGRATOR`; a
+    study option too). The servo inputs do not depend on the integrator.
     """
-    sm = load_sim_model(spec.robot, SIM_DT if sim_dt is None else check_sim_dt(sim_dt))
+    sm = load_sim_model(spec.robot, SIM_DT if sim_dt is None else check_sim_dt(sim_dt),
+                        integrator=integrator)
     n_pre = int(round(PRELUDE_DURATION / sm.ctrl_dt))
     e = smoothstep5(np.linspace(0.0, 1.0, n_pre, endpoint=False))[0][:, None]
     prelude = (1.0 - e) * sm.key_ctrl + e * targets.ctrl[0]
@@ -149,23 +153,25 @@ def prepare_targets(spec: WalkSpec, plan: WalkPlan, targets: JointTargets,
     return PreparedEpisode(spec, sm, plan, targets, servo, n_pre, correction)
 
 
-def prepare_plan(spec: WalkSpec, plan: WalkPlan, sim_dt: float | None = None) -> PreparedEpisode:
+def prepare_plan(spec: WalkSpec, plan: WalkPlan, sim_dt: float | None = None,
+                 integrator: str | None = None) -> PreparedEpisode:
     """Targets and servo inputs for any planned walk (e.g. one whose speed changes), multi-body
-    corrected when ``spec.multibody`` (:func:`zmpwalk.walking.targets_for`); ``sim_dt`` as in
-    :func:`prepare_targets`.
+    corrected when ``spec.multibody`` (:func:`zmpwalk.walking.targets_for`); ``sim_dt`` and
+    ``integrator`` as in :func:`prepare_targets`.
 
     Raises:
         Unreachable, Infeasible: from the whole-body IK.
     """
     walk = targets_for(load_sim_model(spec.robot).robot, plan, spec.multibody)
-    return prepare_targets(spec, walk.plan, walk.targets, walk.correction, sim_dt)
+    return prepare_targets(spec, walk.plan, walk.targets, walk.correction, sim_dt, integrator)
 
 
-def prepare(spec: WalkSpec, sim_dt: float | None = None) -> PreparedEpisode:
+def prepare(spec: WalkSpec, sim_dt: float | None = None,
+            integrator: str | None = None) -> PreparedEpisode:
     """Plan, IK (:func:`zmpwalk.walking.prepare_walk`) and servo inputs of a constant-speed episode
-    (raises Infeasible / Unreachable); ``sim_dt`` as in :func:`prepare_targets`."""
+    (raises Infeasible / Unreachable); ``sim_dt`` and ``integrator`` as in :func:`prepare_targets`."""
     walk = prepare_walk(spec)
-    return prepare_targets(spec, walk.plan, walk.targets, walk.correction, sim_dt)
+    return prepare_targets(spec, walk.plan, walk.targets, walk.correction, sim_dt, integrator)
 
 
 def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bool) -> EpisodeResult:
@@ -174,7 +180,7 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
         bad = int(np.argmax(~np.isfinite(state).all(axis=1)))
         return EpisodeResult(p.spec, "simulation_error",
                              f"non-finite simulation state at t = {bad * sm.sim_dt:.3f} s",
-                             sim_dt=sm.sim_dt)
+                             sim_dt=sm.sim_dt, integrator=sm.integrator)
     K = sm.n_substeps
     p0 = p.n_pre * K  # physics index of the walk's start (sensordata[i] is at time i * sim_dt)
     nq = m.nq
@@ -231,7 +237,7 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
             cop=cop, torso_pos=torso[idx], qpos_phys=qpos, qvel_phys=qvel, tau_phys=tau,
             sim_dt=sm.sim_dt, n_prelude_steps=p0, correction=p.correction,
         )
-    return EpisodeResult(p.spec, "ok", "", terms, rec, sm.sim_dt)
+    return EpisodeResult(p.spec, "ok", "", terms, rec, sm.sim_dt, sm.integrator)
 
 
 def applied_torque(sm: SimModel, tau_sensor: np.ndarray, qd: np.ndarray,
@@ -242,8 +248,11 @@ def applied_torque(sm: SimModel, tau_sensor: np.ndarray, qd: np.ndarray,
     ``tau = kp (u - q_n) - kv qd_{n+1}``, while the ``actuatorfrc`` sensor reports it at the
     start, ``- kv qd_n``: the two differ by ``kv * h * qdd`` (0.35 N m at a swinging knee at a
     1.25 ms step), a bias of order h in every torque. A clamped actuator has no implicit term
-    (MuJoCo skips its velocity derivative), so its sensor value is what acted.
+    (MuJoCo skips its velocity derivative), so its sensor value is what acted. With the ``euler``
+    integrator the servos' damping is explicit and the sensor value is what acted throughout.
     """
+    if not sm.implicit_damping:
+        return tau_sensor
     corrected = tau_sensor - sm.kv * (qd_next - qd)
     limit = sm.torque_limit
     clamped = np.abs(tau_sensor) >= limit * (1.0 - 1e-9)
@@ -338,12 +347,14 @@ def _simulate_chunked(prepared, m, init, u, nthread, record, chunk_s) -> list[Ep
 def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1, record: bool = False,
                  sim_dt: float | None = None,
                  early_exit_s: float | None = None,
-                 models: Sequence[mujoco.MjModel | None] | None = None) -> list[EpisodeResult]:
+                 models: Sequence[mujoco.MjModel | None] | None = None,
+                 integrator: str | None = None) -> list[EpisodeResult]:
     """Simulate episodes (deterministic; per-episode failures become a status, never raise).
 
     ``early_exit_s``: see :func:`simulate` (a fallen walk stops at the end of its chunk).
     ``models``: optional per-spec model variants (None: the robot's model), e.g. perturbed
     (:func:`zmpwalk.sim.perturb.perturbed_model`); equal specs are planned and solved once.
+    ``sim_dt``, ``integrator``: as in :func:`prepare_targets`.
 
     Episodes of the same robot and duration share one ``mujoco.rollout`` call over ``nthread``
     threads (results do not depend on ``nthread``).
@@ -356,7 +367,7 @@ def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1, record: bool = 
     for i, spec in enumerate(specs):
         if spec not in done:
             try:
-                done[spec] = prepare(spec, sim_dt)
+                done[spec] = prepare(spec, sim_dt, integrator)
             except ZmpWalkError as exc:
                 done[spec] = exc
         p = done[spec]
@@ -375,17 +386,17 @@ def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1, record: bool = 
 
 
 def run_episode(spec: WalkSpec, *, record: bool = True, progress: bool | None = None,
-                sim_dt: float | None = None) -> EpisodeResult:
+                sim_dt: float | None = None, integrator: str | None = None) -> EpisodeResult:
     """One episode; raises the planning/IK error instead of returning a failed status.
 
     ``progress`` shows the two stages (plan + IK, simulation; a 120 s walk takes ~10 s each) as
     a bar on stderr (None: when stderr is a terminal, see :mod:`zmpwalk.progress`). ``sim_dt``
-    as in :func:`prepare_targets`.
+    and ``integrator`` as in :func:`prepare_targets`.
     """
     from zmpwalk import progress as bars
 
     with bars.bar(2, desc="walk: plan + IK", unit="stage", flag=progress) as bar:
-        prepared = prepare(spec, sim_dt)
+        prepared = prepare(spec, sim_dt, integrator)
         bar.update(1)
         bar.set_description("walk: simulate")
         result = simulate([prepared], record=record)[0]

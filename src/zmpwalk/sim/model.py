@@ -33,11 +33,20 @@ import mujoco
 import numpy as np
 
 from zmpwalk.errors import InvalidParameter
+from zmpwalk.limits import INTEGRATORS as LIMITS_INTEGRATORS
 from zmpwalk.robot import Robot, get_robot
 from zmpwalk.validate import check_range
 
 #: Physics time step [s] (see the module docstring).
 SIM_DT = 0.00125
+#: Integrators a model can be compiled with (:func:`load_sim_model`): MuJoCo's ``implicitfast``
+#: (the MJCF's; the servos' damping ``kv`` is integrated implicitly) and ``euler`` (semi-implicit
+#: Euler: the servos' ``kv`` explicit, only the joints' own damping implicit).
+INTEGRATORS = LIMITS_INTEGRATORS
+#: The project's integrator (see the module docstring).
+INTEGRATOR = "implicitfast"
+_MJ_INTEGRATOR = {"implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+                  "euler": mujoco.mjtIntegrator.mjINT_EULER}
 #: Control period [s] (the paper's dt).
 CTRL_DT = 0.005
 
@@ -48,7 +57,8 @@ class SimModel:
 
     Attributes:
         robot: the robot description.
-        model: compiled MjModel (``opt.timestep`` = ``sim_dt``).
+        model: compiled MjModel (``opt.timestep`` = ``sim_dt``, ``opt.integrator`` = ``integrator``).
+        integrator: a name of :data:`INTEGRATORS`.
         sim_dt, ctrl_dt: physics step and control period [s]; ``n_substeps`` their ratio.
         key_qpos, key_ctrl: the standing keyframe.
         act_qpos, act_dof: (U,) qpos and dof address of each actuator's joint.
@@ -63,6 +73,7 @@ class SimModel:
 
     robot: Robot
     model: mujoco.MjModel
+    integrator: str
     sim_dt: float
     ctrl_dt: float
     n_substeps: int
@@ -78,6 +89,11 @@ class SimModel:
     sensor: dict[str, tuple[int, int]]
     torque_slice: slice
     leg_act: np.ndarray
+
+    @property
+    def implicit_damping(self) -> bool:
+        """Whether the integrator applies the servos' damping at the end-of-step velocity."""
+        return self.integrator == "implicitfast"
 
     def sensor_data(self, sensordata: np.ndarray, name: str) -> np.ndarray:
         """The columns of sensor ``name`` in a (..., nsensordata) array."""
@@ -110,14 +126,25 @@ def check_sim_dt(sim_dt: float, ctrl_dt: float = CTRL_DT) -> float:
     return ctrl_dt / round(n)
 
 
-def load_sim_model(robot_name: str, sim_dt: float = SIM_DT, ctrl_dt: float = CTRL_DT) -> SimModel:
-    """The compiled model of ``robot_name`` with measurement sensors (cached per robot and steps:
-    the same call, with or without the default arguments, returns the same object)."""
-    return _load(robot_name, float(sim_dt), float(ctrl_dt))
+def check_integrator(integrator: str | None) -> str:
+    """``integrator`` (None: :data:`INTEGRATOR`) if it names one of :data:`INTEGRATORS`."""
+    if integrator is None:
+        return INTEGRATOR
+    if integrator not in INTEGRATORS:
+        raise InvalidParameter(f"integrator = {integrator!r} is not one of {', '.join(INTEGRATORS)}")
+    return integrator
+
+
+def load_sim_model(robot_name: str, sim_dt: float = SIM_DT, ctrl_dt: float = CTRL_DT,
+                   integrator: str | None = None) -> SimModel:
+    """The compiled model of ``robot_name`` with measurement sensors (cached per robot, steps and
+    integrator: the same call, with or without the default arguments, returns the same object).
+    ``integrator``: a name of :data:`INTEGRATORS` (None: :data:`INTEGRATOR`)."""
+    return _load(robot_name, float(sim_dt), float(ctrl_dt), check_integrator(integrator))
 
 
 @functools.lru_cache(maxsize=16)
-def _load(robot_name: str, sim_dt: float, ctrl_dt: float) -> SimModel:
+def _load(robot_name: str, sim_dt: float, ctrl_dt: float, integrator: str) -> SimModel:
     robot = get_robot(robot_name)
     c = robot.constants
     spec = mujoco.MjSpec.from_file(str(robot.mjcf))
@@ -126,6 +153,7 @@ def _load(robot_name: str, sim_dt: float, ctrl_dt: float) -> SimModel:
         _add_pose_sensors(spec, c.FOOT_SITES[side], f"{side}_foot")
     model = spec.compile()
     model.opt.timestep = sim_dt
+    model.opt.integrator = _MJ_INTEGRATOR[integrator]
     n_sub = int(round(ctrl_dt / sim_dt))
     key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, c.KEYFRAME)
     jid = model.actuator_trnid[:, 0]
@@ -141,6 +169,7 @@ def _load(robot_name: str, sim_dt: float, ctrl_dt: float) -> SimModel:
     return SimModel(
         robot=robot,
         model=model,
+        integrator=integrator,
         sim_dt=sim_dt,
         ctrl_dt=ctrl_dt,
         n_substeps=n_sub,
