@@ -16,8 +16,15 @@ import pytest
 
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.sim.episode import applied_torque, run_episodes
-from zmpwalk.sim.model import (CTRL_DT, INTEGRATOR, INTEGRATORS, SIM_DT, check_integrator,
-                               check_sim_dt, load_sim_model)
+from zmpwalk.sim.model import (
+    CTRL_DT,
+    INTEGRATOR,
+    INTEGRATORS,
+    SIM_DT,
+    check_integrator,
+    check_sim_dt,
+    load_sim_model,
+)
 from zmpwalk.walking import WalkSpec
 
 CELLS = [("nao-v5", 0.10, 0.6, False), ("nao-rcss3d", 0.06, 0.8, True)]

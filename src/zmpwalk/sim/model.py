@@ -22,6 +22,18 @@ time constant is 4 physics steps (MuJoCo's guidance: at least 2), critically dam
 sole does not bounce); a real rubber sole sinks a few micrometres under the robot's weight,
 stiffer than any contact a millisecond step resolves, so the contact is kept as stiff as a
 2.5 ms step would still allow.
+
+Measured again with the motor-safe gait at the baseline heights (issue 12,
+``docs/convergence/``): the default is 14.1 % from 4x finer at worst (nao-v5 0.14 m / 0.4 s),
+and the 4x finer ``implicitfast`` reference is not converged either: the leg servos' damping
+pole ``kv / I`` ~ 1400 1/s (0.7 ms) is integrated implicitly, which at ``kv h / I`` = 0.4-1.7
+(0.3125-1.25 ms) damps the stance foot's rocking on its sole edge; at 0.078 ms (``kv h / I`` =
+0.11) the walks rock and e.g. nao-rcss3d 0.06 m / 0.4 s costs 22.1e3 instead of 14.9e3. The
+``euler`` integrator (:data:`INTEGRATORS`; the servos' damping explicit, stable for ``h <
+2 I / kv`` ~ 1.4 ms) converges to the same limit from every step: at 0.625 ms it is within
+1.98 % of 4x finer and 2.4 % of ``implicitfast`` at 0.078 ms in every walking cell (open loop).
+It is a study option (``load_sim_model(..., integrator="euler")``, ``zmpwalk walk --integrator
+euler --sim-dt 0.000625``) until the project's numbers are regenerated with it.
 """
 
 from __future__ import annotations
