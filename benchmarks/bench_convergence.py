@@ -8,7 +8,8 @@ the integrator ``--integrator`` (default: the project's). The height is the one 
 uses (``--height baseline``: the baseline fixed height, chosen once at the project's default
 physics and then held fixed, so that only the step changes between the columns) or the reach
 rule (``--height rule``). ``--feedback on`` closes the balance loop (the default law of
-``zmpwalk walk --feedback on``); the default is the open-loop walk.
+``zmpwalk walk --feedback on``; ``--touch-average on`` reads the touch zones averaged over each
+control period); the default is the open-loop walk.
 
 Prints JSON (and writes it atomically to ``--out`` when given) with, per cell: the status, the
 height, ``fallen``, ``sum_tau2`` and ``joule_energy_J`` at every step (coarsest first) and the
@@ -27,6 +28,7 @@ load average are printed beside.
 
 Usage: ``python benchmarks/bench_convergence.py [--robots nao-v5,nao-rcss3d] [--sim-dt S]
 [--factors 2,4] [--integrator implicitfast|euler] [--height baseline|rule] [--feedback on|off]
+[--touch-average on|off]
 [--converged-dt S [--converged-integrator I]] [--duration 10] [--nthread 1] [--out FILE]``
 """
 
@@ -72,17 +74,19 @@ def _worst_vs_converged(walking: list[dict]) -> list[float] | None:
                 for c in rows) for k in range(n)]
 
 
-def _simulate(prepared, feedback: bool, nthread: int):
+def _simulate(prepared, feedback: bool, nthread: int, touch_average: bool = False):
     if feedback:
         from zmpwalk.sim.feedback import simulate_feedback
 
-        return simulate_feedback(prepared, feedback=True, nthread=nthread)
+        return simulate_feedback(prepared, feedback=True, nthread=nthread,
+                                 touch_average=touch_average)
     return simulate(prepared, nthread=nthread)
 
 
 def robot_cells(robot: str, dts: list[float], integrator: str, height: str, feedback: bool,
                 duration: float, nthread: int, wall: dict,
-                converged: tuple[float, str] | None = None) -> list[dict]:
+                converged: tuple[float, str] | None = None,
+                touch_average: bool = False) -> list[dict]:
     rows, walks = [], []
     for L in STEP_LENGTHS:
         for T in STEP_PERIODS:
@@ -107,14 +111,14 @@ def robot_cells(robot: str, dts: list[float], integrator: str, height: str, feed
         t0 = time.perf_counter()
         prepared = [prepare_targets(spec, w.plan, w.targets, w.correction, dt, integrator)
                     for _, spec, w in walks]
-        results[dt] = _simulate(prepared, feedback, nthread) if prepared else []
+        results[dt] = _simulate(prepared, feedback, nthread, touch_average) if prepared else []
         wall[f"{dt:.9g}"] = wall.get(f"{dt:.9g}", 0.0) + time.perf_counter() - t0
     conv = None
     if converged is not None:
         t0 = time.perf_counter()
         prepared = [prepare_targets(spec, w.plan, w.targets, w.correction, *converged)
                     for _, spec, w in walks]
-        conv = _simulate(prepared, feedback, nthread) if prepared else []
+        conv = _simulate(prepared, feedback, nthread, touch_average) if prepared else []
         wall["converged"] = wall.get("converged", 0.0) + time.perf_counter() - t0
     for i, (row, _, _) in enumerate(walks):
         rs = [results[dt][i] for dt in dts]
@@ -159,6 +163,9 @@ def main() -> None:
     ap.add_argument("--integrator", choices=INTEGRATORS, default=INTEGRATOR)
     ap.add_argument("--height", choices=("baseline", "rule"), default="baseline")
     ap.add_argument("--feedback", choices=("on", "off"), default="off")
+    ap.add_argument("--touch-average", choices=("on", "off"), default="off",
+                    help="with --feedback on: the controller reads the touch zones averaged over "
+                    "the control period (simulate_feedback(touch_average=True))")
     ap.add_argument("--duration", type=float, default=10.0, help="planned walk [s]")
     ap.add_argument("--nthread", type=int, default=1)
     ap.add_argument("--tolerance", type=float, default=0.02)
@@ -178,7 +185,8 @@ def main() -> None:
     cells = []
     for robot in args.robots.split(","):
         cells += robot_cells(robot, dts, args.integrator, args.height, args.feedback == "on",
-                             args.duration, args.nthread, wall, converged)
+                             args.duration, args.nthread, wall, converged,
+                             args.touch_average == "on")
     walking = [c for c in cells if c.get("walks")]
     worst = max((max(abs(c["rel_diff_sum_tau2"]), abs(c["rel_diff_joule"])) for c in walking),
                 default=None)
@@ -189,7 +197,8 @@ def main() -> None:
     out = {
         "sim_dt_s": dt, "finer_sim_dt_s": dts[1:], "reference_sim_dt_s": dts[-1],
         "integrator": args.integrator, "ctrl_dt_s": CTRL_DT, "height": args.height,
-        "feedback": args.feedback == "on", "gait": "motor-safe",
+        "feedback": args.feedback == "on", "touch_average": args.touch_average == "on",
+        "gait": "motor-safe",
         "episode_duration_s": args.duration, "tolerance": args.tolerance,
         "n_cells": len(cells), "n_walking": len(walking), "n_within_tolerance": int(within),
         "max_abs_rel_diff_walking": worst,

@@ -263,6 +263,8 @@ def test_integrator_study_option(capsys):
     assert rep["integrator"] == "euler" and rep["sim_dt_s"] == 0.000625 and rep["status"] == "ok"
     assert main([*WALK, "--integrator", "rk4"]) == 2
     assert "invalid choice: 'rk4'" in capsys.readouterr().err
+    assert main([*WALK, "--feedback", "off", "--touch-average", "on"]) == 2
+    assert "--touch-average on is part of the balance feedback" in capsys.readouterr().err
 
 
 def test_gait_motor_safe_and_foot_roll_options(capsys):

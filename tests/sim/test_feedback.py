@@ -113,3 +113,18 @@ def test_a_stepping_episode_and_an_idle_one_share_a_batch_on_any_thread_count():
     for nthread in (1, 2):
         both = simulate_feedback([p, p], pushes=[push, ()], until_s=until, nthread=nthread)
         assert [r.terms for r in both] == [r.terms for r in alone]
+
+
+def test_touch_average_is_opt_in_and_deterministic():
+    from zmpwalk.sim.episode import prepare
+    from zmpwalk.sim.feedback import simulate_feedback
+    from zmpwalk.walking import WalkSpec
+
+    p = prepare(WalkSpec("nao-rcss3d", 0.06, 0.4, duration=3.0))
+    last, = simulate_feedback([p])
+    again, = simulate_feedback([p], touch_average=False)
+    avg1, = simulate_feedback([p], touch_average=True)
+    avg2, = simulate_feedback([p], touch_average=True)
+    assert last.terms == again.terms and avg1.terms == avg2.terms
+    assert avg1.status == "ok" and not avg1.terms["fallen"]
+    assert avg1.terms["sum_tau2"] != last.terms["sum_tau2"]  # the controller saw other readings

@@ -99,3 +99,25 @@ def test_bad_controller_shape_is_named(batch):
         run_batch(sm.model, init, lambda obs, n: np.zeros((3, 4, 5)), 2, sm.n_substeps)
     with pytest.raises(InvalidParameter, match=r"^2 models for 3 episodes; expected one or 3$"):
         run_batch([sm.model] * 2, init, open_loop(c, 5), 2, 5)
+
+
+def test_mean_columns_show_the_controller_the_period_mean(batch):
+    # issue 12's touch averaging: the chosen columns are the mean over the previous call's
+    # physics steps, the others the last step's; the physics (the trace) is untouched.
+    sm, c, init = batch
+    K = sm.n_substeps
+    cols = np.array([sm.sensor["torso_pos"][0] + 2, sm.sensor["torso_zaxis"][0] + 2])
+    seen = []
+
+    def controller(obs, n):
+        seen.append(obs.sensordata.copy())
+        return open_loop(c, K)(obs, n)
+
+    plain = run_batch(sm.model, init, open_loop(c, K), 30, K)
+    tr = run_batch(sm.model, init, controller, 30, K, mean_columns=cols)
+    assert np.array_equal(tr.state, plain.state) and np.array_equal(tr.sensordata, plain.sensordata)
+    for k in (1, 10, 29):
+        prev = tr.sensordata[:, (k - 1) * K:k * K]
+        assert np.allclose(seen[k][:, cols], prev[:, :, cols].mean(axis=1), rtol=0, atol=1e-15)
+        rest = np.setdiff1d(np.arange(sm.model.nsensordata), cols)
+        assert np.array_equal(seen[k][:, rest], prev[:, -1, rest])

@@ -30,6 +30,7 @@ from zmpwalk.learn.objective import (
     SOFT_KNEE,
 )
 from zmpwalk.learn.scenario import ScenarioRun
+from zmpwalk.physics import physics_document
 from zmpwalk.stats import mean_or_none
 
 PENALTIES = {
@@ -59,9 +60,12 @@ def summary(scenarios: list[dict]) -> dict:
 
 
 def document(robot: str, config: CmaConfig, runs, session_wall_s: float, executor) -> dict:
-    """The ``results.json`` document of ``runs``."""
+    """The ``results.json`` document of ``runs`` (with ``physics`` when ``ZMPWALK_PHYSICS`` is set,
+    :mod:`zmpwalk.physics`)."""
     scenarios = [r.result() for r in runs]
+    physics = physics_document()  # only with ZMPWALK_PHYSICS: the default document keeps its keys
     return {
+        **({"physics": physics} if physics is not None else {}),
         "robot": robot,
         "config": config.as_dict(),
         "bounds": {r.scenario.key: r.space.as_dict() for r in runs},

@@ -5,7 +5,7 @@ from __future__ import annotations
 from zmpwalk.jsonsafe import json_safe
 from zmpwalk.schedule.parse import format_schedule
 from zmpwalk.schedule.walk import ScheduledPlan, segment_energy, segment_motion
-from zmpwalk.sim.model import SIM_DT
+from zmpwalk.sim.model import default_physics
 
 
 def schedule_document(sp: ScheduledPlan, result, files: dict[str, str] | None = None) -> dict:
@@ -30,7 +30,7 @@ def schedule_document(sp: ScheduledPlan, result, files: dict[str, str] | None = 
     return json_safe({
         "status": result.status, "message": result.message, "robot": sp.robot,
         "schedule": format_schedule(sp.commands), "duration_s": sp.duration,
-        "sim_dt_s": getattr(result, "sim_dt", None) or SIM_DT,
+        "sim_dt_s": getattr(result, "sim_dt", None) or default_physics()[1],
         "height_rule": sp.height_rule, "height_model": sp.model,
         "guard_lowered_m": sp.lowered_m,
         "commands": [{"t_s": c.t, "step_length_m": c.step_length, "step_period_s": c.step_period,

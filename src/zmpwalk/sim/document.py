@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from zmpwalk.jsonsafe import json_safe
-from zmpwalk.sim.model import INTEGRATOR, SIM_DT
+from zmpwalk.sim.model import INTEGRATOR, default_physics
 from zmpwalk.walking import WalkSpec, height_terms
 from zmpwalk.walking.gait_setup import foot_roll_default
 
@@ -29,7 +29,7 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
         "step_length_m": spec.step_length,
         "step_period_s": spec.step_period,
         "duration_s": spec.duration,
-        "sim_dt_s": getattr(result, "sim_dt", None) or SIM_DT,
+        "sim_dt_s": getattr(result, "sim_dt", None) or default_physics()[1],
         "height_rule": ("fixed" if spec.height is None else
                         "given" if model_spec is None else "learned"),
         "height_m": height_terms(spec).tolist(),

@@ -35,7 +35,7 @@ from zmpwalk.robot.sensor_names import TOUCH_SENSORS
 from zmpwalk.sim import stepper
 from zmpwalk.sim.cop_support import single_support_inside
 from zmpwalk.sim.measure import centre_of_pressure_batch, detect_fall, energy_terms, rms
-from zmpwalk.sim.model import SIM_DT, SimModel, check_sim_dt, load_sim_model
+from zmpwalk.sim.model import SimModel, check_sim_dt, load_sim_model
 from zmpwalk.sim.servo import ServoInput, servo_input
 from zmpwalk.validate import check_range
 from zmpwalk.walking import JointTargets, WalkSpec, prepare_walk, targets_for
@@ -121,7 +121,7 @@ class PreparedEpisode:
 
 
 @functools.lru_cache(maxsize=8)
-def _initial_state(robot: str, sim_dt: float = SIM_DT) -> np.ndarray:
+def _initial_state(robot: str, sim_dt: float | None = None) -> np.ndarray:
     sm = load_sim_model(robot, sim_dt)
     d = mujoco.MjData(sm.model)
     d.qpos[:] = sm.key_qpos
@@ -138,12 +138,13 @@ def prepare_targets(spec: WalkSpec, plan: WalkPlan, targets: JointTargets,
                     sim_dt: float | None = None, integrator: str | None = None) -> PreparedEpisode:
     """Servo inputs (prelude from the keyframe included) for ``targets`` of ``plan``.
 
-    ``sim_dt`` [s]: the physics step (default :data:`zmpwalk.sim.model.SIM_DT`; a study option,
+    ``sim_dt`` [s]: the physics step (default :func:`zmpwalk.sim.model.default_physics`'s:
+    :data:`~zmpwalk.sim.model.SIM_DT` unless ``ZMPWALK_PHYSICS`` is set; a study option,
     e.g. for convergence checks); it must divide the 5 ms control period. ``integrator``: a name
-    of :data:`zmpwalk.sim.model.INTEGRATORS` (default :data:`~zmpwalk.sim.model.INTEGRATOR`; a
-    study option too). The servo inputs do not depend on the integrator.
+    of :data:`zmpwalk.sim.model.INTEGRATORS` (default: :func:`~zmpwalk.sim.model.default_physics`'s;
+    a study option too). The servo inputs do not depend on the integrator.
     """
-    sm = load_sim_model(spec.robot, SIM_DT if sim_dt is None else check_sim_dt(sim_dt),
+    sm = load_sim_model(spec.robot, None if sim_dt is None else check_sim_dt(sim_dt),
                         integrator=integrator)
     n_pre = int(round(PRELUDE_DURATION / sm.ctrl_dt))
     e = smoothstep5(np.linspace(0.0, 1.0, n_pre, endpoint=False))[0][:, None]

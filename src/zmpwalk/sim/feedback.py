@@ -130,11 +130,17 @@ def _push_table(pushes: Sequence[Sequence[Push]], p0: int, sim_dt: float):
     return rows
 
 
+def touch_columns(sm: SimModel) -> np.ndarray:
+    """The sensordata columns of the touch zones of both soles."""
+    return np.array([sm.sensor[n][0] for s in ("left", "right") for n in TOUCH_SENSORS[s]])
+
+
 def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = True,
                       gains: BalanceGains | None = None,
                       pushes: Sequence[Sequence[Push]] | None = None,
                       models: Sequence[mujoco.MjModel] | None = None, nthread: int = 1,
-                      record: bool = False, until_s: float | None = None) -> list[EpisodeResult]:
+                      record: bool = False, until_s: float | None = None,
+                      touch_average: bool = False) -> list[EpisodeResult]:
     """Simulate episodes of one robot and length with (or without) balance feedback.
 
     Args:
@@ -146,6 +152,11 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
         nthread: rollout threads (results do not depend on it). record: keep trajectories.
         until_s: stop every episode this long after the start of the walk [s] (default: the
             whole walk); its terms then cover the walk up to there.
+        touch_average: the controller reads each touch zone as its mean over the last control
+            period instead of the last physics step (issue 12: a single physics step carries
+            the contact's step-dependent chatter; averaged, the closed-loop energy agrees with
+            a 4x finer step within 2 % where the last-step reading gave 3.65 %). Off by default
+            (the project's numbers are the last-step reading's).
     """
     if not prepared:
         return []
@@ -223,7 +234,8 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
     init = np.repeat(_initial_state(prepared[0].spec.robot)[None], B, axis=0)
     try:
         tr = run_batch(models, init, controller, n_periods, K, nthread=nthread,
-                       chunk_periods=1 if feedback else OPEN_LOOP_CHUNK, stop=stop)
+                       chunk_periods=1 if feedback else OPEN_LOOP_CHUNK, stop=stop,
+                       mean_columns=touch_columns(sm) if touch_average and feedback else None)
     except SimulationError as exc:
         return [_failed(p.spec, exc) for p in prepared]
     out = []

@@ -46,6 +46,7 @@ import numpy as np
 
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.limits import INTEGRATORS as LIMITS_INTEGRATORS
+from zmpwalk.physics import physics_override
 from zmpwalk.robot import Robot, get_robot
 from zmpwalk.validate import check_range
 
@@ -147,12 +148,22 @@ def check_integrator(integrator: str | None) -> str:
     return integrator
 
 
-def load_sim_model(robot_name: str, sim_dt: float = SIM_DT, ctrl_dt: float = CTRL_DT,
+def default_physics() -> tuple[str, float]:
+    """``(integrator, sim_dt [s])`` of a walk that names none: the process-wide override
+    ``ZMPWALK_PHYSICS`` (:mod:`zmpwalk.physics`) when set, else :data:`INTEGRATOR`, :data:`SIM_DT`."""
+    o = physics_override()
+    return (INTEGRATOR, SIM_DT) if o is None else (o[0], check_sim_dt(o[1]))
+
+
+def load_sim_model(robot_name: str, sim_dt: float | None = None, ctrl_dt: float = CTRL_DT,
                    integrator: str | None = None) -> SimModel:
     """The compiled model of ``robot_name`` with measurement sensors (cached per robot, steps and
     integrator: the same call, with or without the default arguments, returns the same object).
-    ``integrator``: a name of :data:`INTEGRATORS` (None: :data:`INTEGRATOR`)."""
-    return _load(robot_name, float(sim_dt), float(ctrl_dt), check_integrator(integrator))
+    ``sim_dt``, ``integrator`` (a name of :data:`INTEGRATORS`): None takes
+    :func:`default_physics`'s."""
+    d_int, d_dt = default_physics()
+    return _load(robot_name, float(d_dt if sim_dt is None else sim_dt), float(ctrl_dt),
+                 check_integrator(d_int if integrator is None else integrator))
 
 
 @functools.lru_cache(maxsize=16)

@@ -137,7 +137,8 @@ def fall_stop(sensor: dict[str, tuple[int, int]], up_threshold: float = 0.6,
 def run_batch(models: mujoco.MjModel | Sequence[mujoco.MjModel], init_state: np.ndarray,
               controller: Controller, n_periods: int, n_substeps: int, *, nthread: int = 1,
               chunk_periods: int = 1, stop: StopRule | None = None,
-              sensordata0: np.ndarray | None = None) -> Trace:
+              sensordata0: np.ndarray | None = None,
+              mean_columns: np.ndarray | None = None) -> Trace:
     """Step a batch of episodes ``n_periods`` control periods of ``n_substeps`` physics steps.
 
     Args:
@@ -149,6 +150,10 @@ def run_batch(models: mujoco.MjModel | Sequence[mujoco.MjModel], init_state: np.
         chunk_periods: periods per rollout call (1 for feedback; more for open loop).
         stop: early-exit rule evaluated on every call's output.
         sensordata0: (B, nsensordata) sensors of the initial states (default: ``mj_forward``).
+        mean_columns: sensordata columns the controller sees as their mean over the physics
+            steps of the previous call (e.g. the touch sensors over the last control period, a
+            sensor low-pass that does not depend on the step) instead of the last step's value;
+            the recorded trace is unchanged.
 
     Raises:
         InvalidParameter: bad sizes. SimulationError: ``mujoco.rollout`` failed.
@@ -205,7 +210,12 @@ def run_batch(models: mujoco.MjModel | Sequence[mujoco.MjModel], init_state: np.
             sens[rows, i0:i0 + steps] = se
             ctrl[rows, i0:i0 + steps] = u[..., :nu]
             cur_state[rows] = st[:, -1]
-            cur_sens[rows] = se[:, -1]
+            if mean_columns is None:
+                cur_sens[rows] = se[:, -1]
+            else:
+                last = se[:, -1].copy()
+                last[:, mean_columns] = se[:, :, mean_columns].mean(axis=1)
+                cur_sens[rows] = last
             k += n
             if stop is not None:
                 leave = np.asarray(stop(st, se), bool) | ~np.isfinite(st[:, -1]).all(axis=1)

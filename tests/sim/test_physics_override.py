@@ -1,0 +1,46 @@
+"""ZMPWALK_PHYSICS replaces the project's physics for a whole process (issue 12's candidate)."""
+
+import pytest
+
+from zmpwalk.errors import InvalidParameter
+from zmpwalk.physics import PHYSICS_ENV, physics_document, physics_override
+from zmpwalk.sim.episode import run_episodes
+from zmpwalk.sim.model import INTEGRATOR, SIM_DT, default_physics, load_sim_model
+from zmpwalk.walking import WalkSpec
+
+
+def test_unset_is_the_project_physics(monkeypatch):
+    monkeypatch.delenv(PHYSICS_ENV, raising=False)
+    assert physics_override() is None and physics_document() is None
+    assert default_physics() == (INTEGRATOR, SIM_DT)
+    assert load_sim_model("nao-v5") is load_sim_model("nao-v5", SIM_DT, integrator=INTEGRATOR)
+    monkeypatch.setenv(PHYSICS_ENV, "  ")
+    assert physics_override() is None
+
+
+def test_override_reaches_every_walk_that_names_no_physics(monkeypatch):
+    monkeypatch.setenv(PHYSICS_ENV, "euler:0.000625")
+    assert default_physics() == ("euler", 0.000625)
+    assert physics_document() == {"integrator": "euler", "sim_dt_s": 0.000625,
+                                  "source": PHYSICS_ENV}
+    sm = load_sim_model("nao-rcss3d")
+    assert sm.integrator == "euler" and sm.sim_dt == 0.000625 and sm.n_substeps == 8
+    # an explicit argument still wins over the override
+    assert load_sim_model("nao-rcss3d", SIM_DT, integrator=INTEGRATOR).integrator == INTEGRATOR
+    r, = run_episodes([WalkSpec("nao-rcss3d", 0.06, 0.4, duration=3.0)])
+    assert r.status == "ok" and r.integrator == "euler" and r.sim_dt == 0.000625
+
+
+@pytest.mark.parametrize("value", ["euler", "rk4:0.001", "euler:abc", "euler:-1", "euler:inf",
+                                   ":0.001"])
+def test_bad_override_names_the_variable(monkeypatch, value):
+    monkeypatch.setenv(PHYSICS_ENV, value)
+    with pytest.raises(InvalidParameter, match=rf"^{PHYSICS_ENV} = '.*'; expected INTEGRATOR:SIM_DT"):
+        physics_override()
+
+
+def test_override_step_must_divide_the_control_period(monkeypatch):
+    monkeypatch.setenv(PHYSICS_ENV, "euler:0.002")
+    with pytest.raises(InvalidParameter, match=r"^sim_dt = 0.002 s does not divide"):
+        default_physics()
+
