@@ -31,7 +31,8 @@ pole ``kv / I`` ~ 1400 1/s (0.7 ms) is integrated implicitly, which at ``kv h / 
 0.11) the walks rock and e.g. nao-rcss3d 0.06 m / 0.4 s costs 22.1e3 instead of 14.9e3. The
 ``euler`` integrator (:data:`INTEGRATORS`; the servos' damping explicit, stable for ``h <
 2 I / kv`` ~ 1.4 ms) converges to the same limit from every step: at 0.625 ms it is within
-1.98 % of 4x finer and 2.4 % of ``implicitfast`` at 0.078 ms in every walking cell (open loop).
+1.98 % of 4x finer in every walking cell and within 2.4 % (sum_tau2) / 3.0 % (Joule) of
+``implicitfast`` at 0.078 ms (open loop).
 It is a study option (``load_sim_model(..., integrator="euler")``, ``zmpwalk walk --integrator
 euler --sim-dt 0.000625``) until the project's numbers are regenerated with it.
 """
