@@ -13,7 +13,7 @@ Quick use::
 """
 
 from zmpwalk.cpg.learning import LearnResult, learn
-from zmpwalk.cpg.modulation import CpgHeightSource, CpgModulator
+from zmpwalk.cpg.modulation import CpgHeightSource, CpgModulator, command_change
 from zmpwalk.cpg.network import (
     CpgDiverged,
     CpgState,
@@ -36,6 +36,7 @@ __all__ = [
     "LearnResult",
     "TeachingSchedule",
     "Trajectory",
+    "command_change",
     "initial_state",
     "initial_state_for",
     "integrate",

@@ -11,16 +11,16 @@ Equations (DESIGN 3.4, after Righetti & Ijspeert 2006), for i = 0..N-1::
     Q        = alpha_bias + sum_i alpha_i x_i,   F = P - Q
     dx_i     = gamma (mu - r_i^2) x_i - omega_i y_i + eps F + tau sin(D_i - phi_i)  (i >= 1)
     dy_i     = gamma (mu - r_i^2) y_i + omega_i x_i
-    domega_i = -eps F y_i / r_i        if omega_i > min_omega or -eps F y_i / r_i > 0
+    domega_i = -g eps F y_i / r_i      if omega_i > min_omega or -eps F y_i / r_i > 0
              = 0                       otherwise (the frequency never falls below min_omega)
     dalpha_i = eta x_i F
     dphi_i   = sin(D_i - phi_i)        (phi_0 = 0 and no coupling term on i = 0)
     dalpha_bias = eta_bias F
 
-with ``r_i = sqrt(x_i^2 + y_i^2)`` (``y_i / r_i`` and the phase taken as 0 below
-:data:`R_FLOOR`). The divergence guards (:func:`_check`) stop an integration when a state is
-non-finite, ``r_i^2 > r2_max``, ``|omega_i| > omega_max`` or ``|alpha_i|``, ``|alpha_bias| >
-weight_max``.
+with ``g = omega_gain`` (1, or 0 while the frequencies are held), ``r_i = sqrt(x_i^2 + y_i^2)``
+(``y_i / r_i`` and the phase taken as 0 below :data:`R_FLOOR`). The divergence guards
+(:func:`_check`) stop an integration when a state is non-finite, ``r_i^2 > r2_max``,
+``|omega_i| > omega_max`` or ``|alpha_i|``, ``|alpha_bias| > weight_max``.
 
 The offset ``alpha_bias`` exists because every Hopf output ``x_i`` has zero mean: without it the
 constant term C of the Fourier height could never be learned. It follows the same error-driven
@@ -70,7 +70,8 @@ def rhs(s, p, prm, out):
         out[i] = gamma * (mu - r2) * x - w * y + eps * f + cpl
         out[n + i] = gamma * (mu - r2) * y + w * x
         dw = -eps * f * y_over_r
-        out[2 * n + i] = dw if (w > prm.min_omega or dw > 0.0) else 0.0  # the min_omega clamp
+        # the min_omega clamp; omega_gain 1.0 leaves dw bit for bit
+        out[2 * n + i] = dw * prm.omega_gain if (w > prm.min_omega or dw > 0.0) else 0.0
         out[3 * n + i] = eta * x * f
         out[4 * n + i] = dphi
     out[5 * n] = eta_b * f

@@ -20,10 +20,31 @@ not touched, so z stays continuous and the output's velocity changes only throug
 rate. Re-seeded at a step boundary of the old speed (a whole number of steps after its origin),
 the stride phase ``pi k`` of the old series equals that of a new series phase-locked to that
 boundary, so the re-seeded output meets the new steps at the phase they are planned for.
+
+**Held frequencies** (``command(..., hold_frequency=)``; also an addition to DESIGN 3.4): over a
+hold the frequency adaptation is off (``domega = 0``; the amplitudes, the offset and the phases
+learn as usual, a re-seed still scales the frequencies). The adaptation rule of Righetti &
+Ijspeert's adaptive-frequency oscillators, ``domega_i = -eps F y_i / r_i``, locks ``omega_i`` onto
+a frequency component of a *periodic* teaching signal: over whole periods the error's projection
+on ``y_i`` averages to zero once ``omega_i`` sits on it, and to a signed value that moves it there
+otherwise. An error that is not periodic, such as the offset settling after a step of the
+teaching signal's C, or a cross-fade between two signals, also projects on ``y_i``, but that
+projection points at no component of either signal: it moves each frequency by the transient's
+correlation with that oscillator. So a speed change (:func:`command_change`) holds the
+frequencies from the command through the C step and through the cross-fade to the new shape,
+where the re-seed ramp alone moves them; the re-seeded frequencies are then exactly the ones the
+network had locked onto before the command, times the period ratio, and adaptation resumes on
+the new periodic signal. Measured on the paper's change (0.10 m, 0.8 s) -> (0.14 m, 0.4 s),
+nao-rcss3d, trial 8, with the adaptation on through both transients (the previous behaviour):
+oscillator 1 (b2's term) drifted 7.85 -> 8.31 rad/s in the 0.48 s from the command to the
+first new step, the re-seed made that 16.24 rad/s instead of 15.70, and it was still 15.61 rad/s
+at 9 s, so the output's step harmonic lagged the steps by up to 0.06 s (54 deg at 0.4 s steps);
+held, it is 15.70 rad/s after the re-seed and the lag stays within 0.015 s.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Any
 
@@ -62,6 +83,7 @@ class CpgModulator:
         self._t_start = state.t
         self.schedule = TeachingSchedule((state.t,), (signal,), blend_duration)
         self._retunes: tuple[tuple[float, float], ...] = ()
+        self._holds: tuple[tuple[float, float], ...] = ()
         traj = integrate(state, signal, 0.0, self.params)
         self._hist = [np.array([[state.t, traj.z[0], traj.zd[0], traj.zdd[0]]])]
 
@@ -85,8 +107,14 @@ class CpgModulator:
         """Scheduled frequency re-seeds ``((t [s], factor [-]), ...)``, executed ones included."""
         return self._retunes
 
+    @property
+    def holds(self) -> tuple[tuple[float, float], ...]:
+        """Intervals ``((t_start, t_end) [s], ...)`` with the frequency adaptation off."""
+        return self._holds
+
     def command(self, signal: Any, t_switch: float | None = None, *,
-                retune: float | None = None, retune_duration: float = 0.0) -> None:
+                retune: float | None = None, retune_duration: float = 0.0,
+                hold_frequency: float = 0.0) -> None:
         """Teach ``signal`` from ``t_switch`` [s] on (default: now); replaces later commands
         (and their re-seeds).
 
@@ -99,11 +127,15 @@ class CpgModulator:
                 0 the phase rate steps, so the output's velocity jumps (by about ``(k - 1) zd``)
                 and its 5 ms finite-difference acceleration spikes (4.5-10 m/s^2 measured in the
                 0.8 s -> 0.4 s change); over 0.2 s each RK4 step's share is small.
+            hold_frequency: switch the frequency adaptation off (``domega = 0``; a re-seed
+                still scales the frequencies) for this long from ``t_switch`` [s]; ``math.inf``:
+                until the next command (module docstring: while the teaching signal is a
+                transient, not a periodic signal). 0: adapt throughout.
 
         Raises:
             InvalidParameter: ``t_switch`` is before the current state time, ``retune`` is
                 not in (0, 10] or would put a frequency above ``params.max_omega``, or
-                ``retune_duration`` < 0.
+                ``retune_duration`` or ``hold_frequency`` < 0.
         """
         t_switch = self.t if t_switch is None else check_finite("t_switch", t_switch, "s")
         if t_switch < self.t - _T_TOL:
@@ -111,6 +143,8 @@ class CpgModulator:
                 f"t_switch = {t_switch:g} s is in the past; expected >= {self.t:g} s")
         t_switch = max(t_switch, self.t)
         d = check_range("retune_duration", retune_duration, 0.0, None, "s")
+        hold = (math.inf if hold_frequency == math.inf
+                else check_range("hold_frequency", hold_frequency, 0.0, None, "s"))
         kept = tuple(r for r in self._retunes if r[0] < t_switch - _T_TOL)
         if retune is not None and retune != 1.0:
             k = check_range("retune", retune, 0.0, 10.0, "", lo_open=True)
@@ -121,6 +155,8 @@ class CpgModulator:
                     f"{self.params.max_omega:g} rad/s")
             kept = (*kept, *_ramp(t_switch, k, d, self.params.step))
         self._retunes = kept
+        holds = tuple((a, min(b, t_switch)) for a, b in self._holds if a < t_switch - _T_TOL)
+        self._holds = (*holds, (t_switch, t_switch + hold)) if hold > 0.0 else holds
         self.schedule = self.schedule.then(t_switch, signal)
 
     def advance_to(self, t_target: float) -> None:
@@ -171,17 +207,20 @@ class CpgModulator:
         """Integrate ``state`` to ``t_target`` segment by segment of the schedule (so every
         switch, blend end and re-seed falls on a step boundary; a re-seed at ``tk`` acts on the
         state at ``tk`` before the segment that starts there, so a state integrated up to ``tk``
-        is re-seeded once, when it is integrated on). Returns the state and rows
-        (t, z, zd, zdd)."""
+        is re-seeded once, when it is integrated on; a segment inside a hold runs with the
+        frequency adaptation off). Returns the state and rows (t, z, zd, zdd)."""
         retune_at = {tk: f for tk, f in self._retunes}
-        cuts = sorted({tk for tk in (*self.schedule.breakpoints, *retune_at)
+        ends = [tk for hold in self._holds for tk in hold if math.isfinite(tk)]
+        cuts = sorted({tk for tk in (*self.schedule.breakpoints, *retune_at, *ends)
                        if state.t + _T_TOL < tk < t_target - _T_TOL})
         rows = []
         for t_b in [*cuts, t_target]:
             state = _retuned(state, retune_at)
             if t_b - state.t <= _T_TOL:
                 continue
-            traj = integrate(state, self.schedule, t_b - state.t, self.params)
+            held = any(a - _T_TOL <= state.t < b - _T_TOL for a, b in self._holds)
+            traj = integrate(state, self.schedule, t_b - state.t, self.params,
+                             adapt_frequency=not held)
             rows.append(np.column_stack([traj.t, traj.z, traj.zd, traj.zdd])[(1 if rows else 0):])
             state = traj.state
         return state, (np.concatenate(rows) if rows else None)
@@ -211,6 +250,31 @@ class CpgHeightSource:
         if t_now > self.cpg.t:
             self.cpg.advance_to(t_now)
         return self.cpg.predict(t_now, t)
+
+
+def command_change(cpg: CpgModulator, before: Any, after: Any,
+                   t_command: float, t_boundary: float, *, retune: bool = True) -> None:
+    """Command ``cpg`` (running ``before``, a Fourier height with ``C`` and ``period``) to
+    ``after`` in two parts (the speed-change experiment's, see
+    :func:`zmpwalk.transition.cpg_source`): ``before``'s shape at ``after``'s C from
+    ``t_command`` [s] with the frequencies held (module docstring), then ``after`` from
+    ``t_boundary`` [s] with the frequencies re-seeded by ``before.period / after.period`` over
+    the blend, so the re-seed scales the frequencies locked onto before the command. Later
+    commands of ``cpg`` are replaced, so a schedule is commanded in time order.
+
+    Raises:
+        InvalidParameter: ``t_boundary`` before ``t_command``, or either in the CPG's past.
+    """
+    if t_boundary < t_command - 1e-9:
+        raise InvalidParameter(
+            f"t_boundary = {t_boundary:g} s is before t_command = {t_command:g} s; expected "
+            "the first step of the new speed at or after its command")
+    if t_boundary - t_command > 1e-9:
+        cpg.command(dataclasses.replace(before, C=after.C), t_switch=t_command,
+                    hold_frequency=math.inf)
+    blend = cpg.schedule.blend_duration
+    cpg.command(after, t_switch=t_boundary, retune=period_ratio(before, after) if retune else None,
+                retune_duration=blend, hold_frequency=blend)
 
 
 def period_ratio(old: Any, new: Any) -> float:

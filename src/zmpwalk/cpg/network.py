@@ -164,12 +164,15 @@ class Trajectory:
 
 
 def integrate(
-    state: CpgState, signal: Any, duration: float, params: HopfParams | None = None
+    state: CpgState, signal: Any, duration: float, params: HopfParams | None = None,
+    *, adapt_frequency: bool = True,
 ) -> Trajectory:
     """Integrate the network for ``duration`` [s] while teaching ``signal``.
 
     Fixed RK4 steps of ``params.step``; a last shorter step lands exactly on
-    ``state.t + duration``. The teaching signal is sampled at every half step.
+    ``state.t + duration``. The teaching signal is sampled at every half step. With
+    ``adapt_frequency=False`` the intrinsic frequencies are held (``domega = 0``); everything
+    else (amplitudes, offset, phases, coupling) learns as usual.
 
     Raises:
         CpgDiverged: the state became non-finite or exceeded the guards; names time and state.
@@ -179,7 +182,7 @@ def integrate(
     h = params.step
     n = int(math.floor(duration / h + 1e-9))
     rest = duration - n * h
-    prm = params.kernel_params()
+    prm = params.kernel_params(adapt_frequency=adapt_frequency)
     s = np.array(state.vector)
     t_full = state.t + h * np.arange(n + 1)
     p_half, _ = sample(signal, state.t + 0.5 * h * np.arange(2 * n + 1))

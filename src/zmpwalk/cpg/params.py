@@ -18,7 +18,9 @@ class KernelParams(NamedTuple):
     """The constants as the numba kernels (:mod:`zmpwalk.cpg._kernels`) read them, by name.
 
     Units as in :class:`HopfParams`; ``r2_max`` is the divergence guard on the squared radius,
-    ``(max_radius_ratio * sqrt(mu))^2`` [-].
+    ``(max_radius_ratio * sqrt(mu))^2`` [-]; ``omega_gain`` [-] multiplies the frequency
+    adaptation ``domega`` (1: DESIGN 3.4's rule; 0: frequencies held, see
+    :meth:`zmpwalk.cpg.CpgModulator.command`'s ``hold_frequency``).
     """
 
     gamma: float
@@ -31,6 +33,7 @@ class KernelParams(NamedTuple):
     omega_max: float
     weight_max: float
     min_omega: float
+    omega_gain: float = 1.0
 
 
 @dataclasses.dataclass(frozen=True)
@@ -94,10 +97,11 @@ class HopfParams:
         check_range("min_omega", self.min_omega, 0.0, self.max_omega, "rad/s")
         check_range("gamma * mu * step", self.gamma * self.mu * self.step, None, 0.5, "")
 
-    def kernel_params(self) -> KernelParams:
-        """The constants for the numba kernels (:class:`KernelParams`, all float)."""
+    def kernel_params(self, *, adapt_frequency: bool = True) -> KernelParams:
+        """The constants for the numba kernels (:class:`KernelParams`, all float); with
+        ``adapt_frequency=False`` the frequency adaptation is off (``omega_gain`` 0)."""
         r_max = self.max_radius_ratio * math.sqrt(self.mu)
         return KernelParams(
             float(self.gamma), float(self.mu), float(self.eps), float(self.eta),
             float(self.eta_bias), float(self.tau), float(r_max * r_max), float(self.max_omega),
-            float(self.max_weight), float(self.min_omega))
+            float(self.max_weight), float(self.min_omega), 1.0 if adapt_frequency else 0.0)

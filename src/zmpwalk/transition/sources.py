@@ -34,8 +34,7 @@ from typing import Any
 import numpy as np
 
 from zmpwalk.cpg import CpgHeightSource, CpgModulator, HopfParams, LearnResult, learn
-from zmpwalk.cpg.modulation import period_ratio
-from zmpwalk.errors import InvalidParameter
+from zmpwalk.cpg.modulation import command_change  # also zmpwalk.transition.command_change
 from zmpwalk.gait import FourierHeight
 from zmpwalk.gait.envelope import FadedHeight
 from zmpwalk.walking.targets import HEIGHT_FADE_DURATION
@@ -184,10 +183,13 @@ def cpg_source(before: FourierHeight, after: FourierHeight, t_command: float,
        offset has until the new steps to settle (``eta_bias`` 4/s: time constant 0.25 s). Lower
        is where the longer steps of a change need the CoM; measured (0.10, 0.8) -> (0.14, 0.4),
        the CPG output was still 8 mm above the new height 0.45 s into the new steps and nao-v5's
-       legs ran out of reach by up to 0.28 mm;
+       legs ran out of reach by up to 0.28 mm. The frequencies are held meanwhile
+       (``hold_frequency``): the offset's settling is a transient, not a periodic signal to
+       lock onto (:mod:`zmpwalk.cpg.modulation`);
     2. from ``t_boundary`` it is taught ``after`` and every oscillator frequency is re-seeded by
        ``before.period / after.period`` over the blend (:meth:`zmpwalk.cpg.CpgModulator.command`,
-       ``retune``, ``retune_duration``):
+       ``retune``, ``retune_duration``; held over the blend too, so the re-seed scales the
+       frequencies locked onto before the command):
        without it the oscillators stay within 0.2 rad/s of the old frequencies 5 s on
        (``retune=False``: no re-seed).
     """
@@ -206,24 +208,3 @@ def cpg_source(before: FourierHeight, after: FourierHeight, t_command: float,
     else:
         command_change(cpg, before, after, t_command, t_boundary, retune=retune)
     return CpgHeightSource(cpg), res
-
-
-def command_change(cpg: CpgModulator, before: FourierHeight, after: FourierHeight,
-                   t_command: float, t_boundary: float, *, retune: bool = True) -> None:
-    """Command ``cpg`` (running ``before``) to ``after`` in two parts (see :func:`cpg_source`):
-    ``before``'s shape at ``after``'s C from ``t_command`` [s], ``after`` with the frequencies
-    re-seeded by ``before.period / after.period`` over the blend from ``t_boundary`` [s].
-    Later commands of ``cpg`` are replaced, so a schedule is commanded in time order.
-
-    Raises:
-        InvalidParameter: ``t_boundary`` before ``t_command``, or either in the CPG's past.
-    """
-    if t_boundary < t_command - 1e-9:
-        raise InvalidParameter(
-            f"t_boundary = {t_boundary:g} s is before t_command = {t_command:g} s; expected "
-            "the first step of the new speed at or after its command")
-    if t_boundary - t_command > 1e-9:
-        cpg.command(dataclasses.replace(before, C=after.C), t_switch=t_command)
-    blend = cpg.schedule.blend_duration
-    cpg.command(after, t_switch=t_boundary,
-                retune=period_ratio(before, after) if retune else None, retune_duration=blend)
