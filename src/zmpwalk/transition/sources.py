@@ -15,7 +15,9 @@ lowest height the plan is known to reach at those speeds. Measured without it (n
 tables, (0.10, 0.8) -> (0.14, 0.4), change at 4 s): the old speed's step-harmonic amplitude
 (b2 = -7.2 mm) survives the frequency re-seed and the offset overshoots, so in the first second of
 the new steps z runs up to 10 mm below the new table's lowest point (222.6 vs 230.0 mm) and the
-stance ankle leaves its range (LAnklePitch 0.035-0.054 rad past -1.189 rad) in 10/10 trials.
+stance ankle leaves its range (LAnklePitch 0.035-0.054 rad past -1.189 rad) in 10/10 trials
+(with the CPG's frequency hold, :mod:`zmpwalk.cpg.modulation`: 1.9-5.4 mm below, 0.0008-0.022 rad
+past, still 10/10).
 
 Every source is wrapped in :class:`Faded`: ``z = c + e(t) (z_src - c)`` with the envelope ``e`` of
 :class:`zmpwalk.gait.envelope.FadedHeight` (0 -> 1 over the 0.5 s before the first step, 1 -> 0
@@ -55,10 +57,12 @@ CPG_BLEND_DURATION = 0.2
 #: Width of :class:`FloorGuard`'s smooth corner [m]: heights ``CPG_FLOOR_WIDTH`` or more above the
 #: floor pass unchanged; below, the height bends C2-smoothly onto the floor (its curvature adds at
 #: most ``0.75 zd^2 / width`` to |zdd|; a height exactly at the floor is lifted by 0.1875 width).
-#: Measured on the paper's change (10 trials, open loop, regenerated tables), CPG failures /
-#: peak |zdd| [m/s^2] nao-v5 | nao-rcss3d: 1.5 mm - | 1 fall / 16.0; 3 mm 0 / 10.0 | 2 falls / 9.0;
-#: 6 mm 0 / 6.1 | 1 fall / 4.8 (the same peak as without the floor on nao-v5). A corner below the
-#: floor (z unchanged down to the floor, at least 3 mm under it) leaves nao-v5's ankle range 10/10.
+#: Measured on the paper's change (10 trials, open loop, regenerated tables, with the CPG's
+#: frequency hold), CPG failures / peak |zdd| [m/s^2] nao-v5 | nao-rcss3d: 1.5 mm 0 / 12.5 |
+#: 2 falls / 16.4; 3 mm 0 / 6.9 | 1 fall / 8.6; 6 mm 0 / 5.7 | 0 / 5.0 (without the floor: nao-v5
+#: 10/10 and nao-rcss3d 6/10 out of the ankle range; before the hold 6 mm gave 0 / 6.1 | 1 fall /
+#: 4.8). A corner below the floor (z unchanged down to the floor, at least 3 mm under it) left
+#: nao-v5's ankle range 10/10 (measured before the hold).
 CPG_FLOOR_WIDTH = 0.006
 
 
