@@ -34,12 +34,13 @@ correlation with that oscillator. So a speed change (:func:`command_change`) hol
 frequencies from the command through the C step and through the cross-fade to the new shape,
 where the re-seed ramp alone moves them; the re-seeded frequencies are then exactly the ones the
 network had locked onto before the command, times the period ratio, and adaptation resumes on
-the new periodic signal. Measured on the paper's change (0.10 m, 0.8 s) -> (0.14 m, 0.4 s),
-nao-rcss3d, trial 8, with the adaptation on through both transients (the previous behaviour):
-oscillator 1 (b2's term) drifted 7.85 -> 8.31 rad/s in the 0.48 s from the command to the
-first new step, the re-seed made that 16.24 rad/s instead of 15.70, and it was still 15.61 rad/s
-at 9 s, so the output's step harmonic lagged the steps by up to 0.06 s (54 deg at 0.4 s steps);
-held, it is 15.70 rad/s after the re-seed and the lag stays within 0.015 s.
+the new periodic signal. Measured on the paper's change (0.10 m, 0.8 s) -> (0.14 m, 0.4 s) with
+the shipped learned tables, trial 8, with the adaptation on through both transients (the previous
+behaviour): on nao-v5 oscillator 0 drifted 3.96 -> 3.13 rad/s and oscillator 1 7.85 -> 8.30 rad/s
+in the 0.48 s from the command to the first new step, so the re-seed gave 5.76 and 16.18 rad/s
+instead of 7.92 and 15.70 (nao-rcss3d: 5.92 and 15.97 instead of 7.79 and 15.72). Held, the
+re-seeded values are those targets exactly. The adaptation that resumes afterwards still moves
+them (nao-v5 oscillator 1: 16.26 rad/s at 9 s, nao-rcss3d 15.78).
 """
 
 from __future__ import annotations
