@@ -15,11 +15,9 @@ Each trial draws, from ``numpy.random.default_rng(seed)`` in trial order (:func:
   takes the larger of the two geoms' coefficients, so it is written to the floor and both soles
   (nominal: 0.8 nao-v5, 1.0 nao-rcss3d).
 
-No pushes: ``mujoco.rollout`` runs the whole episode open loop from one initial state and
-:func:`zmpwalk.sim.episode.simulate` passes controls only, so a push at a chosen time would need
-``xfrc_applied`` in the rollout's control spec (a change in ``sim/``); a velocity kick of the
-initial state would hit the standing robot, not the change. The three methods of one trial share
-its draw, so they are compared under the same perturbation.
+The draw holds no pushes: pushes are an option of their own (``zmpwalk walk --push``, applied
+in the closed-loop stepper of :mod:`zmpwalk.sim.feedback`). The three methods of one speed-change
+trial share its draw, so they are compared under the same perturbation.
 """
 
 from __future__ import annotations
