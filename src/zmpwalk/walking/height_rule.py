@@ -116,25 +116,23 @@ def _fixed_height(name: str, step_length: float, step_period: float, duration: f
 
     knee_what = (f"keeps the walk in reach, within the joint limits and the knees flexed by {margin:g} rad "
                  f"at step length {step_length:g} m, period {step_period:g} s")
-    def passes(h):
-        return probe(h)[0] >= margin and probe(h)[1] <= speed
 
-    h = None
+    def knee_ok(c):
+        return probe(c)[0] >= margin
+
+    def within_speed(c):
+        return knee_ok(c) and probe(c)[1] <= speed
+
+    h, passes = None, knee_ok  # passes: the test the height taken met (for the chain's search)
     if math.isfinite(speed):
         try:
-            h = _search(passes, top, knee_what)
+            h, passes = _search(within_speed, top, knee_what), within_speed
         except Infeasible:
             # No height keeps the motors' speeds; the search probed every SCAN_STEP of the range.
             # Take the one closest to the limits among those with the knee margin.
             kept = [(v[1], -c) for c, v in cache.items() if v[0] >= margin]
             if kept:
                 h = -min(kept)[1]
-
-            def passes(c):  # the knee margin alone, as for the height taken
-                return probe(c)[0] >= margin
-    else:
-        def passes(c):
-            return probe(c)[0] >= margin
     if h is None:
         h = _search(passes, top, knee_what)
     if not multibody:
