@@ -52,9 +52,9 @@ feedback (:mod:`zmpwalk.balance` on the batched stepper :mod:`zmpwalk.sim.feedba
 (world frame) from T [s] (counted from the start of the planned walk) for D [s];
 ``--capture-step on|off`` (default on; with the feedback only) switches its capture-point step
 adjustment (:mod:`zmpwalk.balance.stepping`: footholds moved when the ankles cannot hold the
-DCM); ``--touch-average on`` (default off; with the feedback only, a study option of issue 12)
-makes the controller read each touch zone as its mean over the last control period instead of
-the last physics step (``touch_average`` in ``--json`` when on); ``--mass-scale K`` scales the torso's mass and inertia in the simulated model (0.5..2) and
+DCM); ``--touch-average on|off`` (default on; with the feedback only, issue 12) makes the
+controller read each touch zone as its mean over the last control period (on) or at the last
+physics step (off; ``touch_average`` in ``--json`` with the feedback); ``--mass-scale K`` scales the torso's mass and inertia in the simulated model (0.5..2) and
 ``--friction MU`` sets the sole-floor sliding friction (0.05..2); the plan keeps the nominal robot.
 The ``--json`` object then also has ``feedback``, ``pushes`` (``t_s``, ``force_N``,
 ``duration_s``, ``impulse_Ns``), ``mass_scale`` and ``friction``, with the feedback
@@ -226,10 +226,10 @@ def register(subparsers) -> None:
     p.add_argument("--capture-step", choices=("on", "off"), default=None,
                    help="with --feedback on: move the next footholds when the ankles cannot hold "
                    "the measured capture point (default on)")
-    p.add_argument("--touch-average", choices=("on", "off"), default="off",
+    p.add_argument("--touch-average", choices=("on", "off"), default=None,
                    help="with --feedback on: the controller reads the touch zones as their mean "
-                   "over the last 5 ms control period instead of the last physics step (default "
-                   "off; a step-independent sensor reading, issue 12)")
+                   "over the last 5 ms control period (default on; a step-independent sensor "
+                   "reading, issue 12) or at the last physics step (off)")
     p.add_argument("--push", type=push_arg, default=(), metavar="T:FX,FY,FZ:D;...",
                    help="external forces [N] at the torso's CoM (world frame) from T [s] after the "
                    "walk's start for D [s], each |F| <= 500 N and 0 < D <= 10 s, e.g. "
@@ -454,10 +454,10 @@ def run(args: argparse.Namespace) -> int:
         raise InvalidParameter(f"--capture-step {args.capture_step} is part of the balance feedback; "
                                "expected --feedback on with it")
     capture = feedback and args.capture_step != "off"
-    if args.touch_average == "on" and not feedback:
-        raise InvalidParameter("--touch-average on is part of the balance feedback; expected "
-                               "--feedback on with it")
-    touch_average = feedback and args.touch_average == "on"
+    if args.touch_average is not None and not feedback:
+        raise InvalidParameter(f"--touch-average {args.touch_average} is part of the balance "
+                               "feedback; expected --feedback on with it")
+    touch_average = feedback and args.touch_average != "off"
     variant = args.mass_scale != 1.0 or args.friction is not None
     if variant:
         from zmpwalk.sim.disturbance import check_variant
@@ -516,7 +516,6 @@ def run(args: argparse.Namespace) -> int:
                   mass_scale=args.mass_scale, friction=args.friction)
     if feedback:  # the open-loop document stays as it was
         report["capture_step"] = capture
-    if touch_average:  # only when on: the default document keeps its keys
-        report["touch_average"] = True
+        report["touch_average"] = touch_average
     print(json.dumps(report, allow_nan=False) if args.json else walk_table(report))
     return _finish(result)

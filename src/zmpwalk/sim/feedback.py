@@ -140,7 +140,7 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
                       pushes: Sequence[Sequence[Push]] | None = None,
                       models: Sequence[mujoco.MjModel] | None = None, nthread: int = 1,
                       record: bool = False, until_s: float | None = None,
-                      touch_average: bool = False) -> list[EpisodeResult]:
+                      touch_average: bool = True) -> list[EpisodeResult]:
     """Simulate episodes of one robot and length with (or without) balance feedback.
 
     Args:
@@ -155,8 +155,8 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
         touch_average: the controller reads each touch zone as its mean over the last control
             period instead of the last physics step (issue 12: a single physics step carries
             the contact's step-dependent chatter; averaged, the closed-loop energy agrees with
-            a 4x finer step within 2 % where the last-step reading gave 3.65 %). Off by default
-            (the project's numbers are the last-step reading's).
+            a 4x finer step within 2 % where the last-step reading gave 2.40 %). On by default,
+            as a filtered force sensor reads.
     """
     if not prepared:
         return []

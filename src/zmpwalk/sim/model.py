@@ -52,13 +52,13 @@ from zmpwalk.robot import Robot, get_robot
 from zmpwalk.validate import check_range
 
 #: Physics time step [s] (see the module docstring).
-SIM_DT = 0.00125
+SIM_DT = 0.000625
 #: Integrators a model can be compiled with (:func:`load_sim_model`): MuJoCo's ``implicitfast``
 #: (the MJCF's; the servos' damping ``kv`` is integrated implicitly) and ``euler`` (semi-implicit
 #: Euler: the servos' ``kv`` explicit, only the joints' own damping implicit).
 INTEGRATORS = LIMITS_INTEGRATORS
 #: The project's integrator (see the module docstring).
-INTEGRATOR = "implicitfast"
+INTEGRATOR = "euler"
 _MJ_INTEGRATOR = {"implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
                   "euler": mujoco.mjtIntegrator.mjINT_EULER}
 #: Control period [s] (the paper's dt).
