@@ -2,14 +2,15 @@
 
 For each robot and each of the paper's 12 cells (4 step lengths x 3 periods; the default
 motor-safe gait, multi-body correction on, 10 s walks) the walk is planned once (plan + IK) and
-simulated at the step under test ``--sim-dt`` (default: the project's ``SIM_DT``) and at
-``sim_dt / f`` for each ``f`` of ``--factors`` (default 2,4; the last is the reference), with
-the integrator ``--integrator`` (default: the project's). The height is the one ``zmpwalk walk``
-uses (``--height baseline``: the baseline fixed height, chosen once at the project's default
-physics and then held fixed, so that only the step changes between the columns) or the reach
-rule (``--height rule``). ``--feedback on`` closes the balance loop (the default law of
-``zmpwalk walk --feedback on``; ``--touch-average on`` reads the touch zones averaged over each
-control period); the default is the open-loop walk.
+simulated at the step under test ``--sim-dt`` (default: the project's ``SIM_DT``, 0.625 ms) and
+at ``sim_dt / f`` for each ``f`` of ``--factors`` (default 2,4; the last is the reference), with
+the integrator ``--integrator`` (default: the project's, ``euler``; both defaults are
+``ZMPWALK_PHYSICS``'s when it is set). The height is the one ``zmpwalk walk`` uses (``--height
+baseline``: the baseline fixed height, chosen once at the default physics, the project's or
+``ZMPWALK_PHYSICS``'s, and then held fixed, so that only the step changes between the columns)
+or the reach rule (``--height rule``). ``--feedback on`` closes the balance loop (the default
+law of ``zmpwalk walk --feedback on``, the touch zones averaged over each control period;
+``--touch-average off`` reads them at the last physics step); the default is the open-loop walk.
 
 Prints JSON (and writes it atomically to ``--out`` when given) with, per cell: the status, the
 height, ``fallen``, ``sum_tau2`` and ``joule_energy_J`` at every step (coarsest first) and the
@@ -22,9 +23,9 @@ with the default factors). Unplannable cells are listed with their status and no
 With ``--converged-dt S`` every walk also runs at that much finer step (integrator
 ``--converged-integrator``) and each column gets its difference from it
 (``rel_diff_*_vs_converged``): a check that the reference itself is converged (with the
-``implicitfast`` integrator a 4x finer step can agree with the step under test and both be far
-from the limit, see the module docstring of ``zmpwalk.sim.model``). Timings and the 1-minute
-load average are printed beside.
+``implicitfast`` integrator, the previous default, a 4x finer step can agree with the step under
+test and both be far from the limit, see the module docstring of ``zmpwalk.sim.model``).
+Timings and the 1-minute load average are printed beside.
 
 Usage: ``python benchmarks/bench_convergence.py [--robots nao-v5,nao-rcss3d] [--sim-dt S]
 [--factors 2,4] [--integrator implicitfast|euler] [--height baseline|rule] [--feedback on|off]
@@ -48,7 +49,7 @@ from zmpwalk.errors import ZmpWalkError
 from zmpwalk.learn.grid import STEP_LENGTHS, STEP_PERIODS
 from zmpwalk.sim.baseline_height import baseline_height
 from zmpwalk.sim.episode import prepare_targets, simulate
-from zmpwalk.sim.model import CTRL_DT, INTEGRATOR, INTEGRATORS, SIM_DT, check_sim_dt
+from zmpwalk.sim.model import CTRL_DT, INTEGRATORS, check_sim_dt, default_physics
 from zmpwalk.walking import WalkSpec, prepare_walk
 
 
@@ -157,22 +158,24 @@ def robot_cells(robot: str, dts: list[float], integrator: str, height: str, feed
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--robots", default="nao-v5,nao-rcss3d")
-    ap.add_argument("--sim-dt", type=float, default=SIM_DT, help="step under test [s]")
+    d_integrator, d_dt = default_physics()  # the project's, or ZMPWALK_PHYSICS when set
+    ap.add_argument("--sim-dt", type=float, default=d_dt, help="step under test [s]")
     ap.add_argument("--factors", default="2,4",
                     help="finer steps sim_dt / f, comma separated; the last is the reference")
-    ap.add_argument("--integrator", choices=INTEGRATORS, default=INTEGRATOR)
+    ap.add_argument("--integrator", choices=INTEGRATORS, default=d_integrator)
     ap.add_argument("--height", choices=("baseline", "rule"), default="baseline")
     ap.add_argument("--feedback", choices=("on", "off"), default="off")
-    ap.add_argument("--touch-average", choices=("on", "off"), default="off",
+    ap.add_argument("--touch-average", choices=("on", "off"), default="on",
                     help="with --feedback on: the controller reads the touch zones averaged over "
-                    "the control period (simulate_feedback(touch_average=True))")
+                    "the control period (on, the feedback's default) or at the last physics "
+                    "step (off)")
     ap.add_argument("--duration", type=float, default=10.0, help="planned walk [s]")
     ap.add_argument("--nthread", type=int, default=1)
     ap.add_argument("--tolerance", type=float, default=0.02)
     ap.add_argument("--converged-dt", type=float, default=None,
                     help="also run every walk at this (much finer) step with "
                     "--converged-integrator and report each column's difference from it")
-    ap.add_argument("--converged-integrator", choices=INTEGRATORS, default=INTEGRATOR)
+    ap.add_argument("--converged-integrator", choices=INTEGRATORS, default=d_integrator)
     ap.add_argument("--out", default=None, help="also write the JSON here (atomically)")
     args = ap.parse_args()
     dt = check_sim_dt(args.sim_dt)
@@ -197,7 +200,8 @@ def main() -> None:
     out = {
         "sim_dt_s": dt, "finer_sim_dt_s": dts[1:], "reference_sim_dt_s": dts[-1],
         "integrator": args.integrator, "ctrl_dt_s": CTRL_DT, "height": args.height,
-        "feedback": args.feedback == "on", "touch_average": args.touch_average == "on",
+        "feedback": args.feedback == "on",
+        "touch_average": args.feedback == "on" and args.touch_average == "on",
         "gait": "motor-safe",
         "episode_duration_s": args.duration, "tolerance": args.tolerance,
         "n_cells": len(cells), "n_walking": len(walking), "n_within_tolerance": int(within),

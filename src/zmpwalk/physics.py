@@ -1,9 +1,10 @@
 """The process-wide physics override ``ZMPWALK_PHYSICS`` (pure Python, no MuJoCo import).
 
-The project's physics (integrator and step, :mod:`zmpwalk.sim.model`) is used by every walk that
-names none. ``ZMPWALK_PHYSICS="INTEGRATOR:SIM_DT"`` (e.g. ``euler:0.000625``, issue 12's
-converged candidate) replaces it for a whole process and the worker processes it starts, so that
-one setting regenerates everything with another physics: ``walk``, ``learn``, ``reproduce``
+The project's physics (integrator and step, :mod:`zmpwalk.sim.model`: ``euler`` at 0.625 ms) is
+used by every walk that names none. ``ZMPWALK_PHYSICS="INTEGRATOR:SIM_DT"`` (e.g.
+``implicitfast:0.00125``, the previous default, to reproduce the numbers measured with it)
+replaces it for a whole process and the worker processes it starts, so that one setting
+regenerates everything with another physics: ``walk``, ``learn``, ``reproduce``
 (learning, baselines, robustness, savings, generalisation) and the benchmarks. Dask workers
 started separately need the same variable in their environment. Documents that depend on it
 say so: ``walk --json`` reports ``sim_dt_s`` and (when not the project's) ``integrator``,
@@ -40,7 +41,7 @@ def physics_override() -> tuple[str, float] | None:
     if not sep or name not in INTEGRATORS or not value > 0.0 or value == float("inf"):
         raise InvalidParameter(
             f"{PHYSICS_ENV} = {raw!r}; expected INTEGRATOR:SIM_DT with INTEGRATOR one of "
-            f"{', '.join(INTEGRATORS)} and SIM_DT a step in seconds, e.g. 'euler:0.000625'")
+            f"{', '.join(INTEGRATORS)} and SIM_DT a step in seconds, e.g. 'implicitfast:0.00125'")
     return name, value
 
 

@@ -54,7 +54,8 @@ feedback (:mod:`zmpwalk.balance` on the batched stepper :mod:`zmpwalk.sim.feedba
 adjustment (:mod:`zmpwalk.balance.stepping`: footholds moved when the ankles cannot hold the
 DCM); ``--touch-average on|off`` (default on; with the feedback only, issue 12) makes the
 controller read each touch zone as its mean over the last control period (on) or at the last
-physics step (off; ``touch_average`` in ``--json`` with the feedback); ``--mass-scale K`` scales the torso's mass and inertia in the simulated model (0.5..2) and
+physics step (off; ``touch_average`` in ``--json`` with the feedback; a schedule's feedback reads
+them averaged and takes no ``--touch-average``); ``--mass-scale K`` scales the torso's mass and inertia in the simulated model (0.5..2) and
 ``--friction MU`` sets the sole-floor sliding friction (0.05..2); the plan keeps the nominal robot.
 The ``--json`` object then also has ``feedback``, ``pushes`` (``t_s``, ``force_N``,
 ``duration_s``, ``impulse_Ns``), ``mass_scale`` and ``friction``, with the feedback
@@ -241,14 +242,16 @@ def register(subparsers) -> None:
                    "the model's)")
     p.add_argument("--sim-dt", type=finite_float, default=None, metavar="S",
                    help="physics step [s], a study option for convergence checks (default: the "
-                   "project's, zmpwalk.sim.model.SIM_DT); it must divide the 5 ms control "
-                   "period, e.g. 0.0025, 0.000625; constant-speed walks only (the baseline "
-                   "height of --height fixed is still chosen at the default step)")
+                   "project's, zmpwalk.sim.model.SIM_DT = 0.000625); it must divide the 5 ms "
+                   "control period, e.g. 0.00125 (the previous default, with --integrator "
+                   "implicitfast), 0.00015625; constant-speed walks only (the baseline height of "
+                   "--height fixed is still chosen at the default step)")
     p.add_argument("--integrator", choices=INTEGRATORS, default=None,
                    help="MuJoCo integrator, a study option for convergence checks (default: the "
-                   "project's, zmpwalk.sim.model.INTEGRATOR): 'implicitfast' integrates the "
-                   "servos' damping implicitly, 'euler' explicitly; constant-speed walks only "
-                   "(the baseline height of --height fixed is still chosen with the default)")
+                   "project's, zmpwalk.sim.model.INTEGRATOR = 'euler', the servos' damping "
+                   "explicit); 'implicitfast' integrates it implicitly (the previous default, "
+                   "with --sim-dt 0.00125); constant-speed walks only (the baseline height of "
+                   "--height fixed is still chosen with the default)")
     p.add_argument("--foot-roll", choices=("auto", "on", "off"), default="auto",
                    help="toe-off and heel-strike: 'on', 'off', or 'auto' (default: the robot's "
                    "default for the speed, zmpwalk.walking.gait_setup.foot_roll_default)")
@@ -426,6 +429,9 @@ def run(args: argparse.Namespace) -> int:
         if args.integrator is not None:
             raise InvalidParameter("--integrator applies to constant-speed walks; expected no "
                                    "--integrator with --schedule")
+        if args.touch_average is not None:  # a schedule's feedback reads them averaged
+            raise InvalidParameter("--touch-average applies to constant-speed walks; expected no "
+                                   "--touch-average with --schedule")
         return _run_schedule(args, "learned" if args.height is _UNSET else args.height)
     if args.segment_param or args.height_rise:
         raise InvalidParameter("--segment-param and --height-rise are options of a --schedule; "

@@ -247,9 +247,9 @@ def applied_torque(sm: SimModel, tau_sensor: np.ndarray, qd: np.ndarray,
 
     The implicit integrator applies the servo's damping at the *end-of-step* velocity,
     ``tau = kp (u - q_n) - kv qd_{n+1}``, while the ``actuatorfrc`` sensor reports it at the
-    start, ``- kv qd_n``: the two differ by ``kv * h * qdd`` (0.35 N m at a swinging knee at a
-    1.25 ms step), a bias of order h in every torque. A clamped actuator has no implicit term
-    (MuJoCo skips its velocity derivative), so its sensor value is what acted. With the ``euler``
+    start, ``- kv qd_n``: the two differ by ``kv * h * qdd`` (0.35 N m at a swinging knee at
+    1.25 ms, the previous default), a bias of order h in every torque. A clamped actuator has no
+    implicit term (MuJoCo skips its velocity derivative), so its sensor value is what acted. With the ``euler``
     integrator the servos' damping is explicit and the sensor value is what acted throughout.
     """
     if not sm.implicit_damping:

@@ -1,8 +1,8 @@
 """Closed-loop (or disturbed open-loop) walking episodes on the batched stepper.
 
 :func:`simulate_feedback` runs prepared episodes of one robot and length through
-:func:`zmpwalk.sim.stepper.run_batch`, one control period (5 ms, 5 physics steps) per call. Each
-period the :class:`~zmpwalk.balance.BalanceController` (``feedback=True``) reads the robot's own
+:func:`zmpwalk.sim.stepper.run_batch`, one control period (5 ms, ``n_substeps`` physics steps: 8
+at the default 0.625 ms) per call. Each period the :class:`~zmpwalk.balance.BalanceController` (``feedback=True``) reads the robot's own
 sensors of the whole batch (IMU ``imu_quat`` and ``imu_gyro`` at the ``imu`` site, the hinge
 encoders, the 8 touch zones) and returns joint-target offsets, added to the planned servo targets
 with the servo's first-order hold and velocity feed-forward (:mod:`zmpwalk.sim.servo`): the offset
@@ -11,8 +11,9 @@ replayed in chunks of :data:`OPEN_LOOP_CHUNK` periods. Pushes (:class:`~zmpwalk.
 enter as the torso's ``xfrc_applied``; per-episode model variants carry mass and friction errors.
 
 Encoder readings are the hinge entries of the state at the start of the period; the IMU and touch
-readings are one physics step (1 ms) older (the rollout's sensor timing). The feedback starts with
-the planned walk (the keyframe prelude runs open loop). An episode leaves the batch when it falls
+readings are one physics step older (the rollout's sensor timing); by default the touch zones
+are read as their mean over the previous period's physics steps (``touch_average``). The feedback
+starts with the planned walk (the keyframe prelude runs open loop). An episode leaves the batch when it falls
 (after the prelude); its terms are then measured up to the fall.
 """
 

@@ -1,40 +1,44 @@
 """Compiled MuJoCo models with the measurement sensors and every id resolved once.
 
 The MJCF of :mod:`zmpwalk.robot` is the source of truth for the robot; this module only sets the
-physics step and appends the sensors the episode measurements need (the world pose of each foot
-frame, and the torso's), through ``mujoco.MjSpec``. Models are cached per (robot, physics step).
+physics step and integrator and appends the sensors the episode measurements need (the world
+pose of each foot frame, and the torso's), through ``mujoco.MjSpec``. Models are cached per
+(robot, physics step, integrator).
 
-Physics step: **1.25 ms** (4 physics steps per 5 ms control period), integrator ``implicitfast``
-(the MJCF's). Chosen with ``benchmarks/bench_convergence.py`` (issue 12): every grid cell at the
-default step against 4x finer. Two numerical artefacts made the energy depend on the step and
+Physics step: **0.625 ms** (8 physics steps per 5 ms control period), integrator ``euler``
+(MuJoCo's semi-implicit Euler: the servos' damping ``kv`` explicit, only the joints' own damping
+implicit). Chosen with ``benchmarks/bench_convergence.py`` (issue 12, ``docs/convergence/``):
+every grid cell of both robots, motor-safe gait, 10 s walks at the baseline fixed heights held
+fixed, the step against 4x finer. At 0.625 ms euler is within 1.98 % of 4x finer in sum_tau2 and
+Joule energy in all 17 walking cells open loop (same fall outcome in all 19 plannable ones) and
+within 2.4 % (sum_tau2) / 3.0 % (Joule) of ``implicitfast`` at 0.078 ms; with the balance feedback
+(its touch zones read as their mean over the control period, :mod:`zmpwalk.sim.feedback`) within
+1.80 % in all 19 walking cells. Two numerical artefacts made the energy depend on the step and
 are fixed where they arose: the servo input's first-order hold (a 200 Hz torque sawtooth,
-:mod:`zmpwalk.sim.servo`) and the torque measurement (the ``actuatorfrc`` sensor is off by the
-implicit damping term ``kv h qdd``, :func:`zmpwalk.sim.episode.applied_torque`). With both, the
-walking cells agree with the 4x finer step within 4.4 % at 1.25 ms (9 of 15 within 2 %; the fall
-outcome differs in one cell that falls); 1 ms and 0.625 ms did no better (4.2 %, and 11 % in one
-cell, measured before the multi-body correction). What is left is not a smooth O(h) error but the
-walk switching between contact modes of the sole (cells with two energy levels, e.g. nao-rcss3d
-0.10 m / 0.6 s at 17.1e3 or 18.4e3 depending on the step, before the multi-body correction), which
-no step removes. At 2.5 ms the stiff leg servos (kp 600, kv 6 against 0.004-0.01 kg m^2 of
-armature) make the implicit step's damping term ``kv h / I`` of order 1-4 and the energy is
-10-70 % off; 2 ms does not divide the control period. Contact: ``solref = (0.005, 1)``: a 5 ms
-time constant is 4 physics steps (MuJoCo's guidance: at least 2), critically damped (a rubber
-sole does not bounce); a real rubber sole sinks a few micrometres under the robot's weight,
-stiffer than any contact a millisecond step resolves, so the contact is kept as stiff as a
-2.5 ms step would still allow.
+:mod:`zmpwalk.sim.servo`) and, with ``implicitfast``, the torque measurement (the
+``actuatorfrc`` sensor is off by the implicit damping term ``kv h qdd``,
+:func:`zmpwalk.sim.episode.applied_torque`; with ``euler`` the sensor is what acted).
 
-Measured again with the motor-safe gait at the baseline heights (issue 12,
-``docs/convergence/``): the default is 14.1 % from 4x finer at worst (nao-v5 0.14 m / 0.4 s),
-and the 4x finer ``implicitfast`` reference is not converged either: the leg servos' damping
-pole ``kv / I`` ~ 1400 1/s (0.7 ms) is integrated implicitly, which at ``kv h / I`` = 0.4-1.7
-(0.3125-1.25 ms) damps the stance foot's rocking on its sole edge; at 0.078 ms (``kv h / I`` =
-0.11) the walks rock and e.g. nao-rcss3d 0.06 m / 0.4 s costs 22.1e3 instead of 14.9e3. The
-``euler`` integrator (:data:`INTEGRATORS`; the servos' damping explicit, stable for ``h <
-2 I / kv`` ~ 1.4 ms) converges to the same limit from every step: at 0.625 ms it is within
-1.98 % of 4x finer in every walking cell and within 2.4 % (sum_tau2) / 3.0 % (Joule) of
-``implicitfast`` at 0.078 ms (open loop).
-It is a study option (``load_sim_model(..., integrator="euler")``, ``zmpwalk walk --integrator
-euler --sim-dt 0.000625``) until the project's numbers are regenerated with it.
+Why euler: the leg servos (kp 600 N m/rad, kv 6 N m s/rad) act on 0.004-0.01 kg m^2 of armature,
+a damping pole ``kv / I`` ~ 1400 1/s (0.7 ms). The previous default, ``implicitfast`` (the MJCF's)
+at 1.25 ms, integrates that damping implicitly; at ``kv h / I`` = 0.4-1.7 (0.3125-1.25 ms) this
+damps the stance foot's rocking on its sole edge, so it was 14.1 % from 4x finer at worst
+(nao-v5 0.14 m / 0.4 s; 8 of 17 walking cells within 2 %) and its 4x finer reference was not
+converged either (at 0.078 ms, ``kv h / I`` = 0.11, the walks rock: nao-rcss3d 0.06 m / 0.4 s
+costs 22.1e3 instead of 14.9e3). Euler reaches the same limit from every step (euler 0.156 ms and
+implicitfast 0.078 ms agree within 0.3 % in 16 of the 17 walking cells). Its largest step within
+2 % is 0.714 ms on nao-v5 and 0.625 ms on nao-rcss3d, so 0.625 ms for both; 2 ms is out of reach:
+explicit servo damping is unstable above ``2 I / kv`` ~ 1.4 ms. It costs ~1.8x the physics CPU of
+implicitfast at 1.25 ms. ``implicitfast`` stays a study option (``load_sim_model(...,
+integrator="implicitfast")``, ``zmpwalk walk --integrator implicitfast --sim-dt 0.00125``,
+``ZMPWALK_PHYSICS=implicitfast:0.00125`` for the previous numbers).
+
+Contact: ``solref = (0.005, 1)``: a 5 ms time constant (8 physics steps; MuJoCo's guidance: at
+least 2), critically damped (a rubber sole does not bounce); a real rubber sole sinks a few
+micrometres under the robot's weight, stiffer than any contact a millisecond step resolves, so
+the contact is kept stiff. Softer or differently damped contacts (solref 10-20 ms, solimp width
+5 mm, noslip, elliptic cones) change the walk's energy itself more than its convergence and do
+not converge the implicitfast 1.25 ms walk (11.3-25.5 % from 4x finer on six cells, issue 12).
 """
 
 from __future__ import annotations

@@ -1,9 +1,9 @@
 """Video of a recorded episode: the physics trajectory resampled to ~30 fps, rendered headless.
 
-The episode records ``qpos`` at every physics step (``sim_dt`` = 1 ms, prelude included); the video
-keeps every ``stride``-th of them, ``stride = round(1 / (fps * sim_dt))``, and plays them at the
-exact rate ``1 / (stride * sim_dt)`` (30.3 fps for 30 fps asked at 1 ms) so that the video runs in
-real time. It starts at the standing keyframe (the prelude is shown) and has
+The episode records ``qpos`` at every physics step (``sim_dt``, 0.625 ms by default, prelude
+included); the video keeps every ``stride``-th of them, ``stride = round(1 / (fps * sim_dt))``,
+and plays them at the exact rate ``1 / (stride * sim_dt)`` (30.19 fps for 30 fps asked at
+0.625 ms: stride 53) so that the video runs in real time. It starts at the standing keyframe (the prelude is shown) and has
 ``ceil(T / stride)`` frames for ``T`` recorded physics steps.
 
 Rendering is :func:`zmpwalk.sim.render.render_frames` (a camera tracking the torso from the side);

@@ -17,19 +17,22 @@ ZMP_OFFSET_X = 0.015
 #: ZMP reference offset towards the other foot in single support [m] (narrows the lateral sway).
 ZMP_INWARD_Y = 0.01
 #: Swing profile ramp per robot of the ``motor_safe`` gait (GaitParams.swing_ramp; the quintic
-#: gait, ``motor_safe=False``, keeps 0, the quintic smoothstep). With the speed-keeping fixed-height rule, before
-#: issue 12's 1.25 ms physics step, 10 s walks of the 12 grid cells (benchmarks/bench_grid.py,
-#: walks = no fall and >= 95 % of the distance / targets within the speed limits) measured
+#: gait, ``motor_safe=False``, keeps 0, the quintic smoothstep). Chosen with the speed-keeping
+#: fixed-height rule on the 1 ms implicitfast physics (before issue 12's steps), 10 s walks of
+#: the 12 grid cells (benchmarks/bench_grid.py, walks = no fall and >= 95 % of the distance /
+#: targets within the speed limits) measured
 #: nao-v5: ramp 0 -> 8/5, 0.2 -> 8/8, 0.3 -> 6/6; nao-rcss3d: 0 -> 6/6, 0.1 -> 0/9, 0.2 -> 6/8,
 #: 0.3 -> 8/8, 0.4 -> 6/6. The open-loop walks are that sensitive to the swing's accelerations
 #: (peak 1.875 / ramp / (1 - ramp) times mean speed / swing time: 11.7 at 0.2, 20.8 at 0.1).
 SWING_RAMP = {"nao-v5": 0.2, "nao-rcss3d": 0.3}
 #: The default gait: True = the motor-safe gait (cruise swing :data:`SWING_RAMP` + the fixed-height
-#: rule's speed condition), False = the quintic swing and the knee-only rule. Chosen on the 1.25 ms
-#: physics (benchmarks/bench_grid.py, baseline fixed height, open loop, 10 s, 24 cells): the
-#: motor-safe gait walks 17/24 (no fall, >= 95 % of the distance; every cell the quintic walks,
-#: 15/24, plus nao-v5 0.14 m / 0.4 s and nao-rcss3d 0.10 m / 0.4 s), 16/24 with every joint target
-#: within its motor's speed limit (quintic: 11/24), peak over the planned cells 2.01 x vs 2.14 x.
+#: rule's speed condition), False = the quintic swing and the knee-only rule. Chosen on the previous
+#: default physics, implicitfast at 1.25 ms (benchmarks/bench_grid.py, baseline fixed height, open
+#: loop, 10 s, 24 cells; not re-chosen with euler 0.625 ms, where it walks 16/24: nao-rcss3d
+#: 0.06 m / 0.4 s stays up but covers 0.923 of the distance, issue 12): the motor-safe gait walks
+#: 17/24 (no fall, >= 95 % of the distance; every cell the quintic walks, 15/24, plus nao-v5
+#: 0.14 m / 0.4 s and nao-rcss3d 0.10 m / 0.4 s), 16/24 with every joint target within its
+#: motor's speed limit (quintic: 11/24), peak over the planned cells 2.01 x vs 2.14 x.
 #: Every function with a ``motor_safe`` argument and :class:`~zmpwalk.walking.WalkSpec` default to it.
 MOTOR_SAFE_DEFAULT = True
 #: GaitParams fields a walk may set explicitly (``WalkSpec.gait_params``, ``zmpwalk walk
