@@ -257,14 +257,20 @@ def test_sim_dt_study_option(capsys):
 
 def test_integrator_study_option(capsys):
     assert main([*WALK, "--json"]) == 0
-    assert "integrator" not in _strict_json(capsys.readouterr().out)  # the default document
-    assert main([*WALK, "--json", "--integrator", "euler", "--sim-dt", "0.000625"]) == 0
-    rep = _strict_json(capsys.readouterr().out)
-    assert rep["integrator"] == "euler" and rep["sim_dt_s"] == 0.000625 and rep["status"] == "ok"
+    default = _strict_json(capsys.readouterr().out)
+    assert "integrator" not in default and default["sim_dt_s"] == 0.000625  # euler, the default
+    assert main([*WALK, "--json", "--integrator", "euler"]) == 0  # naming the default changes nothing
+    assert _strict_json(capsys.readouterr().out)["sum_tau2"] == default["sum_tau2"]
+    assert main([*WALK, "--json", "--integrator", "implicitfast", "--sim-dt", "0.00125"]) == 0
+    rep = _strict_json(capsys.readouterr().out)  # the previous default
+    assert rep["integrator"] == "implicitfast" and rep["sim_dt_s"] == 0.00125 and rep["status"] == "ok"
+    assert rep["sum_tau2"] != default["sum_tau2"]
     assert main([*WALK, "--integrator", "rk4"]) == 2
     assert "invalid choice: 'rk4'" in capsys.readouterr().err
-    assert main([*WALK, "--feedback", "off", "--touch-average", "on"]) == 2
-    assert "--touch-average on is part of the balance feedback" in capsys.readouterr().err
+    for value in ("on", "off"):
+        assert main([*WALK, "--feedback", "off", "--touch-average", value]) == 2
+        assert (f"--touch-average {value} is part of the balance feedback; expected --feedback on "
+                "with it") in capsys.readouterr().err
 
 
 def test_gait_motor_safe_and_foot_roll_options(capsys):

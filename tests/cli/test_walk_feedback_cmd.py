@@ -18,10 +18,23 @@ def test_pushed_walk_with_feedback_reports_the_push(capsys):
     assert rc == 0 and rep["status"] == "ok"
     assert rep["feedback"] is True and rep["mass_scale"] == 1.1 and rep["friction"] == 0.5
     assert rep["capture_step"] is True and rep["capture_steps"] >= 0 and rep["max_step_offset_m"] >= 0.0
+    assert rep["touch_average"] is True  # the feedback's default (issue 12)
     assert rep["pushes"] == [{"t_s": 2.5, "force_N": [30.0, 0.0, 0.0], "duration_s": 0.05,
                               "impulse_Ns": pytest.approx(1.5)}]
     assert rep["fallen"] is False and rep["time_to_fall_s"] == pytest.approx(4.0)
     assert 0.0 <= rep["cop_in_support_ss"] <= 1.0
+
+
+def test_touch_average_off_reads_the_last_physics_step(capsys):
+    docs = {}
+    for value in ("on", "off"):
+        assert main([*WALK, "--json", "--feedback", "on", "--touch-average", value]) == 0
+        docs[value] = json.loads(capsys.readouterr().out)
+    assert docs["on"]["touch_average"] is True and docs["off"]["touch_average"] is False
+    assert docs["on"]["status"] == docs["off"]["status"] == "ok"
+    assert docs["on"]["sum_tau2"] != docs["off"]["sum_tau2"]  # the controller saw other readings
+    assert main([*WALK, "--json", "--feedback", "off"]) == 0
+    assert "touch_average" not in json.loads(capsys.readouterr().out)  # open loop: no such key
 
 
 def test_feedback_off_table_lists_the_push(capsys):
@@ -97,6 +110,8 @@ def test_schedule_with_feedback_and_a_segment_gait(capsys):
      r"expected a command time of the schedule \(0, 2 s\)"),
     (["--capture-step", "off"], r"--capture-step off is part of the balance feedback; expected "
      r"--feedback on with it"),
+    (["--feedback", "on", "--touch-average", "off"], r"--touch-average applies to constant-speed "
+     r"walks; expected no --touch-average with --schedule"),
 ])
 def test_schedule_option_errors_exit_2(capsys, extra, message):
     rc = main([*SCHEDULE, *extra])

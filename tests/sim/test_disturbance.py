@@ -34,7 +34,7 @@ def test_push_wrench_rows_cover_the_push_exactly():
     w = push_wrenches(sm, [Push(0.1, (30.0, 0.0, 0.0), 0.05), Push(0.12, (0.0, 5.0, 0.0), 0.01)], 400, 100)
     b = torso_body(sm)
     on = np.flatnonzero(w[:, b, 0])
-    h = sm.sim_dt  # 1.25 ms: the push starts 80 steps after the walk start (step 100), 40 steps
+    h = sm.sim_dt  # 1 ms: the push starts 100 steps after the walk start (step 100), 50 steps
     n1, n2 = round(0.05 / h), round(0.01 / h)
     assert on[0] == 100 + round(0.1 / h) and len(on) == n1
     assert np.count_nonzero(w[:, b, 1]) == n2 and w.sum() == pytest.approx(30 * n1 + 5 * n2)

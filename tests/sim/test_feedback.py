@@ -42,7 +42,8 @@ def test_feedback_tracks_the_zmp_closer_and_numbers_do_not_depend_on_threads(wal
     on1 = simulate_feedback([walk, walk], feedback=True, nthread=1)
     on2 = simulate_feedback([walk, walk], feedback=True, nthread=2)
     assert on1[0].terms == on1[1].terms == on2[0].terms == on2[1].terms  # bitwise equal
-    # measured 21.4 -> 13.8 mm RMS and 0.933 -> 0.984 of single support inside the sole
+    # measured 17.6 -> 5.7 mm RMS and 0.972 -> 1.000 of single support inside the sole (euler
+    # 0.625 ms with the touch averaging; the comment said 21.4 -> 13.8 mm, 0.933 -> 0.984 before)
     assert on1[0].terms["zmp_rms_error_m"] < 0.8 * off.terms["zmp_rms_error_m"]
     assert on1[0].terms["cop_in_support_ss"] > off.terms["cop_in_support_ss"]
     assert not on1[0].terms["fallen"]
@@ -87,7 +88,7 @@ def test_mismatched_inputs_are_named(walk):
 def test_capture_stepping_holds_a_lateral_push_the_ankles_cannot():
     """nao-rcss3d 0.10 m / 0.8 s, 5 s walk at a fixed 274.8 mm (the quintic gait's baseline height;
     the motor-safe gait's is 275.1 mm): 1.2 N s to the right 0.2 s into the left single support
-    (towards the swinging foot). Measured: the ankle laws alone fall (since the swing-foot laws 7/8
+    (towards the swinging foot). Measured (euler 0.625 ms, as before): the ankle laws alone fall (since the swing-foot laws 7/8
     they hold 1.0 N s here, and fall at 1.2 and 1.4); with the capture-point stepping the right foot
     lands 50 mm further out (the reach limit) and the walk stays up."""
     p = prepare(WalkSpec("nao-rcss3d", 0.10, 0.8, height=(0.2748, 0.0, 0.0, 0.0, 0.0), duration=5.0))
@@ -115,16 +116,16 @@ def test_a_stepping_episode_and_an_idle_one_share_a_batch_on_any_thread_count():
         assert [r.terms for r in both] == [r.terms for r in alone]
 
 
-def test_touch_average_is_opt_in_and_deterministic():
+def test_touch_average_is_the_default_and_deterministic():
     from zmpwalk.sim.episode import prepare
     from zmpwalk.sim.feedback import simulate_feedback
     from zmpwalk.walking import WalkSpec
 
     p = prepare(WalkSpec("nao-rcss3d", 0.06, 0.4, duration=3.0))
-    last, = simulate_feedback([p])
-    again, = simulate_feedback([p], touch_average=False)
-    avg1, = simulate_feedback([p], touch_average=True)
-    avg2, = simulate_feedback([p], touch_average=True)
-    assert last.terms == again.terms and avg1.terms == avg2.terms
-    assert avg1.status == "ok" and not avg1.terms["fallen"]
-    assert avg1.terms["sum_tau2"] != last.terms["sum_tau2"]  # the controller saw other readings
+    default, = simulate_feedback([p])
+    avg, = simulate_feedback([p], touch_average=True)
+    last1, = simulate_feedback([p], touch_average=False)
+    last2, = simulate_feedback([p], touch_average=False)
+    assert default.terms == avg.terms and last1.terms == last2.terms
+    assert last1.status == "ok" and not last1.terms["fallen"]
+    assert avg.terms["sum_tau2"] != last1.terms["sum_tau2"]  # the controller saw other readings

@@ -1,4 +1,5 @@
-"""ZMPWALK_PHYSICS replaces the project's physics for a whole process (issue 12's candidate)."""
+"""ZMPWALK_PHYSICS replaces the project's physics for a whole process (issue 12; e.g. the previous
+default, implicitfast at 1.25 ms)."""
 
 import pytest
 
@@ -19,16 +20,19 @@ def test_unset_is_the_project_physics(monkeypatch):
 
 
 def test_override_reaches_every_walk_that_names_no_physics(monkeypatch):
-    monkeypatch.setenv(PHYSICS_ENV, "euler:0.000625")
-    assert default_physics() == ("euler", 0.000625)
-    assert physics_document() == {"integrator": "euler", "sim_dt_s": 0.000625,
+    # Another physics than the project's (euler 0.625 ms), so that an ignored override fails.
+    assert (INTEGRATOR, SIM_DT) != ("implicitfast", 0.00125)
+    monkeypatch.setenv(PHYSICS_ENV, "implicitfast:0.00125")
+    assert default_physics() == ("implicitfast", 0.00125)
+    assert physics_document() == {"integrator": "implicitfast", "sim_dt_s": 0.00125,
                                   "source": PHYSICS_ENV}
     sm = load_sim_model("nao-rcss3d")
-    assert sm.integrator == "euler" and sm.sim_dt == 0.000625 and sm.n_substeps == 8
+    assert sm.integrator == "implicitfast" and sm.sim_dt == 0.00125 and sm.n_substeps == 4
     # an explicit argument still wins over the override
-    assert load_sim_model("nao-rcss3d", SIM_DT, integrator=INTEGRATOR).integrator == INTEGRATOR
+    sm = load_sim_model("nao-rcss3d", SIM_DT, integrator=INTEGRATOR)
+    assert sm.integrator == INTEGRATOR and sm.sim_dt == SIM_DT
     r, = run_episodes([WalkSpec("nao-rcss3d", 0.06, 0.4, duration=3.0)])
-    assert r.status == "ok" and r.integrator == "euler" and r.sim_dt == 0.000625
+    assert r.status == "ok" and r.integrator == "implicitfast" and r.sim_dt == 0.00125
 
 
 @pytest.mark.parametrize("value", ["euler", "rk4:0.001", "euler:abc", "euler:-1", "euler:inf",

@@ -9,7 +9,7 @@ import pytest
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.gait import polygon_margin, support_polygon
 from zmpwalk.sim.episode import prepare, run_episode, run_episodes
-from zmpwalk.sim.model import load_sim_model
+from zmpwalk.sim.model import CTRL_DT, load_sim_model
 from zmpwalk.walking import WalkSpec
 
 
@@ -75,12 +75,24 @@ def test_energy_terms_add_up(walk):
     assert t["cot"] == pytest.approx(t["joule_energy_J"] / (sm.robot.total_mass * 9.81 * t["distance_m"]))
 
 
-@pytest.mark.parametrize("robot", ["nao-rcss3d", "nao-v5"])
-def test_torques_match_inverse_dynamics(robot, walk):
-    rec = walk.record if robot == "nao-rcss3d" else run_episode(WalkSpec(robot, 0.06, 0.8, duration=4.0)).record
-    sm = load_sim_model(robot)
+#: The previous default physics, kept as a study option: the servos' damping integrated implicitly.
+IMPLICITFAST = ("implicitfast", CTRL_DT / 4)
+
+
+@pytest.mark.parametrize("robot, physics", [("nao-rcss3d", None), ("nao-v5", None),
+                                            ("nao-rcss3d", IMPLICITFAST), ("nao-v5", IMPLICITFAST)])
+def test_torques_match_inverse_dynamics(robot, physics, walk):
+    # physics None: the project's (euler 0.625 ms); IMPLICITFAST: implicitfast at 1.25 ms.
+    integrator, sim_dt = physics or (None, None)
+    if robot == "nao-rcss3d" and physics is None:
+        spec, rec = walk.spec, walk.record
+    else:
+        spec = WalkSpec(robot, 0.06, 0.8, duration=4.0)
+        rec = run_episode(spec, sim_dt=sim_dt, integrator=integrator).record
+    sm = load_sim_model(robot, sim_dt, integrator=integrator)
+    assert sm.implicit_damping == (physics is not None)
     m = copy.copy(sm.model)
-    m.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_INVDISCRETE)  # match the implicit step
+    m.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_INVDISCRETE)  # match the discrete step
     d = mujoco.MjData(m)
     i0 = rec.n_prelude_steps + 1500 // sm.n_substeps * sm.n_substeps
     n = int(round(0.8 / sm.sim_dt))  # 0.8 s of walking: single and double support, a touch-down
@@ -93,28 +105,33 @@ def test_torques_match_inverse_dynamics(robot, walk):
     inv = np.array(inv)
     tau = rec.tau_phys[i0:i0 + n]
     # The discrete inverse returns the actuator force at the start-of-step velocity (what the
-    # actuatorfrc sensor reads); the torque that acted over the step has the servo damping at the
-    # end-of-step velocity: tau = inv - kv (qd_{n+1} - qd_n). Equal up to round-off (measured
-    # 1e-16) except at single steps where the discrete inverse's own soft-constraint force differs
-    # from the forward step's (measured: 1 step of 800, by 7.0e-3 N m on nao-rcss3d, 6.5e-4 on
-    # nao-v5); there the forward actuator force recomputed from the state and the servo input
-    # agrees with tau + kv dqd to round-off (checked below on every 10th step).
+    # actuatorfrc sensor reads). With euler the servo damping acts at that velocity, so that is
+    # the torque that acted: tau = inv. With implicitfast it acts at the end-of-step velocity:
+    # tau = inv - kv (qd_{n+1} - qd_n) (a clamped actuator has no implicit damping term). Equal
+    # up to round-off (measured <= 1.7e-12 N m) except at single steps where the discrete
+    # inverse's own soft-constraint force differs from the forward step's (measured: euler
+    # nao-v5 3 steps of 1280, by up to 1.34e-2 N m; none in the other three walks); there the
+    # forward actuator force recomputed from the state and the servo input agrees with tau
+    # (+ kv dqd with implicitfast) to round-off (checked below on every 10th step). Bounds:
+    # 99.5 % of the steps within 1e-8, every step within 2e-2 N m (the torques are ~1-10 N m).
     dqd = (rec.qvel_phys[i0 + 1:i0 + n + 1] - rec.qvel_phys[i0:i0 + n])[:, sm.act_dof]
-    free = np.abs(inv) < sm.torque_limit  # a clamped actuator has no implicit damping term
+    free = np.abs(inv) < sm.torque_limit
     assert free.mean() > 0.99
-    err = np.where(free, inv - sm.kv * dqd - tau, inv - tau)
+    implicit = free if sm.implicit_damping else np.zeros_like(free)
+    err = np.where(implicit, inv - sm.kv * dqd - tau, inv - tau)
     assert np.mean(np.abs(err).max(axis=1) < 1e-8) > 0.995
-    assert np.abs(err).max() < 1e-2
-    spec = walk.spec if robot == "nao-rcss3d" else WalkSpec(robot, 0.06, 0.8, duration=4.0)
-    u = prepare(spec).servo.u
+    assert np.abs(err).max() < 2e-2
+    u = prepare(spec, sim_dt, integrator).servo.u
     d2 = mujoco.MjData(sm.model)
     for k in range(0, n, 10):
         d2.qpos[:], d2.qvel[:], d2.ctrl[:] = rec.qpos_phys[i0 + k], rec.qvel_phys[i0 + k], u[i0 + k]
         mujoco.mj_forward(sm.model, d2)
-        applied = np.where(free[k], d2.actuator_force - sm.kv * dqd[k], d2.actuator_force)
+        applied = np.where(implicit[k], d2.actuator_force - sm.kv * dqd[k], d2.actuator_force)
         assert np.abs(applied - tau[k]).max() < 1e-9
-    # The correction is not negligible: it is the O(h) bias of the sensor torque.
-    assert np.abs(sm.kv * dqd).max() > 0.01
+    # The term is not negligible (measured max 0.77-0.91 N m with implicitfast, 0.19-0.38 N m
+    # with euler): implicitfast's sensor torque has an O(h) bias, and euler's would get one if
+    # the implicit correction were applied to it.
+    assert np.abs(sm.kv * dqd).max() > 0.1
 
 
 def test_deterministic_and_thread_independent():

@@ -15,8 +15,9 @@ from zmpwalk.sim.stepper import CONTROL_SPEC, fall_stop, open_loop, pack_control
 def batch():
     """Three 4 s open-loop walks of nao-v5 (inputs of 4.5 s with the prelude), the quintic gait's:
     the bounds below were measured on them; with the default motor-safe gait's walks the
-    per-period warm-start restart ends 3.8e-4 m apart in qpos (measured; chunk_periods=10**6 stays
-    bit-identical to one rollout there too)."""
+    per-period warm-start restart ends 1.6e-15 m apart in qpos with euler 0.625 ms (3.8e-4 m with
+    implicitfast 1.25 ms; measured; chunk_periods=10**6 stays bit-identical to one rollout there
+    too)."""
     ps = [prepare(EpisodeSpec("nao-v5", L, T, duration=4.0, motor_safe=False))
           for L, T in ((0.06, 0.6), (0.10, 0.8), (0.06, 0.8))]
     sm = ps[0].sm
@@ -33,7 +34,8 @@ def test_chunked_stepping_equals_one_rollout(batch):
     assert np.array_equal(whole.state, ref) and np.array_equal(whole.sensordata, ref_sens)
     per = run_batch(sm.model, init, open_loop(c, K), c.shape[1] // K, K, chunk_periods=1)
     # a new call restarts the constraint solver's warm start from zero (as mujoco.rollout does);
-    # the solver converges to its tolerance either way: measured 5e-8 in qpos, 2e-5 in qvel
+    # the solver converges to its tolerance either way: measured 1.7e-7 in qpos, 2.8e-4 in qvel
+    # (euler 0.625 ms; 2.7e-9 / 9.8e-7 with implicitfast 1.25 ms)
     nq, nv = sm.model.nq, sm.model.nv
     assert np.abs(per.state[..., 1:1 + nq] - ref[..., 1:1 + nq]).max() < 1e-6
     assert np.abs(per.state[..., 1 + nq:1 + nq + nv] - ref[..., 1 + nq:1 + nq + nv]).max() < 1e-3
@@ -83,14 +85,17 @@ def test_a_push_in_the_controls_moves_the_torso(batch):
     K = sm.n_substeps
     torso = mujoco.mj_name2id(sm.model, mujoco.mjtObj.mjOBJ_BODY, sm.robot.constants.ROOT_BODY)
     xfrc = np.zeros((c.shape[1], sm.model.nbody, 6))
-    xfrc[:50, torso, 1] = 20.0  # 20 N sideways for 50 physics steps (1 N s at 1 ms steps)
+    n = round(0.05 / sm.sim_dt)  # 20 N sideways for 0.05 s (1 N s) at any physics step
+    xfrc[:n, torso, 1] = 20.0
     pushed = c.copy()
     pushed[0] = pack_controls(sm.model, c[0, :, :sm.model.nu], xfrc)
     a = run_batch(sm.model, init[:1], open_loop(c[:1], K), 20, K)
     b = run_batch(sm.model, init[:1], open_loop(pushed[:1], K), 20, K)
     i = sm.sensor["torso_pos"][0] + 1
     dy = b.sensordata[0, -1, i] - a.sensordata[0, -1, i]
-    assert dy > 1e-3  # ~1 N s on 5.3 kg: ~0.19 m/s for 0.1 s, the feet hold part of it back
+    # ~1 N s on 5.3 kg: ~0.19 m/s for 0.1 s, the feet hold part of it back (measured 3.1 mm with
+    # euler 0.625 ms, 3.2 mm with implicitfast 1.25 ms)
+    assert dy > 1e-3
 
 
 def test_bad_controller_shape_is_named(batch):
