@@ -196,6 +196,18 @@ def summary(tables: dict, modes) -> dict:
     return s
 
 
+def gains_of(text: str) -> BalanceGains:
+    """``FIELD=V,...`` -> BalanceGains (numbers; ``none`` for None)."""
+    kw = {}
+    for item in filter(None, (t.strip() for t in text.split(","))):
+        k, _, v = item.partition("=")
+        kw[k.strip()] = None if v.strip().lower() == "none" else float(v)
+    try:
+        return BalanceGains(**kw)
+    except TypeError as exc:
+        raise SystemExit(f"--gains {text!r}: {exc}") from None
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--robots", nargs="+", default=["nao-v5", "nao-rcss3d"])
@@ -208,9 +220,19 @@ def main() -> None:
     ap.add_argument("--impulse-only", action="store_true", help="only the impulse ladder")
     ap.add_argument("--impulse-cells", nargs="+", default=["0.1,0.6", "0.06,0.8"])
     ap.add_argument("--impulse-top", type=float, default=4.0, help="top of the ladder [N s]")
+    ap.add_argument("--gains", default=None, metavar="FIELD=V,...",
+                    help="BalanceGains fields of the on/ankles modes, e.g. ankle_pitch=2 (default: as shipped)")
+    ap.add_argument("--directions", nargs="+", default=list(DIRECTIONS), choices=list(DIRECTIONS),
+                    help="push directions (default all four)")
     ap.add_argument("--nthread", type=int, default=1)
     ap.add_argument("--out", default=None)
     args = ap.parse_args()
+    if args.gains:
+        gains = gains_of(args.gains)
+        MODES["on"] = (True, gains)
+        MODES["ankles"] = (True, replace(gains, step=None))
+    for d in [d for d in DIRECTIONS if d not in args.directions]:
+        del DIRECTIONS[d]
     cells = GRID if args.cells is None else [tuple(float(v) for v in c.split(",")) for c in args.cells]
     t0 = time.perf_counter()
     tables = {}
@@ -224,6 +246,7 @@ def main() -> None:
                 continue
         tables[r] = robot_tables(r, ok, args)
     doc = {"summary": {} if args.impulse_only else summary(tables, args.modes), "robots": tables, "wall_s": time.perf_counter() - t0,
+           "gains": args.gains, "directions": list(DIRECTIONS),
            "modes": args.modes, "push_duration_s": args.push_duration, "sagittal_N": args.sagittal, "lateral_N": args.lateral}
     text = json.dumps(json_safe(doc), indent=1, allow_nan=False)
     if args.out:

@@ -97,6 +97,8 @@ class BalanceGains:
             ``stand_min`` [s] (standing before and after the walk) [m / (N s)]; None: ``force_diff``. swing_level: law 8's share of the torso tilt the unloaded
             feet's ankles take out [-] (0: off, 1: the whole tilt). max_level: the largest tilt
             it takes out [rad] (a push tilts the torso far more than a walk does).
+        ankle_pitch_ds: A_p where not exactly one foot is loaded (double support) [rad / (m s)];
+            None: ``ankle_pitch``.
     """
 
     k_dcm: float = 2.0
@@ -123,6 +125,7 @@ class BalanceGains:
     stand_min: float = 0.3
     lift_leak: float = 0.05
     max_lift: float = 0.002
+    ankle_pitch_ds: float | None = None
 
     def __post_init__(self) -> None:
         check_range("k_dcm", self.k_dcm, 1.0, 20.0, "", lo_open=True)
@@ -135,6 +138,8 @@ class BalanceGains:
         check_range("min_load", self.min_load, 0.0, 1.0, "")
         if self.force_diff_stand is not None:
             check_range("force_diff_stand", self.force_diff_stand, 0.0, None, "")
+        if self.ankle_pitch_ds is not None:
+            check_range("ankle_pitch_ds", self.ankle_pitch_ds, 0.0, None, "")
         check_range("stand_min", self.stand_min, 0.0, None, "s", lo_open=True)
 
 
@@ -334,6 +339,8 @@ class BalanceController:
         ank = self.ankle[rows]
         rate = err * self._rate_gain  # (A_p err_x, -A_r err_y), the roll in single support only
         rate[..., 1] = np.where(single, rate[..., 1], 0.0)
+        if g.ankle_pitch_ds is not None:  # the pitch admittance's own gain outside single support
+            rate[..., 0] = np.where(single, rate[..., 0], err[..., 0] * g.ankle_pitch_ds)
         leak = np.where(loaded, 1.0 / g.ankle_leak, 1.0 / g.swing_leak)[..., None]
         rest = 0.0
         if g.swing_level > 0.0:  # 8. unloaded feet relax to the sole level against the torso tilt

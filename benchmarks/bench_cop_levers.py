@@ -1,0 +1,164 @@
+"""Where the feedback walk's CoP error sits, per cell and gain set (JSON).
+
+For each cell ``robot:L,T,H`` (step length [m], period [s], fixed height [m], e.g. the baseline
+heights of ``bench_zmp_tracking.py``) and each ``--mode`` (BalanceGains fields, as in
+``bench_zmp_tracking.py``), one 10 s feedback walk (multi-body on) and:
+
+* ``rms_mm`` (``zmp_rms_error_m``), ``ss_inside`` (``single_support_inside``), ``fallen``, ``sum_tau2``;
+* ``ss_rms_mm``, ``walk_ds_rms_mm``, ``stand_ds_rms_mm``: the CoP error over the planned single
+  supports, the walk's own double supports and the standing ones (double supports of at least
+  0.3 s); ``walk_ds_share`` / ``td_share``: their share of the squared error, and that of the
+  samples within +-60 ms of a planned touch-down; ``x_rms_mm`` / ``y_rms_mm``;
+* ``touchdown_ms``: median of measured minus planned touch-down (the swing foot's touch zones
+  first above 5 N, as the controller reads them), over the steps of the walk.
+
+Usage: ``python benchmarks/bench_cop_levers.py --cells nao-v5:0.1,0.6,0.263 [--mode NAME:f=v,...]
+[--out FILE]`` (no ``--mode``: the default gains; ``NAME:`` alone is the default too, ``step=none``
+switches law 6 off). The numbers of a cell equal ``bench_zmp_tracking.py``'s at the same height.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+import numpy as np
+
+from zmpwalk.atomic import atomic_write_json
+from zmpwalk.balance import BalanceGains
+from zmpwalk.gait import Support
+from zmpwalk.jsonsafe import json_safe
+from zmpwalk.sim import feedback as fb
+from zmpwalk.sim.cop_support import single_support_inside
+from zmpwalk.sim.episode import prepare
+from zmpwalk.walking import WalkSpec
+
+TD_WINDOW = 0.06
+TOUCH_N = 5.0
+
+
+def _parse_cell(text: str):
+    robot, _, rest = text.partition(":")
+    L, T, H = (float(v) for v in rest.split(","))
+    return robot, L, T, H
+
+
+def _runs(mask: np.ndarray):
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], mask.astype(np.int8), [0]])))
+    return list(zip(edges[::2], edges[1::2], strict=True))
+
+
+def _rms(e: np.ndarray) -> float:
+    return float(1e3 * np.sqrt(np.mean(np.sum(e * e, axis=-1)))) if len(e) else float("nan")
+
+
+def walk(p, gains: BalanceGains) -> dict:
+    """One recorded feedback walk of prepared ``p`` with ``gains``, taken apart."""
+    seen: list[np.ndarray] = []
+    reader_call = fb.SensorReader.__call__
+
+    def spy(self, state, sens):  # the touch zones as the controller reads them, per period
+        out = reader_call(self, state, sens)
+        seen.append(out.touch[0].sum(axis=1).copy())
+        return out
+
+    fb.SensorReader.__call__ = spy
+    try:
+        r = fb.simulate_feedback([p], feedback=True, gains=gains, record=True)[0]
+    finally:
+        fb.SensorReader.__call__ = reader_call
+    if r.status != "ok":
+        return {"status": r.status, "message": r.message}
+    t, rec = r.terms, r.record
+    s = p.plan.samples()
+    n = len(rec.cop)
+    keep = rec.t < t["time_to_fall_s"] if t["fallen"] else np.ones(n, bool)
+    err = rec.cop - s.zmp[:n]
+    sq = np.nan_to_num(np.sum(err * err, axis=1))
+    sup = s.support[:n]
+    ds = sup == Support.DOUBLE
+    stand = np.zeros(n, bool)
+    for a, b in _runs(ds):
+        if (b - a) * (s.t[1] - s.t[0]) >= 0.3 - 1e-9:
+            stand[a:b] = True
+    walk_ds = ds & ~stand
+    # planned touch-downs: single support -> double support, the foot that swung lands
+    td = [(k, 0 if sup[k - 1] == Support.RIGHT else 1) for k in range(1, n)
+          if sup[k] == Support.DOUBLE and sup[k - 1] != Support.DOUBLE]
+    near = np.zeros(n, bool)
+    dt = s.t[1] - s.t[0]
+    w = int(round(TD_WINDOW / dt))
+    forces = np.array(seen)  # (periods of the walk, 2): left, right
+    lags = []
+    for k, foot in td:
+        near[max(0, k - w):k + w + 1] = True
+        start = k
+        while start > 0 and sup[start - 1] != Support.DOUBLE:
+            start -= 1  # the swing's first sample
+        # first period after mid-swing at which the swinging foot's zones carry > TOUCH_N
+        lo = (start + k) // 2
+        hit = np.flatnonzero(forces[lo:min(len(forces), k + w + 1), foot] > TOUCH_N)
+        if hit.size:
+            lags.append((lo + hit[0] - k) * dt)
+    tot = float(np.sum(sq[keep]))
+
+    def part(mask):
+        m = mask & keep
+        return _rms(np.nan_to_num(err[m])), float(np.sum(sq[m]) / tot) if tot else float("nan")
+
+    ss_rms, _ = part(~ds)
+    wds_rms, wds_share = part(walk_ds)
+    sds_rms, _ = part(stand)
+    _, td_share = part(near)
+    e = np.nan_to_num(err[keep])
+    return {"status": "ok", "fallen": t["fallen"], "rms_mm": 1e3 * t["zmp_rms_error_m"],
+            "ss_inside": single_support_inside(rec.plan, rec.cop, keep if t["fallen"] else None),
+            "sum_tau2": t["sum_tau2"], "distance_m": t["distance_m"],
+            "commanded_distance_m": t["commanded_distance_m"], "capture_steps": t.get("capture_steps"),
+            "ss_rms_mm": ss_rms, "walk_ds_rms_mm": wds_rms,
+            "stand_ds_rms_mm": sds_rms, "walk_ds_share": wds_share, "td_share": td_share,
+            "walk_ds_samples": float(np.mean(walk_ds)),
+            "x_rms_mm": float(1e3 * np.sqrt(np.mean(e[:, 0] ** 2))),
+            "y_rms_mm": float(1e3 * np.sqrt(np.mean(e[:, 1] ** 2))),
+            "touchdown_ms": float(1e3 * np.median(lags)) if lags else None,
+            "touchdown_ms_range": [float(1e3 * min(lags)), float(1e3 * max(lags))] if lags else None}
+
+
+def main() -> None:
+    import bench_zmp_tracking as bz
+
+    bz.GAIN_FIELDS = (*bz.GAIN_FIELDS, "step")  # step=none: no capture-point stepping (law 6)
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--cells", nargs="+", required=True, type=_parse_cell)
+    ap.add_argument("--mode", action="append", type=bz.parse_mode, default=None)
+    ap.add_argument("--out", default=None)
+    args = ap.parse_args()
+    modes = dict(args.mode) if args.mode else {"default": {}}
+    t0 = time.perf_counter()
+    rows = []
+    for robot, L, T, H in args.cells:
+        p = prepare(WalkSpec(robot, L, T, duration=10.0, height=(H, 0.0, 0.0, 0.0, 0.0), multibody=True))
+        for name, over in modes.items():
+            gains = BalanceGains(**{k: v for k, v in over.items() if k in bz.GAIN_FIELDS})
+            rows.append({"robot": robot, "cell": f"{L:g}/{T:g}", "height_m": H, "mode": name,
+                         **walk(p, gains)})
+            print(json.dumps(json_safe(rows[-1])), flush=True)
+    summary = {}
+    for name in modes:
+        mine = [r for r in rows if r["mode"] == name and r.get("status") == "ok"]
+        ok = [r for r in mine if not r["fallen"]]
+        summary[name] = {"walks": len(ok), "of": len(mine),
+                         "rms_mean_mm": float(np.mean([r["rms_mm"] for r in ok])) if ok else None,
+                         "le_10mm": sum(r["rms_mm"] <= 10.0 for r in ok),
+                         "ss_inside_ge_99": sum(r["ss_inside"] >= 0.99 for r in ok),
+                         "ss_inside_min": min((r["ss_inside"] for r in ok), default=None)}
+    res = {"benchmark": "cop_levers", "modes": modes, "wall_s": time.perf_counter() - t0,
+           "rows": rows, "summary": summary}
+    if args.out:
+        atomic_write_json(args.out, res)
+    print(json.dumps(json_safe({"summary": summary})))
+
+
+if __name__ == "__main__":
+    main()
