@@ -222,8 +222,8 @@ def main() -> None:
     ap.add_argument("--impulse-top", type=float, default=4.0, help="top of the ladder [N s]")
     ap.add_argument("--gains", default=None, metavar="FIELD=V,...",
                     help="BalanceGains fields of the on/ankles modes, e.g. ankle_pitch=2 (default: as shipped)")
-    ap.add_argument("--directions", nargs="+", default=list(DIRECTIONS), choices=list(DIRECTIONS),
-                    help="push directions (default all four)")
+    ap.add_argument("--directions", default=",".join(DIRECTIONS), metavar="D,...",
+                    help="push directions, comma-separated, e.g. --directions=+y,-y (default all four)")
     ap.add_argument("--nthread", type=int, default=1)
     ap.add_argument("--out", default=None)
     args = ap.parse_args()
@@ -231,7 +231,10 @@ def main() -> None:
         gains = gains_of(args.gains)
         MODES["on"] = (True, gains)
         MODES["ankles"] = (True, replace(gains, step=None))
-    for d in [d for d in DIRECTIONS if d not in args.directions]:
+    chosen = [d.strip() for d in args.directions.split(",") if d.strip()]
+    if not chosen or any(d not in DIRECTIONS for d in chosen):
+        raise SystemExit(f"--directions {args.directions!r}: expected some of {', '.join(DIRECTIONS)}")
+    for d in [d for d in DIRECTIONS if d not in chosen]:
         del DIRECTIONS[d]
     cells = GRID if args.cells is None else [tuple(float(v) for v in c.split(",")) for c in args.cells]
     t0 = time.perf_counter()

@@ -323,12 +323,13 @@ def test_force_difference_uses_the_standing_gain_only_while_standing(walk):
 
 def test_ankle_pitch_ds_sets_the_pitch_rate_only_with_both_feet_loaded(walk):
     """``ankle_pitch_ds`` is law 3's pitch gain where both soles carry load; in single support
-    the pitch keeps ``ankle_pitch`` (one period of the integrator: the offset is dt A_p err)."""
+    the pitch keeps ``ankle_pitch`` (one period of the integrator from rest: the offset is
+    dt A_p err, linear in the gain)."""
     robot, w, ref = walk
     geo = _geometry(robot)
 
-    def first_offsets(i, touch, gains):
-        ctl = BalanceController([ref], geo, gains, 0.005)
+    def first_offsets(i, touch, **kw):
+        ctl = BalanceController([ref], geo, BalanceGains(step=None, **kw), 0.005)
         ctl.step(i, np.array([0]), Sensors(np.eye(3)[None], np.zeros((1, 3)), ref.q[i][None], touch))
         return ctl.ankle[0, :, 0]
 
@@ -338,18 +339,15 @@ def test_ankle_pitch_ds_sets_the_pitch_rate_only_with_both_feet_loaded(walk):
     both = np.zeros((1, 2, 4))
     both[0, :, 2:] = 12.5  # both soles loaded on their heels
     ds = 40
-    for i, touch in ((ss, heel), (ds, both)):
-        base = first_offsets(i, touch, BalanceGains(step=None))
-        assert np.array_equal(first_offsets(i, touch, BalanceGains(step=None, ankle_pitch_ds=1.0)), base)
-        assert np.any(base != 0.0)
-    # single support: ankle_pitch sets it, ankle_pitch_ds does not
-    a3 = first_offsets(ss, heel, BalanceGains(step=None, ankle_pitch=3.0, ankle_pitch_ds=1.0))
-    a1 = first_offsets(ss, heel, BalanceGains(step=None))
-    assert a3[0] == pytest.approx(3.0 * a1[0], rel=1e-12)
-    # double support: ankle_pitch_ds sets it
-    d = first_offsets(ds, both, BalanceGains(step=None, ankle_pitch=3.0, ankle_pitch_ds=1.0))
-    assert np.allclose(d, first_offsets(ds, both, BalanceGains(step=None)), rtol=1e-12, atol=0.0)
-    d0 = first_offsets(ds, both, BalanceGains(step=None, ankle_pitch_ds=0.0))
-    assert np.array_equal(d0, np.zeros(2))
+    for i, touch in ((ss, heel), (ds, both)):  # None: ankle_pitch everywhere, as before the field
+        one = first_offsets(i, touch, ankle_pitch=1.0, ankle_pitch_ds=None)
+        assert np.any(one != 0.0)
+        assert np.array_equal(first_offsets(i, touch, ankle_pitch=1.0, ankle_pitch_ds=1.0), one)
+        if i == ss:  # single support: ankle_pitch sets it, ankle_pitch_ds does not
+            three = first_offsets(i, touch, ankle_pitch=3.0, ankle_pitch_ds=1.0)
+            assert three[0] == pytest.approx(3.0 * one[0], rel=1e-12)
+        else:  # both loaded: ankle_pitch_ds sets it
+            assert np.array_equal(first_offsets(i, touch, ankle_pitch=3.0, ankle_pitch_ds=1.0), one)
+            assert np.array_equal(first_offsets(i, touch, ankle_pitch=1.0, ankle_pitch_ds=0.0), np.zeros(2))
     with pytest.raises(InvalidParameter, match=r"^ankle_pitch_ds = -1 is out of range"):
         BalanceGains(ankle_pitch_ds=-1.0)
