@@ -44,17 +44,15 @@ import argparse
 import json
 import os
 import platform
-import subprocess
-import sys
-import tempfile
 import time
 from pathlib import Path
+
+from _before_after import best_of_rounds, run_worker
 
 GRID = [(L, T) for L in (0.06, 0.10) for T in (0.4, 0.5, 0.6, 0.8)]  # 8 walks
 #: main before issue 10's feedback speed-up (branch fbspeed)
 BEFORE = "af72135"
 PUSHES = [(30.0, 0.0), (-30.0, 0.0), (0.0, 20.0), (0.0, -20.0)]
-ROOT = Path(__file__).resolve().parents[1]
 
 
 def _timed(fn, *args, **kwargs) -> tuple[float, float]:
@@ -142,20 +140,9 @@ def worker(args) -> dict:
     return times
 
 
-def _tree(rev: str, into: Path) -> Path:
-    """The ``src`` folder of revision ``rev`` exported into ``into``."""
-    archive = subprocess.run(["git", "-C", str(ROOT), "archive", rev, "src"], check=True,
-                             capture_output=True).stdout
-    subprocess.run(["tar", "-x", "-C", str(into)], input=archive, check=True)
-    return into / "src"
-
-
 def _round(src: Path, args) -> dict:
-    env = {**os.environ, "PYTHONPATH": str(src)}
-    cmd = [sys.executable, __file__, "--worker", "--robot", args.robot, "--duration",
-           str(args.duration), "--batches", ",".join(map(str, args.batches)), "--gait", args.gait]
-    out = subprocess.run(cmd, env=env, check=True, capture_output=True, text=True).stdout
-    return json.loads(out.strip().splitlines()[-1])
+    return run_worker(__file__, src, ["--robot", args.robot, "--duration", str(args.duration),
+                                      "--batches", ",".join(map(str, args.batches)), "--gait", args.gait])
 
 
 def _summary(best: dict, batches) -> dict:
@@ -227,13 +214,7 @@ def main() -> None:
         print(json.dumps(worker(args)))
         return
     load_start = os.getloadavg()[0]
-    with tempfile.TemporaryDirectory() as tmp:
-        trees = {"before": _tree(args.before, Path(tmp)), "after": ROOT / "src"}
-        best: dict[str, dict] = {k: {} for k in trees}
-        for _ in range(args.repeats):  # interleaved rounds
-            for name, src in trees.items():
-                for key, t in _round(src, args).items():
-                    best[name][key] = min(best[name].get(key, float("inf")), t)
+    best = best_of_rounds(args.before, args.repeats, lambda src: _round(src, args))
     out = {
         "robot": args.robot,
         "episode_duration_s": args.duration,

@@ -22,17 +22,14 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import subprocess
-import sys
-import tempfile
 import time
-from pathlib import Path
+
+from _before_after import best_of_rounds, run_worker
 
 CELLS = [(0.06, 0.6), (0.06, 0.8), (0.10, 0.6), (0.10, 0.8), (0.14, 0.6), (0.14, 0.8),
          (0.10, 0.6), (0.10, 0.6)]
 #: main before the stepping cost was cut (branch stepcost)
 BEFORE = "c21645b"
-ROOT = Path(__file__).resolve().parents[1]
 RUNS = ("bare_rollout", "stepping_on_fresh", "stepping_on_cached", "stepping_off_fresh",
         "stepping_off_cached")
 
@@ -69,21 +66,6 @@ def worker() -> dict:
     return out
 
 
-def _tree(rev: str, into: Path) -> Path:
-    """The ``src`` folder of revision ``rev`` exported into ``into``."""
-    archive = subprocess.run(["git", "-C", str(ROOT), "archive", rev, "src"], check=True,
-                             capture_output=True).stdout
-    subprocess.run(["tar", "-x", "-C", str(into)], input=archive, check=True)
-    return into / "src"
-
-
-def _round(src: Path) -> dict:
-    env = {**os.environ, "PYTHONPATH": str(src), "OMP_NUM_THREADS": "1"}
-    out = subprocess.run([sys.executable, __file__, "--worker"], env=env, check=True,
-                         capture_output=True, text=True).stdout
-    return json.loads(out.strip().splitlines()[-1])
-
-
 def _summary(best: dict) -> dict:
     bare = best["bare_rollout"]
     return {"cpu_s": best, **{f"ratio_{k}": best[k] / bare for k in RUNS[1:]}}
@@ -99,13 +81,8 @@ def main() -> None:
         print(json.dumps(worker()))
         return
     load0 = os.getloadavg()[0]
-    with tempfile.TemporaryDirectory() as tmp:
-        trees = {"before": _tree(args.before, Path(tmp)), "after": ROOT / "src"}
-        best: dict[str, dict] = {k: {} for k in trees}
-        for _ in range(args.repeats):  # interleaved rounds
-            for name, src in trees.items():
-                for key, t in _round(src).items():
-                    best[name][key] = min(best[name].get(key, float("inf")), t)
+    best = best_of_rounds(args.before, args.repeats,
+                          lambda src: run_worker(__file__, src, [], {"OMP_NUM_THREADS": "1"}))
     out = {"batch": len(CELLS), "cells": CELLS, "nthread": 1, "repeats": args.repeats,
            "before_rev": args.before, "goal": 1.5, "cpu_count": os.cpu_count(),
            "load_average_1min_at_start": load0,
