@@ -8,16 +8,9 @@ from zmpwalk.balance import (
     BalanceController,
     BalanceGains,
     Sensors,
-    balance_reference,
     foot_geometry,
 )
 from zmpwalk.balance import stepping as st
-
-
-@pytest.fixture(scope="module")
-def walk(planned_walk):
-    robot, w = planned_walk
-    return robot, balance_reference(robot, w.plan, w.targets.q, w.targets.p_world_torso, stepping=True)
 
 
 def _tilted(ref, i, rolls, rng):
@@ -41,11 +34,11 @@ def _tilted(ref, i, rolls, rng):
 @pytest.mark.parametrize("gains, idle", [
     (BalanceGains(), True), (BalanceGains(step=st.StepGains(replan=False)), True),
     (BalanceGains(step=st.StepGains(deadband_y=0.0)), False)])  # no deadband: all may move
-def test_skipping_the_idle_episodes_changes_no_bit(walk, gains, idle):
+def test_skipping_the_idle_episodes_changes_no_bit(stepping_walk, gains, idle):
     """Six episodes, three of them pushed (torso rolled) at different times: every output,
     offset, re-planned CoM shift and landing count equals that of a stepper that runs the full
     law on every episode (``live`` forced on: the law's arithmetic on all rows, zeros added)."""
-    robot, ref = walk
+    robot, _, ref = stepping_walk
     geo = foot_geometry(robot)
     quick = BalanceController([ref] * 6, geo, gains, 0.005)
     full = BalanceController([ref] * 6, geo, gains, 0.005)

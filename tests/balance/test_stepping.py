@@ -15,14 +15,8 @@ from zmpwalk.balance import stepping as st
 from zmpwalk.errors import InvalidParameter
 
 
-@pytest.fixture(scope="module")
-def walk(planned_walk):
-    robot, w = planned_walk
-    return robot, w, balance_reference(robot, w.plan, w.targets.q, w.targets.p_world_torso, stepping=True)
-
-
-def test_dcm_weights_are_the_dcm_of_the_shares(walk):
-    _, w, ref = walk
+def test_dcm_weights_are_the_dcm_of_the_shares(stepping_walk):
+    _, w, ref = stepping_walk
     s = ref.step
     # the shares split the ZMP reference between the feet; so do their DCM weights (a convex
     # average of future shares, exact up to round-off)
@@ -37,8 +31,8 @@ def test_dcm_weights_are_the_dcm_of_the_shares(walk):
     assert s.A[i, 0] == pytest.approx(quad, abs=0.03)  # omega varies slightly with the swing height
 
 
-def test_swing_timing(walk):
-    _, _, ref = walk
+def test_swing_timing(stepping_walk):
+    _, _, ref = stepping_walk
     s = ref.step
     ss = np.flatnonzero(ref.support == 1)  # left support: the right foot swings
     assert np.all(s.swing[ss] == 1) and np.all(s.swing[ref.support == 2] == 0)
@@ -49,10 +43,10 @@ def test_swing_timing(walk):
     assert np.all(s.A_land[first] == s.A[first[-1] + 1, 1])  # the right foot's weight at landing
 
 
-def test_step_reference_equals_its_per_sample_loops(walk):
+def test_step_reference_equals_its_per_sample_loops(stepping_walk):
     """The recursion in Python floats and the vectorised timing give the per-sample NumPy loops'
     numbers bit for bit."""
-    _, _, ref = walk
+    _, _, ref = stepping_walk
     s, n, dt = ref.step, len(ref.support), 0.005
     support, swing = ref.support, s.swing
     A = np.empty((n, 2))
@@ -100,8 +94,8 @@ def _sensors(ref, i, touch):
     return Sensors(R=np.eye(3)[None], gyro=np.zeros((1, 3)), q=ref.q[i][None], touch=touch)
 
 
-def test_on_the_plan_stepping_changes_nothing(walk):
-    robot, _, ref = walk
+def test_on_the_plan_stepping_changes_nothing(stepping_walk):
+    robot, _, ref = stepping_walk
     geo = foot_geometry(robot)
     on = BalanceController([ref], geo, BalanceGains(), 0.005)
     off = BalanceController([ref], geo, BalanceGains(step=None), 0.005)
@@ -115,8 +109,8 @@ def test_on_the_plan_stepping_changes_nothing(walk):
     assert np.all(on.stepper.off == 0.0) and on.stepper.adjusted[0] == 0
 
 
-def test_a_capture_point_beyond_the_sole_moves_the_swing_foot_outwards(walk):
-    robot, _, ref = walk
+def test_a_capture_point_beyond_the_sole_moves_the_swing_foot_outwards(stepping_walk):
+    robot, _, ref = stepping_walk
     geo = foot_geometry(robot)
     g = BalanceGains()
     ctl = BalanceController([ref], geo, g, 0.005)
@@ -136,8 +130,8 @@ def test_a_capture_point_beyond_the_sole_moves_the_swing_foot_outwards(walk):
     assert np.linalg.norm(off[1]) <= 4 * g.step.max_speed * 0.005 + 1e-12
 
 
-def test_stepping_needs_its_reference_and_valid_gains(walk):
-    robot, w, _ = walk
+def test_stepping_needs_its_reference_and_valid_gains(stepping_walk):
+    robot, w, _ = stepping_walk
     plain = balance_reference(robot, w.plan, w.targets.q[:], w.targets.p_world_torso)
     with pytest.raises(InvalidParameter, match=r"stepping=True"):
         BalanceController([plain], foot_geometry(robot), BalanceGains(), 0.005)
