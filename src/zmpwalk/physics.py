@@ -6,9 +6,14 @@ used by every walk that names none. ``ZMPWALK_PHYSICS="INTEGRATOR:SIM_DT"`` (e.g
 replaces it for a whole process and the worker processes it starts, so that one setting
 regenerates everything with another physics: ``walk``, ``learn``, ``reproduce``
 (learning, baselines, robustness, savings, generalisation) and the benchmarks. Dask workers
-started separately need the same variable in their environment. Documents that depend on it
-say so: ``walk --json`` reports ``sim_dt_s`` and (when not the project's) ``integrator``,
-``learn``/``reproduce`` add ``physics`` to ``results.json`` when the override is set.
+started separately need the same variable in their environment.
+
+Every document records the physics it used: ``walk --json`` (and ``--schedule``) reports
+``sim_dt_s``, ``integrator`` and ``substeps``; ``learn``/``reproduce`` write ``physics``
+(:func:`physics_document`) into ``results.json`` (and the learned tables' provenance), and
+``report.md`` says it in its first paragraph. The project's values live here, in pure Python, so
+that the MuJoCo-free core can record them; :mod:`zmpwalk.sim.model` (which says why these values)
+re-exports them.
 """
 
 from __future__ import annotations
@@ -17,9 +22,31 @@ import os
 
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.limits import INTEGRATORS
+from zmpwalk.validate import check_range
 
 #: The environment variable (unset or empty: the project's physics).
 PHYSICS_ENV = "ZMPWALK_PHYSICS"
+#: The project's integrator and physics step [s] (why: :mod:`zmpwalk.sim.model`).
+INTEGRATOR = "euler"
+SIM_DT = 0.000625
+#: Control period [s] (the paper's dt).
+CTRL_DT = 0.005
+#: Physics steps accepted by :func:`check_sim_dt` [s] (a study range: 0.05 ms .. the control period).
+SIM_DT_RANGE = (5e-5, CTRL_DT)
+#: ``source`` of :func:`physics_document`: the project's values, the override, or a caller's.
+SOURCES = ("project", PHYSICS_ENV, "given")
+
+
+def check_sim_dt(sim_dt: float, ctrl_dt: float = CTRL_DT) -> float:
+    """``sim_dt`` [s] if it lies in :data:`SIM_DT_RANGE` and divides ``ctrl_dt`` into a whole
+    number of physics steps (to 1e-9 relative); raises InvalidParameter naming the value."""
+    v = check_range("sim_dt", sim_dt, *SIM_DT_RANGE, "s")
+    n = ctrl_dt / v
+    if abs(n - round(n)) > 1e-9 * n:
+        raise InvalidParameter(
+            f"sim_dt = {v:g} s does not divide the control period {ctrl_dt:g} s into whole "
+            f"physics steps; use {ctrl_dt:g} s / n, e.g. {ctrl_dt / 2:g}, {ctrl_dt / 4:g}, {ctrl_dt / 8:g} s")
+    return ctrl_dt / round(n)
 
 
 def physics_override() -> tuple[str, float] | None:
@@ -45,7 +72,26 @@ def physics_override() -> tuple[str, float] | None:
     return name, value
 
 
-def physics_document() -> dict | None:
-    """``{"integrator": ..., "sim_dt_s": ..., "source": PHYSICS_ENV}`` when the override is set."""
+def default_physics() -> tuple[str, float]:
+    """``(integrator, sim_dt [s])`` of a walk that names none: the override :data:`PHYSICS_ENV`
+    when set (its step checked by :func:`check_sim_dt`), else :data:`INTEGRATOR`, :data:`SIM_DT`."""
     o = physics_override()
-    return None if o is None else {"integrator": o[0], "sim_dt_s": o[1], "source": PHYSICS_ENV}
+    return (INTEGRATOR, SIM_DT) if o is None else (o[0], check_sim_dt(o[1]))
+
+
+def substeps(sim_dt: float, ctrl_dt: float = CTRL_DT) -> int:
+    """Physics steps per control period (``sim_dt`` as :func:`check_sim_dt` accepts it)."""
+    return int(round(ctrl_dt / sim_dt))
+
+
+def physics_document(integrator: str | None = None, sim_dt: float | None = None) -> dict:
+    """The physics a run uses, as its documents record it: ``integrator``, ``sim_dt_s`` [s],
+    ``ctrl_dt_s`` [s], ``substeps`` (physics steps per control period) and ``source``
+    (:data:`SOURCES`: ``"project"``, :data:`PHYSICS_ENV`, or ``"given"`` when the caller names
+    either value). ``integrator`` / ``sim_dt`` None: :func:`default_physics`'s."""
+    d_int, d_dt = default_physics()
+    given = integrator is not None or sim_dt is not None
+    dt = d_dt if sim_dt is None else check_sim_dt(sim_dt)
+    return {"integrator": d_int if integrator is None else integrator, "sim_dt_s": dt,
+            "ctrl_dt_s": CTRL_DT, "substeps": substeps(dt),
+            "source": "given" if given else PHYSICS_ENV if physics_override() else "project"}

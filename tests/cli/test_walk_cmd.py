@@ -258,13 +258,13 @@ def test_sim_dt_study_option(capsys):
 def test_integrator_study_option(capsys):
     assert main([*WALK, "--json"]) == 0
     default = _strict_json(capsys.readouterr().out)
-    assert "integrator" not in default and default["sim_dt_s"] == 0.000625  # euler, the default
+    assert (default["integrator"], default["sim_dt_s"], default["substeps"]) == ("euler", 0.000625, 8)
     assert main([*WALK, "--json", "--integrator", "euler"]) == 0  # naming the default changes nothing
     assert _strict_json(capsys.readouterr().out)["sum_tau2"] == default["sum_tau2"]
     assert main([*WALK, "--json", "--integrator", "implicitfast", "--sim-dt", "0.00125"]) == 0
     rep = _strict_json(capsys.readouterr().out)  # the previous default
     assert rep["integrator"] == "implicitfast" and rep["sim_dt_s"] == 0.00125 and rep["status"] == "ok"
-    assert rep["sum_tau2"] != default["sum_tau2"]
+    assert rep["substeps"] == 4 and rep["sum_tau2"] != default["sum_tau2"]
     assert main([*WALK, "--integrator", "rk4"]) == 2
     assert "invalid choice: 'rk4'" in capsys.readouterr().err
     for value in ("on", "off"):

@@ -12,7 +12,9 @@ from zmpwalk.walking import WalkSpec
 
 def test_unset_is_the_project_physics(monkeypatch):
     monkeypatch.delenv(PHYSICS_ENV, raising=False)
-    assert physics_override() is None and physics_document() is None
+    assert physics_override() is None
+    assert physics_document() == {"integrator": INTEGRATOR, "sim_dt_s": SIM_DT, "ctrl_dt_s": 0.005,
+                                  "substeps": 8, "source": "project"}
     assert default_physics() == (INTEGRATOR, SIM_DT)
     assert load_sim_model("nao-v5") is load_sim_model("nao-v5", SIM_DT, integrator=INTEGRATOR)
     monkeypatch.setenv(PHYSICS_ENV, "  ")
@@ -25,7 +27,11 @@ def test_override_reaches_every_walk_that_names_no_physics(monkeypatch):
     monkeypatch.setenv(PHYSICS_ENV, "implicitfast:0.00125")
     assert default_physics() == ("implicitfast", 0.00125)
     assert physics_document() == {"integrator": "implicitfast", "sim_dt_s": 0.00125,
-                                  "source": PHYSICS_ENV}
+                                  "ctrl_dt_s": 0.005, "substeps": 4, "source": PHYSICS_ENV}
+    # a caller's physics (walk --integrator / --sim-dt) wins over the override
+    assert physics_document("euler", 0.0003125) == {"integrator": "euler", "sim_dt_s": 0.0003125,
+                                                    "ctrl_dt_s": 0.005, "substeps": 16,
+                                                    "source": "given"}
     sm = load_sim_model("nao-rcss3d")
     assert sm.integrator == "implicitfast" and sm.sim_dt == 0.00125 and sm.n_substeps == 4
     # an explicit argument still wins over the override

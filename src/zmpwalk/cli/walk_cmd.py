@@ -7,9 +7,9 @@ object: every term the runner
 returns under its own name (``sum_tau2``, ``joule_energy_J``, ``mech_work_J``, ``cot``,
 ``distance_m``, ``fallen``, ``time_to_fall_s``, ``zmp_rms_error_m``, ``tracking_rms_rad``, ...),
 plus ``status``, ``message``, the walk (``robot``, ``step_length_m``, ``step_period_s``,
-``duration_s``), the physics step ``sim_dt_s`` [s] (``--sim-dt S``, a study option for
-convergence checks; default the project's; ``integrator`` too when ``--integrator`` names
-another than the project's), the height used (``height_m``: ``[C, b1, b2, a1, a2]``, ``height_rule``:
+``duration_s``), the physics: step ``sim_dt_s`` [s] (``--sim-dt S``, a study option for
+convergence checks; default the project's), ``integrator`` (``--integrator``, a study option) and
+``substeps`` (physics steps per 5 ms control period), the height used (``height_m``: ``[C, b1, b2, a1, a2]``, ``height_rule``:
 ``"fixed"``, ``"rule"`` or ``"given"``), ``foot_roll`` (toe-off and heel-strike used;
 ``--foot-roll``), ``gait`` (``--gait``), ``peak_target_speed_ratio`` (the fastest joint target over its motor's speed
 limit, before the servo clips it) and the files written. JSON has no infinity or NaN: such a
@@ -513,7 +513,8 @@ def run(args: argparse.Namespace) -> int:
         return save_walk_plot(path, result)
 
     files = _write_files(args, result, spec.robot, save_plot)
-    report = episode_document(spec, result, files, model_spec)
+    report = episode_document(spec, result, files, model_spec, extra.get("integrator"),
+                              extra.get("sim_dt"))
     if model_spec is None:
         report["height_rule"] = rule
     if baseline is not None:

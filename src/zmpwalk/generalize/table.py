@@ -108,6 +108,7 @@ def from_results(doc: dict, path: str | None = None) -> LearnedTable:
                   + (" (reproduce --quick)" if doc.get("quick") else ""),
         "quick": bool(doc.get("quick", False)),
         "wall_time_s": doc.get("wall_time_s"),
+        **({"physics": doc["physics"]} if doc.get("physics") else {}),
     }
     if not rows:
         raise InvalidParameter(

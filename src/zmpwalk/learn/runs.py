@@ -60,12 +60,13 @@ def summary(scenarios: list[dict]) -> dict:
 
 
 def document(robot: str, config: CmaConfig, runs, session_wall_s: float, executor) -> dict:
-    """The ``results.json`` document of ``runs`` (with ``physics`` when ``ZMPWALK_PHYSICS`` is set,
-    :mod:`zmpwalk.physics`)."""
+    """The ``results.json`` document of ``runs``; its ``physics`` is the MuJoCo integrator, step
+    and substeps every trial ran with (:func:`zmpwalk.physics.physics_document`: the project's, or
+    ``ZMPWALK_PHYSICS``'s; Dask workers started elsewhere must share the variable). Learning walks
+    open loop, so no balance feedback (nor its touch averaging) is part of the run."""
     scenarios = [r.result() for r in runs]
-    physics = physics_document()  # only with ZMPWALK_PHYSICS: the default document keeps its keys
     return {
-        **({"physics": physics} if physics is not None else {}),
+        "physics": physics_document(),
         "robot": robot,
         "config": config.as_dict(),
         "bounds": {r.scenario.key: r.space.as_dict() for r in runs},

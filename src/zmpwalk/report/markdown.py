@@ -7,6 +7,7 @@ from pathlib import Path
 from zmpwalk.atomic import atomic_write_bytes
 from zmpwalk.learn.bounds import AMPLITUDE_MAX, C_ABOVE, C_BELOW
 from zmpwalk.learn.grid import PAPER_FIGURES
+from zmpwalk.physics import CTRL_DT
 from zmpwalk.report import figures as F
 
 
@@ -111,6 +112,20 @@ def savings_lines(doc: dict) -> list[str]:
     ]
 
 
+def physics_line(doc: dict) -> str:
+    """The physics sentence of the report's first paragraph (the document's ``physics``; a
+    document written before it was always recorded had it only with ``ZMPWALK_PHYSICS``)."""
+    ph = doc.get("physics")
+    if not ph:
+        return " Physics: not recorded (a results.json written before it was)."
+    src = {"project": "the project's", "given": "given"}.get(ph.get("source"), ph.get("source"))
+    ctrl = ph.get("ctrl_dt_s", CTRL_DT)  # documents before the substeps were recorded: derived
+    n = ph.get("substeps", round(ctrl / ph["sim_dt_s"]))
+    return (f" Physics: MuJoCo `{ph['integrator']}`, step {1e3 * ph['sim_dt_s']:g} ms "
+            f"({n} substeps per {1e3 * ctrl:g} ms control period; {src}), "
+            "open loop (no balance feedback).")
+
+
 def write_report(doc: dict, folder, extra_lines: list[str] | None = None) -> Path:
     """Write ``folder/report.md`` and its figures in ``folder/figures``; returns the report path.
 
@@ -128,6 +143,7 @@ def write_report(doc: dict, folder, extra_lines: list[str] | None = None) -> Pat
         f"sigma0 {cfg['sigma0']} (normalised), cost `{cfg['cost']}`; best fixed height from "
         f"{cfg['fixed_budget']} episodes. Executor: {doc['executor']}. Wall time "
         f"{doc['wall_time_s']:.1f} s ({sm['scenarios_ok']}/{sm['scenarios']} scenarios finished)."
+        + physics_line(doc)
         + (f" Each trial scored as the mean `{cfg['cost']}` over {cfg['score_walks']} walks (the nominal "
            f"one and {cfg['score_walks'] - 1} seeded perturbed ones, the same for every trial; a fall in "
            "any walk is a fall); the energies below are those means." if cfg.get("score_walks", 1) > 1

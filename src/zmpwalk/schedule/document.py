@@ -3,15 +3,16 @@
 from __future__ import annotations
 
 from zmpwalk.jsonsafe import json_safe
+from zmpwalk.physics import physics_document
 from zmpwalk.schedule.parse import format_schedule
 from zmpwalk.schedule.walk import ScheduledPlan, segment_energy, segment_motion
-from zmpwalk.sim.model import default_physics
 
 
 def schedule_document(sp: ScheduledPlan, result, files: dict[str, str] | None = None) -> dict:
     """The strict-JSON document of a scheduled walk (``zmpwalk walk --schedule ... --json``).
 
-    Keys: ``status``, ``message``, ``robot``, ``schedule`` (its text), ``duration_s``, ``sim_dt_s`` [s],
+    Keys: ``status``, ``message``, ``robot``, ``schedule`` (its text), ``duration_s``, ``sim_dt_s`` [s]
+    (with ``integrator`` and ``substeps`` at the end: the physics it ran with, or would have),
     ``height_rule``, ``height_model``, ``guard_lowered_m``, ``commands`` (per command: ``t_s``,
     ``step_length_m``, ``step_period_s``, ``height_m``, ``first_step_s``, ``steps``), every term
     of ``result``, ``segments`` (:func:`segment_energy` and :func:`segment_motion` per command;
@@ -24,13 +25,14 @@ def schedule_document(sp: ScheduledPlan, result, files: dict[str, str] | None = 
     if result.record is not None:
         segments = [{**e, **m} for e, m in zip(segment_energy(sp, result.record),
                                                segment_motion(sp, result.record), strict=True)]
+    physics = physics_document(getattr(result, "integrator", None), getattr(result, "sim_dt", None))
     extra = {} if sp.gait.is_default else {"gait_options": sp.gait.as_dict()}
     if sp.rise != "command":
         extra["height_rise"] = sp.rise
     return json_safe({
         "status": result.status, "message": result.message, "robot": sp.robot,
         "schedule": format_schedule(sp.commands), "duration_s": sp.duration,
-        "sim_dt_s": getattr(result, "sim_dt", None) or default_physics()[1],
+        "sim_dt_s": physics["sim_dt_s"],
         "height_rule": sp.height_rule, "height_model": sp.model,
         "guard_lowered_m": sp.lowered_m,
         "commands": [{"t_s": c.t, "step_length_m": c.step_length, "step_period_s": c.step_period,
@@ -41,4 +43,5 @@ def schedule_document(sp: ScheduledPlan, result, files: dict[str, str] | None = 
         "segments": segments,
         **extra,
         "files": files or {},
+        "integrator": physics["integrator"], "substeps": physics["substeps"],
     })

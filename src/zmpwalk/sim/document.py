@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 from zmpwalk.jsonsafe import json_safe
-from zmpwalk.sim.model import INTEGRATOR, default_physics
+from zmpwalk.physics import physics_document
 from zmpwalk.walking import WalkSpec, height_terms
 from zmpwalk.walking.gait_setup import foot_roll_default
 
 
 def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None,
-                     model_spec: str | None = None) -> dict:
+                     model_spec: str | None = None, integrator: str | None = None,
+                     sim_dt: float | None = None) -> dict:
     """The strict-JSON document of one episode (``zmpwalk walk --json``).
 
     Keys: ``status``, ``message``, the walk (``robot``, ``step_length_m``, ``step_period_s``,
@@ -18,10 +19,15 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
     ``foot_roll`` (toe-off and heel-strike used), ``gait_params`` (only when the walk sets
     any, :attr:`~zmpwalk.walking.WalkSpec.gait_params`), ``gait`` (``"motor-safe"``, the default, or ``"quintic"``),
     every term of ``result`` under its own name, ``files`` (what was written), and
-    ``height_model`` when ``model_spec`` is given, ``integrator`` when the walk ran with another
-    than the project's (:data:`zmpwalk.sim.model.INTEGRATOR`; ``--integrator``, a study option).
-    Non-finite values are None.
+    ``height_model`` when ``model_spec`` is given, then the physics: ``integrator`` and
+    ``substeps`` (physics steps per 5 ms control period; with ``sim_dt_s``,
+    :func:`zmpwalk.physics.physics_document`). The physics is the one the episode ran with, or for
+    a walk that did not run (e.g. out of reach) the one it would have: ``integrator`` / ``sim_dt``
+    as asked (``--integrator`` / ``--sim-dt``, study options), else the default (the project's or
+    ``ZMPWALK_PHYSICS``'s). Non-finite values are None.
     """
+    physics = physics_document(getattr(result, "integrator", None) or integrator,
+                               getattr(result, "sim_dt", None) or sim_dt)
     report = {
         "status": result.status,
         "message": result.message,
@@ -29,7 +35,7 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
         "step_length_m": spec.step_length,
         "step_period_s": spec.step_period,
         "duration_s": spec.duration,
-        "sim_dt_s": getattr(result, "sim_dt", None) or default_physics()[1],
+        "sim_dt_s": physics["sim_dt_s"],
         "height_rule": ("fixed" if spec.height is None else
                         "given" if model_spec is None else "learned"),
         "height_m": height_terms(spec).tolist(),
@@ -43,7 +49,6 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
         report["gait_params"] = dict(spec.gait_params)
     if model_spec is not None:
         report["height_model"] = model_spec
-    integrator = getattr(result, "integrator", None)
-    if integrator is not None and integrator != INTEGRATOR:  # the default document keeps its keys
-        report["integrator"] = integrator
+    report["integrator"] = physics["integrator"]
+    report["substeps"] = physics["substeps"]
     return json_safe(report)

@@ -51,22 +51,21 @@ import numpy as np
 
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.limits import INTEGRATORS as LIMITS_INTEGRATORS
-from zmpwalk.physics import physics_override
+from zmpwalk.physics import CTRL_DT, INTEGRATOR, SIM_DT, SIM_DT_RANGE, check_sim_dt, default_physics
 from zmpwalk.robot import Robot, get_robot
-from zmpwalk.validate import check_range
 
-#: Physics time step [s] (see the module docstring).
-SIM_DT = 0.000625
+# SIM_DT (the physics step [s]), INTEGRATOR, CTRL_DT (the paper's control period dt [s]),
+# check_sim_dt and default_physics live in :mod:`zmpwalk.physics` (pure Python, so that the
+# MuJoCo-free core records them in its documents); the module docstring says why these values.
+__all__ = ["CTRL_DT", "INTEGRATOR", "INTEGRATORS", "SIM_DT", "SIM_DT_RANGE", "SimModel",
+           "check_integrator", "check_sim_dt", "default_physics", "load_sim_model"]
+
 #: Integrators a model can be compiled with (:func:`load_sim_model`): MuJoCo's ``implicitfast``
 #: (the MJCF's; the servos' damping ``kv`` is integrated implicitly) and ``euler`` (semi-implicit
 #: Euler: the servos' ``kv`` explicit, only the joints' own damping implicit).
 INTEGRATORS = LIMITS_INTEGRATORS
-#: The project's integrator (see the module docstring).
-INTEGRATOR = "euler"
 _MJ_INTEGRATOR = {"implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
                   "euler": mujoco.mjtIntegrator.mjINT_EULER}
-#: Control period [s] (the paper's dt).
-CTRL_DT = 0.005
 
 
 @dataclass(frozen=True, eq=False)
@@ -128,22 +127,6 @@ def _add_pose_sensors(spec: mujoco.MjSpec, site: str, prefix: str) -> None:
                     objtype=mujoco.mjtObj.mjOBJ_SITE, objname=site)
 
 
-#: Physics steps accepted by :func:`check_sim_dt` [s] (a study range: 0.05 ms .. the control period).
-SIM_DT_RANGE = (5e-5, CTRL_DT)
-
-
-def check_sim_dt(sim_dt: float, ctrl_dt: float = CTRL_DT) -> float:
-    """``sim_dt`` [s] if it lies in :data:`SIM_DT_RANGE` and divides ``ctrl_dt`` into a whole
-    number of physics steps (to 1e-9 relative); raises InvalidParameter naming the value."""
-    v = check_range("sim_dt", sim_dt, *SIM_DT_RANGE, "s")
-    n = ctrl_dt / v
-    if abs(n - round(n)) > 1e-9 * n:
-        raise InvalidParameter(
-            f"sim_dt = {v:g} s does not divide the control period {ctrl_dt:g} s into whole "
-            f"physics steps; use {ctrl_dt:g} s / n, e.g. {ctrl_dt / 2:g}, {ctrl_dt / 4:g}, {ctrl_dt / 8:g} s")
-    return ctrl_dt / round(n)
-
-
 def check_integrator(integrator: str | None) -> str:
     """``integrator`` (None: :data:`INTEGRATOR`) if it names one of :data:`INTEGRATORS`."""
     if integrator is None:
@@ -151,13 +134,6 @@ def check_integrator(integrator: str | None) -> str:
     if integrator not in INTEGRATORS:
         raise InvalidParameter(f"integrator = {integrator!r} is not one of {', '.join(INTEGRATORS)}")
     return integrator
-
-
-def default_physics() -> tuple[str, float]:
-    """``(integrator, sim_dt [s])`` of a walk that names none: the process-wide override
-    ``ZMPWALK_PHYSICS`` (:mod:`zmpwalk.physics`) when set, else :data:`INTEGRATOR`, :data:`SIM_DT`."""
-    o = physics_override()
-    return (INTEGRATOR, SIM_DT) if o is None else (o[0], check_sim_dt(o[1]))
 
 
 def load_sim_model(robot_name: str, sim_dt: float | None = None, ctrl_dt: float = CTRL_DT,
