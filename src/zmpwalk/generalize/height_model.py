@@ -14,10 +14,21 @@ Reach guard: a regression knows nothing of the legs' reach, and a predicted C a 
 too high puts the trailing leg out of reach (measured, leave-one-out on nao-v5's table: every
 failed prediction was an IK failure at a grid corner, C 3-7 mm above the learned one, none a
 fall). :meth:`HeightModel.predict` therefore plans the walk (planner + whole-body IK, no
-simulation, ~50 ms) and lowers C in :data:`GUARD_STEP` steps, at most :data:`GUARD_DEPTH`, until
+simulation, 15-50 ms) and lowers C in :data:`GUARD_STEP` steps, at most :data:`GUARD_DEPTH`, until
 every sample is reachable with C and with C + :data:`GUARD_MARGIN` (so the walk does not sit on
 the edge of reach: leave-one-out walks at C + 0.2 mm of guarded predictions failed the IK without
 the margin); ``guard=False`` returns the raw regression.
+
+Sub-millimetre windows: at a long or fast step the C that plan can form a window narrower than
+the 1 mm scan (or than the margin): too high and the leg stretches (a hip pitch or the reach),
+too low and an ankle pitch leaves its range. Measured at nao-rcss3d 0.18 m / 0.6 s, zero
+amplitudes: C plans from 240.046 to 240.304 mm, 0.26 mm. When the scan finds no C, the guard
+searches the same range finer (:func:`fine_guard`): at each whole-millimetre point it tells a
+too-high C from a too-low one by whether lowering C by :data:`GUARD_RESOLUTION` brings the walk
+closer to reach (the IK's out-of-reach distance, :func:`reach_miss`), bisects each adjacent
+too-high / too-low pair to :data:`GUARD_RESOLUTION`, and finds the window's edges the same way.
+It keeps the margin where the window is wide enough and takes the window's middle where it is
+not. A prediction the scan guards is returned exactly as before.
 """
 
 from __future__ import annotations
@@ -32,7 +43,7 @@ from zmpwalk.generalize.region import OutsideSupport, SupportRegion
 from zmpwalk.generalize.table import LearnedTable, load_shipped, package_meta
 from zmpwalk.robot import get_robot
 from zmpwalk.validate import check_choice
-from zmpwalk.walking import fixed_height, in_reach
+from zmpwalk.walking import fixed_height, plan_and_targets
 
 #: Model specs compared by leave-one-out: a kind of :data:`MODEL_KINDS`, ``-abs`` = absolute C.
 MODEL_SPECS = ("constant", "linear", "linear-abs", "bilinear", "quadratic", "gp")
@@ -45,6 +56,11 @@ GUARD_STEP = 0.001
 GUARD_DEPTH = 0.010
 #: Reach the guarded C must keep in hand [m].
 GUARD_MARGIN = 0.0005
+#: Resolution [m] of the fine search when the whole-millimetre scan finds no C (1 um: 50x below
+#: the narrowest window reported, 0.05 mm, and 260x below the one measured at nao-rcss3d 0.18 m /
+#: 0.6 s; ten halvings of 1 mm, each one plan; lowering C by 1 um moves the IK's out-of-reach
+#: distance there by 0.6-2 um, well above its noise, so the direction test is sound).
+GUARD_RESOLUTION = 1e-6
 
 
 def plannable(robot: str, step_length: float, step_period: float, height,
@@ -56,16 +72,112 @@ def plannable(robot: str, step_length: float, step_period: float, height,
     Raises:
         InvalidParameter: the walk itself is malformed (e.g. too short for one step).
     """
-    return in_reach(get_robot(robot), step_length, step_period, height, duration)
+    return reach_miss(robot, step_length, step_period, height, duration) is None
+
+
+def reach_miss(robot: str, step_length: float, step_period: float, height,
+               duration: float = RULE_DURATION) -> float | None:
+    """None when the walk plans (:func:`plannable`), else how far out of reach it is [m]: the
+    IK's :attr:`~zmpwalk.errors.Unreachable.distance` (a joint limit: its excess times its lever
+    to the foot), ``inf`` when the plan is infeasible (no distance to compare)."""
+    try:
+        plan_and_targets(get_robot(robot), step_length, step_period, np.asarray(height, float),
+                         duration)
+    except Unreachable as exc:
+        return exc.distance
+    except Infeasible:
+        return float("inf")
+    return None
+
+
+def _with_c(h: np.ndarray, c: float) -> np.ndarray:
+    out = h.copy()
+    out[0] = c
+    return out
+
+
+def fine_guard(robot: str, step_length: float, step_period: float, height,
+               duration: float = RULE_DURATION) -> float | None:
+    """The guarded C [m] in ``[C - GUARD_DEPTH, C]`` found at :data:`GUARD_RESOLUTION`, or None
+    when none plans there (see the module docstring). Deterministic: a fixed sequence of plans.
+
+    A window ``[lo, hi]`` found: ``hi - GUARD_MARGIN`` where that is still in it (the scan's
+    margin), else its middle, and never above the prediction. The search assumes the C that plan between
+    a too-high and a too-low point form one interval; where the out-of-reach distance does not
+    fall towards a window (measured at nao-rcss3d 0.18 m / 0.6 s with the learned amplitudes:
+    the limit that binds switches between the ankles and a hip pitch and never reaches zero), the
+    bisection closes on that switch and reports no C.
+    """
+    h = np.array(height, float)
+    c0, res = float(h[0]), GUARD_RESOLUTION
+    bottom = c0 - GUARD_DEPTH
+    miss = {}
+
+    def at(c: float) -> float | None:
+        if c not in miss:
+            miss[c] = reach_miss(robot, step_length, step_period, _with_c(h, c), duration)
+        return miss[c]
+
+    def high(c: float) -> bool | None:
+        """Whether lowering ``c`` helps (None: it plans just below, or no distance to compare)."""
+        below = at(c - res)
+        if below is None or not np.isfinite(below) or not np.isfinite(at(c)):
+            return None
+        return below < at(c)
+
+    n = int(round(GUARD_DEPTH / GUARD_STEP))
+    coarse = [c0 - k * GUARD_STEP for k in range(n + 1)]
+    found, above, below = None, c0 + GUARD_MARGIN, bottom  # a plannable C between two failing
+    for k, c in enumerate(coarse):
+        if at(c) is None:
+            found, above, below = c, (coarse[k - 1] if k else c0 + GUARD_MARGIN), bottom
+            break
+    if found is None:
+        kinds = [high(c) for c in coarse]
+        for k in range(n):
+            if found is not None:
+                break
+            if at(coarse[k] - res) is None:  # a window right below a whole-millimetre point
+                found, above, below = coarse[k] - res, coarse[k], coarse[k + 1]
+            elif kinds[k] and kinds[k + 1] is False:  # too high above, too low below: bisect
+                hi, lo = coarse[k], coarse[k + 1]
+                while hi - lo > res:
+                    mid = 0.5 * (hi + lo)
+                    if at(mid) is None:
+                        found, above, below = mid, hi, lo
+                        break
+                    kind = high(mid)
+                    if kind is None:
+                        if at(mid - res) is None:
+                            found, above, below = mid - res, mid, lo
+                        break
+                    hi, lo = (mid, lo) if kind else (hi, mid)
+    if found is None:
+        return None
+    top_ok, top_bad = found, above  # the window's upper edge: bisect between plans and fails
+    while top_bad - top_ok > res:
+        mid = 0.5 * (top_ok + top_bad)
+        top_ok, top_bad = (mid, top_bad) if at(mid) is None else (top_ok, mid)
+    low_ok, low_bad = found, below
+    if at(below) is None:
+        low_ok = below
+    while low_ok - low_bad > res:
+        mid = 0.5 * (low_ok + low_bad)
+        low_ok, low_bad = (mid, low_bad) if at(mid) is None else (low_ok, mid)
+    c = top_ok - GUARD_MARGIN if top_ok - GUARD_MARGIN >= low_ok else 0.5 * (low_ok + top_ok)
+    c = min(c0, c)
+    return c if at(c) is None else found
 
 
 def reach_guard(robot: str, step_length: float, step_period: float, height,
                 duration: float = RULE_DURATION) -> tuple[np.ndarray, float]:
     """``height`` [m] with C lowered until the walk plans (see the module docstring); returns
-    ``(height, how much C was lowered [m])``.
+    ``(height, how much C was lowered [m])``: the whole-millimetre scan's C where it finds one,
+    else :func:`fine_guard`'s.
 
     Raises:
-        Unreachable: still out of reach with C lowered by :data:`GUARD_DEPTH`.
+        Unreachable: still out of reach with C lowered by :data:`GUARD_DEPTH`, at
+            :data:`GUARD_RESOLUTION`.
     """
     h = np.array(height, float)
     n = int(round(GUARD_DEPTH / GUARD_STEP))
@@ -76,9 +188,13 @@ def reach_guard(robot: str, step_length: float, step_period: float, height,
         if (plannable(robot, step_length, step_period, trial + up, duration)
                 and (k == 0 or plannable(robot, step_length, step_period, trial, duration))):
             return trial, k * GUARD_STEP
+    c = fine_guard(robot, step_length, step_period, h, duration)
+    if c is not None:
+        return _with_c(h, c), float(h[0] - c)
     raise Unreachable(
         f"the predicted height (C = {h[0]:.4f} m) at ({step_length:.3g} m, {step_period:.3g} s) "
-        f"stays out of reach with C lowered by up to {GUARD_DEPTH * 1e3:g} mm", 0.0)
+        f"stays out of reach with C lowered by up to {GUARD_DEPTH * 1e3:g} mm (searched to "
+        f"{GUARD_RESOLUTION * 1e6:g} um)", 0.0)
 
 
 def rule_height(robot: str, step_length: float, step_period: float) -> float:

@@ -85,7 +85,7 @@ def heldout_table(robot: str, rows: list[dict], config: dict) -> list[str]:
         return "fell" if r.get(f"fallen_{k}") else _f(r.get(f"sum_tau2_{k}"), "{:.4g}")
 
     for r in rows:
-        g = f" (-{r['guard_lowered_mm']:.0f})" if r["guard_lowered_mm"] else ""
+        g = f" (-{r['guard_lowered_mm']:.4g})" if r["guard_lowered_mm"] else ""
         lines.append(
             f"| {r['step_length_m']:.2f} | {r['step_period_s']:.2f} | "
             f"{1e3 * r['predicted'][0]:.1f}{g} | {cost(r, 'predicted')} | {cost(r, 'rule')} | "
