@@ -49,6 +49,13 @@ FALL_HEIGHT = 0.15
 #: Total foot normal force below which the measured CoP is undefined [N].
 COP_MIN_FORCE = 5.0
 STATUSES = ("ok", "infeasible", "unreachable", "simulation_error")
+#: Most episodes one :func:`simulate` call steps together, and most distinct walks
+#: :func:`run_episodes` holds prepared at once. For memory: a 10 s walk at 8 physics steps per
+#: control period holds ~27 MB (its state and sensor histories at the physics rate, 17 MB, and its
+#: servo input, 3 MB, twice), so the 360-400 leave-one-out walks of a full ``reproduce``, one
+#: ``run_episodes`` call, peaked at 10.2 GB. Results do not depend on it: every episode is stepped
+#: from its own initial state, and the solver's warm start restarts with every rollout call.
+SIM_BATCH = 16
 
 
 #: The description of a walk moved to :class:`zmpwalk.walking.WalkSpec` (issue 14); this alias keeps
@@ -288,6 +295,9 @@ def simulate(prepared: Sequence[PreparedEpisode], *, nthread: int = 1, record: b
              early_exit_s: float | None = None) -> list[EpisodeResult]:
     """Simulate prepared episodes of one robot and length in one ``mujoco.rollout`` call.
 
+    At most :data:`SIM_BATCH` episodes share one rollout call (more are stepped in consecutive
+    calls); a rollout that raises fails the episodes of its call.
+
     Args:
         prepared: episodes with equal robot and input length.
         nthread: rollout threads (results do not depend on it).
@@ -304,6 +314,13 @@ def simulate(prepared: Sequence[PreparedEpisode], *, nthread: int = 1, record: b
     """
     if not prepared:
         return []
+    if len(prepared) > SIM_BATCH:  # one rollout per SIM_BATCH episodes, their histories dropped
+        out: list[EpisodeResult] = []
+        for i in range(0, len(prepared), SIM_BATCH):
+            out += simulate(prepared[i:i + SIM_BATCH], nthread=nthread, record=record,
+                            models=None if models is None else list(models)[i:i + SIM_BATCH],
+                            early_exit_s=early_exit_s)
+        return out
     sm = prepared[0].sm
     if any(p.sm is not sm or p.servo.u.shape != prepared[0].servo.u.shape for p in prepared):
         raise InvalidParameter("simulate() needs episodes of one robot and one length")
@@ -357,32 +374,35 @@ def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1, record: bool = 
     (:func:`zmpwalk.sim.perturb.perturbed_model`); equal specs are planned and solved once.
     ``sim_dt``, ``integrator``: as in :func:`prepare_targets`.
 
-    Episodes of the same robot and duration share one ``mujoco.rollout`` call over ``nthread``
-    threads (results do not depend on ``nthread``).
+    Episodes of the same robot and duration share ``mujoco.rollout`` calls over ``nthread``
+    threads (results do not depend on ``nthread``); the specs are planned and simulated
+    :data:`SIM_BATCH` distinct walks at a time, so memory does not grow with their number.
     """
     if models is not None and len(models) != len(specs):
         raise InvalidParameter(f"{len(models)} models for {len(specs)} specs; expected one each")
     results: list[EpisodeResult | None] = [None] * len(specs)
-    groups: dict[tuple, list[tuple[int, PreparedEpisode]]] = {}
-    done: dict[WalkSpec, PreparedEpisode | ZmpWalkError] = {}
+    where: dict[WalkSpec, list[int]] = {}  # each distinct walk and the specs that ask for it
     for i, spec in enumerate(specs):
-        if spec not in done:
+        where.setdefault(spec, []).append(i)
+    distinct = list(where)
+    for b in range(0, len(distinct), SIM_BATCH):  # prepared SIM_BATCH walks at a time (memory)
+        groups: dict[tuple, list[tuple[int, PreparedEpisode]]] = {}
+        for spec in distinct[b:b + SIM_BATCH]:
             try:
-                done[spec] = prepare(spec, sim_dt, integrator)
+                p = prepare(spec, sim_dt, integrator)
             except ZmpWalkError as exc:
-                done[spec] = exc
-        p = done[spec]
-        if isinstance(p, ZmpWalkError):
-            results[i] = _failed(spec, p)
-            continue
-        groups.setdefault((spec.robot, p.servo.u.shape[0]), []).append((i, p))
-    for items in groups.values():
-        m = None if models is None else [models[i] if models[i] is not None else p.sm.model
-                                         for i, p in items]
-        for (i, _), res in zip(items, simulate([p for _, p in items], nthread=nthread,
-                                               record=record, early_exit_s=early_exit_s, models=m),
-                               strict=True):
-            results[i] = res
+                for i in where[spec]:
+                    results[i] = _failed(spec, exc)
+                continue
+            for i in where[spec]:
+                groups.setdefault((spec.robot, p.servo.u.shape[0]), []).append((i, p))
+        for items in groups.values():
+            m = None if models is None else [models[i] if models[i] is not None else p.sm.model
+                                             for i, p in items]
+            for (i, _), res in zip(items, simulate([p for _, p in items], nthread=nthread,
+                                                   record=record, early_exit_s=early_exit_s,
+                                                   models=m), strict=True):
+                results[i] = res
     return results  # type: ignore[return-value]
 
 
