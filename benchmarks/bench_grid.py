@@ -22,7 +22,7 @@ Prints one JSON object: ``cells`` (one row per robot and speed) and ``summary`` 
 
 Usage: ``python benchmarks/bench_grid.py [--robot nao-v5] [--duration 10] [--nthread 2]
 [--foot-roll auto|on|off] [--gait motor-safe|quintic] [--height fixed|rule] [--feedback on|off]
-[--out grid.json]``. Deterministic: the same code gives the same numbers.
+[--gait-param NAME=VALUE ...] [--out grid.json]``. Deterministic: the same code gives the same numbers.
 """
 
 from __future__ import annotations
@@ -50,14 +50,15 @@ def _finite(v):
 
 
 def grid(robots, duration: float, nthread: int, min_ratio: float, foot_roll: bool | None = None,
-         height: str = "fixed", feedback: bool = True, motor_safe: bool = True) -> dict:
+         height: str = "fixed", feedback: bool = True, motor_safe: bool = True,
+         gait_params: tuple = ()) -> dict:
     rows = []
     for robot in robots:
         prepared, pending = [], []
         for L in STEP_LENGTHS:
             for T in STEP_PERIODS:
                 spec = WalkSpec(robot, L, T, duration=duration, foot_roll=foot_roll,
-                                motor_safe=motor_safe)
+                                motor_safe=motor_safe, gait_params=gait_params)
                 row = {"robot": robot, "step_length_m": L, "step_period_s": T}
                 try:
                     row["rule_height_m"] = float(height_terms(spec)[0])
@@ -111,7 +112,21 @@ def grid(robots, duration: float, nthread: int, min_ratio: float, foot_roll: boo
             "max_peak_speed_ratio": max((x["peak_speed_ratio"] for x in r if "peak_speed_ratio" in x),
                                         default=None),
         }
-    return {"gait": "motor-safe" if motor_safe else "quintic", "cells": rows, "summary": summary}
+    return {"gait": "motor-safe" if motor_safe else "quintic", "gait_params": dict(gait_params),
+            "cells": rows, "summary": summary}
+
+
+def _gait_params(ap, items) -> tuple:
+    out = []
+    for item in items:
+        name, sep, value = item.partition("=")
+        try:
+            out.append((name, float(value)))
+        except ValueError:
+            ap.error(f"--gait-param {item!r}: expected NAME=VALUE with a number")
+        if not sep:
+            ap.error(f"--gait-param {item!r}: expected NAME=VALUE")
+    return tuple(out)
 
 
 def main() -> None:
@@ -129,12 +144,14 @@ def main() -> None:
                     help="fixed: the baseline height (walk --json's default); rule: the reach rule")
     ap.add_argument("--feedback", choices=("on", "off"), default="on",
                     help="balance feedback (on: as zmpwalk walk by default; off: open loop)")
+    ap.add_argument("--gait-param", action="append", default=[], metavar="NAME=VALUE",
+                    help="replace a gait field in every cell, as zmpwalk walk --gait-param (repeatable)")
     ap.add_argument("--out", help="also write the JSON here (atomically)")
     a = ap.parse_args()
     t0 = time.perf_counter()
     out = grid(a.robot or list(ROBOT_NAMES), a.duration, a.nthread, a.min_ratio,
                {"auto": None, "on": True, "off": False}[a.foot_roll], a.height, a.feedback == "on",
-               a.gait == "motor-safe")
+               a.gait == "motor-safe", _gait_params(ap, a.gait_param))
     out["wall_s"] = time.perf_counter() - t0
     text = json.dumps(out, indent=1)
     if a.out:

@@ -16,6 +16,7 @@ from zmpwalk.walking import (
     walk_height,
 )
 from zmpwalk.walking.height_rule import HEIGHT_TOLERANCE
+from zmpwalk.walking.swing_choice import preset_fields
 
 
 @pytest.mark.parametrize(("name", "spacing"), [("nao-v5", 0.100), ("nao-rcss3d", 0.110)])
@@ -68,8 +69,10 @@ def test_fixed_height_is_the_highest_with_the_margin(name, L, T):
 
 
 def test_fixed_height_infeasible_message():
+    # the standard swing pinned: with its own swing preset this speed is plannable
+    standard = tuple(sorted(preset_fields("nao-v5", "standard").items()))
     with pytest.raises(Infeasible) as exc:
-        fixed_height("nao-v5", 0.18, 0.4)
+        fixed_height("nao-v5", 0.18, 0.4, gait_params=standard)
     assert str(exc.value).startswith("no fixed height between 0.181 and 0.261 m keeps the walk in "
                                      "reach, within the joint limits and the knees flexed by 0.3 rad "
                                      "at step length 0.18 m, period 0.4 s")

@@ -84,6 +84,8 @@ class Timeline:
         swing_heights: None when every step uses ``params``' swing height; else per side the
             swing apex [m] of each ``feet`` row (0 on the ground), from the steps' own gait
             (:attr:`~zmpwalk.gait.params.StepCommand.gait`).
+        swing_ramps: None or, like ``swing_heights``, each ``feet`` row's swing profile ramp
+            (:attr:`~zmpwalk.gait.params.GaitParams.swing_ramp`; 0 on the ground).
     """
 
     footsteps: tuple[Footstep, ...]
@@ -96,6 +98,7 @@ class Timeline:
     rolls: dict[str, FootRolls]
     params: GaitParams
     swing_heights: dict[str, np.ndarray] | None = None
+    swing_ramps: dict[str, np.ndarray] | None = None
 
     @property
     def n_walking_steps(self) -> int:
@@ -117,7 +120,6 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
         )
     half = 0.5 * p.foot_spacing
     off = np.array([p.zmp_offset_x, 0.0])
-    travel = np.array([0.5 * p.zmp_travel_x, 0.0])
     inward = {"left": np.array([0.0, -p.zmp_inward_y]), "right": np.array([0.0, p.zmp_inward_y])}
     lateral = {"left": half, "right": -half}
     pos = {"left": np.array([0.0, half]), "right": np.array([0.0, -half])}
@@ -127,20 +129,25 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
     def mid():
         return 0.5 * (pos["left"] + pos["right"]) + off
 
-    def heel_zmp(side):  # where the ZMP enters a support foot (behind its point when it travels)
-        return pos[side] + off + inward[side] - travel
+    def heel_zmp(side, q):  # where the ZMP enters a support foot (behind its point when it travels)
+        return pos[side] + off + inward[side] - np.array([0.5 * q.zmp_travel_x, 0.0])
 
-    def toe_zmp(side):  # where it leaves it
-        return pos[side] + off + inward[side] + travel
+    def toe_zmp(side, q):  # where it leaves it (q: the gait of the single support on it)
+        return pos[side] + off + inward[side] + np.array([0.5 * q.zmp_travel_x, 0.0])
+
+    # the gait of each single support: the walking steps', then the closing step's (the last's)
+    ss_gait = [st.params(p) for st in seq.steps] + [seq.steps[-1].params(p)]
 
     swing = p.first_swing
     support = "right" if swing == "left" else "left"
     t_hold, t_first = p.start_hold_duration, p.first_step_time
-    zmp = [(0.0, t_hold, mid(), mid(), dbl), (t_hold, t_first, mid(), heel_zmp(support), dbl)]
+    zmp = [(0.0, t_hold, mid(), mid(), dbl),
+           (t_hold, t_first, mid(), heel_zmp(support, ss_gait[0]), dbl)]
     sup = [(0.0, t_first, 0, 0, dbl)]
     feet: dict[str, list] = {s: [] for s in SIDES}
     rolls: dict[str, list] = {s: [] for s in SIDES}  # (lift, land, lift_time, land_time) per row
     apex: dict[str, list] = {s: [] for s in SIDES}  # swing apex per row (0 on the ground)
+    ramps: dict[str, list] = {s: [] for s in SIDES}  # swing profile ramp per row (0 on the ground)
     heel_in: dict[str, tuple[float, float]] = {s: (0.0, 0.0) for s in SIDES}  # pending heel roll
     last = {s: 0.0 for s in SIDES}
     footsteps = [Footstep("right", 0.0, -half, 0.0, 0.0), Footstep("left", 0.0, half, 0.0, 0.0)]
@@ -159,9 +166,11 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
         rolls[swing].append((toe, land_angle, before.toe_off_fraction * ds_before if toe else 0.0,
                              land_time))
         apex[swing].append(0.0)
+        ramps[swing].append(0.0)
         feet[swing].append((t0, t1, pos[swing], target, 1))
         rolls[swing].append((toe, -heel, 0.0, 0.0))
         apex[swing].append(q.swing_height)
+        ramps[swing].append(q.swing_ramp)
         heel_in[swing] = (-heel, q.heel_strike_fraction * ds_after if heel else 0.0)
         last[swing] = t1
         footsteps.append(Footstep(swing, float(target[0]), float(target[1]), t0, t1))
@@ -169,8 +178,8 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
 
     # The ZMP moves to the front foot once it is flat and before the rear heel rises.
     t, x_front, ds_prev, q_prev = t_first, 0.0, 0.0, p
-    for st in seq.steps:
-        q = st.params(p)
+    for i, st in enumerate(seq.steps):
+        q, q_next = ss_gait[i], ss_gait[i + 1]
         boundaries.append(t)
         T = st.step_period
         t_ss = t + (1.0 - q.double_support_ratio) * T
@@ -180,13 +189,14 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
         ahead = target[0] > pos[support][0] + REAR_FRONT_TOLERANCE
         heel_time = q.heel_strike_fraction * ds if ahead and q.heel_strike_angle > 0 else 0.0
         toe_time = q.toe_off_fraction * ds if ahead and q.toe_off_angle > 0 else 0.0
-        zmp.append((t, t_ss, heel_zmp(support), toe_zmp(support), code_of[support]))
-        start = toe_zmp(support)
+        zmp.append((t, t_ss, heel_zmp(support, q), toe_zmp(support, q), code_of[support]))
+        start = toe_zmp(support, q)
         sup += [(t, t_ss, 0, 0, code_of[support]), (t_ss, t + T, 0, 0, dbl)]
         swing_to(target, t, t_ss, ds_prev, ds, q_prev, q)
+        enter = heel_zmp(swing, q_next)  # the next single support's entry point
         zmp.append((t_ss, t_ss + heel_time, start, start, dbl))
-        zmp.append((t_ss + heel_time, t + T - toe_time, start, heel_zmp(swing), dbl))
-        zmp.append((t + T - toe_time, t + T, heel_zmp(swing), heel_zmp(swing), dbl))
+        zmp.append((t_ss + heel_time, t + T - toe_time, start, enter, dbl))
+        zmp.append((t + T - toe_time, t + T, enter, enter, dbl))
         swing, support = support, swing
         t += T
         ds_prev, q_prev = ds, q
@@ -194,19 +204,20 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
     boundaries.append(t)
     T_last = seq.steps[-1].step_period
     t_ss = t + (1.0 - q_prev.double_support_ratio) * T_last
-    zmp.append((t, t_ss, heel_zmp(support), toe_zmp(support), code_of[support]))
+    zmp.append((t, t_ss, heel_zmp(support, q_prev), toe_zmp(support, q_prev), code_of[support]))
     sup.append((t, t_ss, 0, 0, code_of[support]))
     swing_to(np.array([x_front, lateral[swing]]), t, t_ss, ds_prev, 0.0, q_prev, q_prev)
     # Stop: ZMP back between the feet, then stand.
     boundaries.append(t_ss)
     t_stop = t_ss + p.stop_shift_duration
-    zmp.append((t_ss, t_stop, toe_zmp(support), mid(), dbl))
+    zmp.append((t_ss, t_stop, toe_zmp(support, q_prev), mid(), dbl))
     zmp.append((t_stop, np.inf, mid(), mid(), dbl))
     sup.append((t_ss, np.inf, 0, 0, dbl))
     for s in SIDES:
         feet[s].append((last[s], np.inf, pos[s], pos[s], 0))
         rolls[s].append((0.0, heel_in[s][0], 0.0, heel_in[s][1]))
         apex[s].append(0.0)
+        ramps[s].append(0.0)
     need = t_stop + p.stop_hold_duration
     if need > duration + 1e-9:
         raise InvalidParameter(
@@ -227,6 +238,9 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
         params=p,
         swing_heights=None if all(st.gait is None for st in seq.steps) else {
             s: np.array([h for r, h in zip(feet[s], apex[s], strict=True) if r[1] > r[0]], float)
+            for s in SIDES},
+        swing_ramps=None if all(st.gait is None for st in seq.steps) else {
+            s: np.array([h for r, h in zip(feet[s], ramps[s], strict=True) if r[1] > r[0]], float)
             for s in SIDES},
     )
 

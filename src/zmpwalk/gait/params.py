@@ -22,9 +22,10 @@ MAX_ROLL_FRACTION = 0.8
 
 
 #: GaitParams fields one step may set for itself (:attr:`StepCommand.gait`): its double support,
-#: the toe-off and heel-strike rolls in that double support, and its swing's apex.
+#: the toe-off and heel-strike rolls in that double support, its swing's apex and profile, and the
+#: ZMP's heel-to-toe travel in its single support.
 STEP_GAIT_FIELDS = ("double_support_ratio", "toe_off_angle", "heel_strike_angle", "toe_off_fraction",
-                    "heel_strike_fraction", "swing_height")
+                    "heel_strike_fraction", "swing_height", "swing_ramp", "zmp_travel_x")
 
 
 @dataclass(frozen=True)
@@ -36,7 +37,8 @@ class StepCommand:
         step_period: duration of this step, single plus double support [s].
         gait: None (the walk's own :class:`GaitParams`), or a GaitParams whose
             :data:`STEP_GAIT_FIELDS` this step uses instead: its single / double support split,
-            its swing's apex, the heel-strike roll of its landing and the toe-off roll at the end
+            its swing's apex and profile (``swing_ramp``), the ZMP's travel along the support
+            foot in its single support (``zmp_travel_x``), the heel-strike roll of its landing and the toe-off roll at the end
             of its double support (the toe-off of the next step's lift-off happens in this step's
             double support, so this step sets it). The other fields stay the walk's.
     """

@@ -55,17 +55,19 @@ def foot_motion(feet: Segments, swing_height: float, t: np.ndarray, rolls: FootR
         rolls: the foot's roll table (None: flat feet).
         x_toe, x_heel: toe and heel lines ahead of the foot-frame origin [m] (``x_heel`` < 0).
         ramp: 0 for the quintic swing profile ``f``; else the ramp fraction of
-            :func:`~zmpwalk.gait.segments.cruise_profile` (horizontal and pitch; lower peak speed).
+            :func:`~zmpwalk.gait.segments.cruise_profile` (horizontal and pitch; lower peak speed);
+            a scalar, or one per segment of ``feet`` (a walk whose steps set their own).
     """
     t = np.asarray(t, float)
-    if ramp == 0.0 and (rolls is None or not (np.any(rolls.lift) or np.any(rolls.land))):
+    flat_feet = rolls is None or not (np.any(rolls.lift) or np.any(rolls.land))
+    if flat_feet and not np.any(np.asarray(ramp, float) > 0.0):
         return _flat_motion(feet, swing_height, t)
     if rolls is None:
         rolls = FootRolls.flat(len(feet.t0))
     j, s = feet.locate(t)
     swinging = feet.code[j] == 1
     dur = np.where(np.isfinite(feet.t1[j] - feet.t0[j]), feet.t1[j] - feet.t0[j], 1.0)
-    f, df, ddf = cruise_profile(s, ramp) if ramp > 0.0 else smoothstep5(s)
+    f, df, ddf = _profile(s, ramp, j)
     b, db, ddb = bump6(s)
     # pitch: along the swing profile in a swing; toe-off / heel-strike windows on the ground
     th_a, th_b = rolls.lift[j], rolls.land[j]
@@ -99,6 +101,23 @@ def foot_motion(feet: Segments, swing_height: float, t: np.ndarray, rolls: FootR
     z = np.where(sw, sw_z, gr_z)
     pos, vel, acc = (np.stack([x[..., k], y[..., k], z[..., k]], -1) for k in range(3))
     return FootMotion(pos, vel, acc, pitch, rate, pacc)
+
+
+def _profile(s: np.ndarray, ramp, j: np.ndarray):
+    """The swing's horizontal profile at phases ``s``: quintic where the ramp is 0, else cruise;
+    ``ramp`` a scalar or one per segment (indexed by the segment indices ``j``)."""
+    r = np.asarray(ramp, float)
+    if r.ndim == 0:
+        return cruise_profile(s, float(r)) if r > 0.0 else smoothstep5(s)
+    r = r[j]
+    on = r > 0.0
+    if not np.any(on):
+        return smoothstep5(s)
+    cruise = cruise_profile(s, np.where(on, r, 0.5))
+    if np.all(on):
+        return cruise
+    quintic = smoothstep5(s)
+    return tuple(np.where(on, c, q) for c, q in zip(cruise, quintic, strict=True))
 
 
 def _apex(swing_height, j: np.ndarray):

@@ -69,8 +69,8 @@ def plan_foot_motion(timeline: Timeline, side: str, t) -> FootMotion:
     """The planned motion of one foot from the timeline (swing profile, clearance, foot roll)."""
     p = timeline.params
     h = p.swing_height if timeline.swing_heights is None else timeline.swing_heights[side]
-    return foot_motion(timeline.feet[side], h, t, timeline.rolls[side], p.x_toe, p.x_heel,
-                       p.swing_ramp)
+    ramp = p.swing_ramp if timeline.swing_ramps is None else timeline.swing_ramps[side]
+    return foot_motion(timeline.feet[side], h, t, timeline.rolls[side], p.x_toe, p.x_heel, ramp)
 
 
 class WalkPlan:

@@ -47,7 +47,7 @@ from zmpwalk.robot import get_robot
 from zmpwalk.schedule.parse import Command
 from zmpwalk.validate import check_choice, check_range
 from zmpwalk.walking import WalkSpec, fixed_height, joint_targets, robot_gait
-from zmpwalk.walking.gait_setup import MOTOR_SAFE_DEFAULT
+from zmpwalk.walking.gait_setup import MOTOR_SAFE_DEFAULT, own_step_gait
 from zmpwalk.walking.spec import check_gait_params
 
 #: Steps every command must get before the next one or the end of the walk [-].
@@ -210,6 +210,17 @@ def command_heights(robot: str, commands, heights: str = "learned", model=None,
                      for c in commands]), model.spec
 
 
+def _own_gait(options: ScheduleGait, robot_model, walk, c) -> tuple:
+    """``(gait,)`` for the steps of command ``c`` when they have their own (its segment's options,
+    or its speed's swing preset differing from the walk's: :func:`own_step_gait`), else ``()``."""
+    if options.has_segment(c.t):
+        return (options.gait(robot_model, c.step_length, c.step_period, c.t),)
+    roll, params = options._segment(c.t)
+    own = own_step_gait(robot_model, walk, c.step_length, c.step_period, roll, options.motor_safe,
+                        **dict(params))
+    return () if own is None else (own,)
+
+
 def _boundaries(gait, seq: StepSequence, commands) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     starts = gait.first_step_time + np.concatenate([[0.0], np.cumsum([s.step_period
                                                                       for s in seq.steps])])
@@ -263,8 +274,7 @@ def plan_schedule(robot: str, commands, duration: float, heights: str = "learned
             f"the schedule ({', '.join(f'{c.t:g}' for c in commands)} s)")
     robot_model = get_robot(robot)
     gait = options.gait(robot_model, c0.step_length, c0.step_period)
-    rows = [c.as_row() + ((options.gait(robot_model, c.step_length, c.step_period, c.t),)
-                          if options.has_segment(c.t) else ()) for c in commands]
+    rows = [c.as_row() + _own_gait(options, robot_model, gait, c) for c in commands]
     seq = StepSequence.from_schedule(gait, rows, duration)
     first, t_b, counts = _boundaries(gait, seq, commands)
     for k, (c, n) in enumerate(zip(commands, counts, strict=True)):

@@ -50,6 +50,7 @@ from zmpwalk.transition.sources import (
 )
 from zmpwalk.validate import check_choice, check_int, check_range
 from zmpwalk.walking import WalkSpec, robot_gait
+from zmpwalk.walking.gait_setup import own_step_gait
 
 METHODS = ("abrupt", "latched", "cpg")
 #: Steps of the new speed the change must leave before the walk stops [-].
@@ -109,8 +110,9 @@ def change_range(spec: TransitionSpec) -> tuple[float, float]:
     """Command times ``(lo, hi]`` [s] that leave a step of the first speed before the change and
     :data:`MIN_NEW_STEPS` of the second after it (the switch jitter not included)."""
     g = robot_gait(get_robot(spec.robot), *spec.before)
+    g2 = robot_gait(get_robot(spec.robot), *spec.after)  # the new speed's own swing preset
     (_, T1), (_, T2) = spec.before, spec.after
-    ss2 = (1.0 - g.double_support_ratio) * T2
+    ss2 = (1.0 - g2.double_support_ratio) * T2
     latest = spec.duration - g.stop_shift_duration - g.stop_hold_duration - ss2 - MIN_NEW_STEPS * T2
     lo = g.first_step_time
     n = int(np.floor((latest - lo) / T1 + 1e-9))
@@ -157,13 +159,15 @@ def plan_trial(spec: TransitionSpec, method: str, trial: int = 0,
     check_choice("method", method, METHODS)
     (v1, _), (v2, _) = _heights(spec)
     (L1, T1), (L2, T2) = spec.before, spec.after
-    gait = robot_gait(get_robot(spec.robot), L1, T1)
+    robot = get_robot(spec.robot)
+    gait = robot_gait(robot, L1, T1)
+    own = own_step_gait(robot, gait, L2, T2)  # the new speed's swing preset, if not the first's
     t_cmd = spec.at + p.switch_jitter
-    seq = StepSequence.from_schedule(gait, [(0.0, L1, T1), (t_cmd, L2, T2)], spec.duration)
+    seq = StepSequence.from_schedule(gait, [(0.0, L1, T1), (t_cmd, L2, T2, own)], spec.duration)
     starts = gait.first_step_time + np.concatenate([[0.0], np.cumsum([s.step_period
                                                                       for s in seq.steps])])
     k_b = int(np.searchsorted(starts, t_cmd - 1e-9))
-    new = StepCommand(L2, T2)
+    new = StepCommand(L2, T2, own)
     if not 1 <= k_b <= len(seq.steps) - MIN_NEW_STEPS or seq.steps[k_b] != new:
         check_change_time(spec)
         raise InvalidParameter(

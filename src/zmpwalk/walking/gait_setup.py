@@ -5,7 +5,9 @@ from __future__ import annotations
 from dataclasses import replace
 
 from zmpwalk.gait import GaitParams
+from zmpwalk.gait.params import STEP_GAIT_FIELDS
 from zmpwalk.robot import Robot
+from zmpwalk.walking.swing_choice import PRESET_FIELDS, preset_fields, swing_preset
 
 #: Swing apex [m] and double-support fraction: the joint speed limits (knee 6.1-6.4 rad/s) bind
 #: in the swing; at 0.06 m / 0.4 s the knee target peaks at 1.30x (rcss3d) / 1.41x (V5) the
@@ -84,6 +86,10 @@ def robot_gait(robot: Robot, step_length: float, step_period: float, foot_roll: 
       :data:`MOTOR_SAFE_DEFAULT`), or 0 (the quintic swing) without: the swing foot cruises at a lower peak
       speed than the quintic smoothstep's (1.25 / 1.43 x its mean instead of 1.875 x), which
       lowers the swing leg's peak joint speeds;
+    * with ``motor_safe`` and flat feet, the swing preset of
+      :func:`~zmpwalk.walking.swing_choice.swing_preset` (the standard swing above, or where it
+      exceeds a motor's speed limit the ``"fast"`` / ``"low"`` swing of
+      :mod:`zmpwalk.walking.swing_choice`), unless ``overrides`` set all of its fields;
     * ``foot_roll``: True sets the :data:`FOOT_ROLL` fields (toe-off, heel-strike and their
       double support), False keeps flat feet, None asks :func:`foot_roll_default`.
 
@@ -108,5 +114,22 @@ def robot_gait(robot: Robot, step_length: float, step_period: float, foot_roll: 
     )
     if foot_roll is None:
         foot_roll = foot_roll_default(robot, step_length, step_period)
-    fields = {**(FOOT_ROLL if foot_roll else {}), **overrides}
+    swing = {}
+    if motor_safe and not foot_roll and not set(PRESET_FIELDS) <= set(overrides):
+        preset = swing_preset(robot.name, float(step_length), float(step_period))
+        if preset != "standard":
+            swing = preset_fields(robot.name, preset)
+    fields = {**swing, **(FOOT_ROLL if foot_roll else {}), **overrides}
     return replace(gait, **fields) if fields else gait
+
+
+def own_step_gait(robot: Robot, walk: GaitParams, step_length: float, step_period: float,
+                  foot_roll: bool | None = None, motor_safe: bool = MOTOR_SAFE_DEFAULT,
+                  **overrides) -> GaitParams | None:
+    """The gait a step of ``step_length`` [m] / ``step_period`` [s] carries in a walk of several
+    speeds whose shared gait is ``walk`` (:attr:`zmpwalk.gait.params.StepCommand.gait`): its own
+    :func:`robot_gait` when one of its :data:`~zmpwalk.gait.params.STEP_GAIT_FIELDS` differs from
+    ``walk``'s (its speed has another swing preset), else None (the walk's)."""
+    own = robot_gait(robot, step_length, step_period, foot_roll, motor_safe, **overrides)
+    same = all(getattr(own, f) == getattr(walk, f) for f in STEP_GAIT_FIELDS)
+    return None if same else own

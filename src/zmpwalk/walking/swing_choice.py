@@ -1,0 +1,100 @@
+"""Which swing a motor-safe walk uses at a speed: the first preset whose joint targets stay within
+the motors' speed limits (pure NumPy; issue 11, "a swing that respects the motors").
+
+The standard swing (:data:`~zmpwalk.walking.gait_setup.SWING_HEIGHT`,
+:data:`~zmpwalk.walking.gait_setup.DOUBLE_SUPPORT_RATIO`, the robot's
+:data:`~zmpwalk.walking.gait_setup.SWING_RAMP`) asks the knee and ankle of the fastest gaits for
+more than their motors give (nao-v5 0.14 m / 0.4 s 1.14x, nao-rcss3d 0.14 m / 0.4 s 1.34x, 0.18 m /
+0.4 s 2.01x, 0.18 m / 0.6 s 1.39x; the 0.18 m steps of nao-v5 and nao-rcss3d 0.18 m / 0.8 s cannot
+be planned at all). A faster swing has more time and moves the ZMP along the sole in single support,
+which also shortens the legs' reach at lift-off and touch-down:
+
+* ``"fast"``: half the double support (5 % of the step), the cruise profile with a 20 % ramp and
+  40 mm of heel-to-toe ZMP travel in single support;
+* ``"short"``: the same with a 10 mm apex and a 15 % ramp;
+* ``"low"``: the same with an 8 mm apex and a 10 % ramp (the lowest peak speeds, at the price of
+  the swing's largest accelerations and least clearance).
+
+:func:`swing_preset` takes the first of :data:`PRESET_ORDER` whose walk at its own fixed-height
+rule keeps every joint target within its limit; when none does, the plannable one with the lowest
+peak (the standard one when none can be planned). The choice is made once per robot and speed on a
+:data:`REFERENCE_DURATION` walk, so every walk of that speed (any duration, any height) uses the
+same swing. Measured open loop on euler 0.625 ms at the baseline heights
+(``benchmarks/bench_grid.py``, docs/grid/): the standard swing keeps every cell it is kept for,
+and the other presets are chosen at nao-v5 0.14 m / 0.4 s and the 0.18 m steps, nao-rcss3d
+0.14 m / 0.4 s and the 0.18 m steps (docs/grid/README.md has the cells, their presets and peaks).
+"""
+
+from __future__ import annotations
+
+import functools
+
+from zmpwalk.errors import Infeasible, Unreachable
+
+#: The order in which the presets are tried.
+PRESET_ORDER = ("standard", "fast", "short", "low")
+#: The walk the choice is made on [s] (the grid's and the experiment's walks).
+REFERENCE_DURATION = 10.0
+#: The GaitParams fields a preset sets.
+PRESET_FIELDS = ("swing_height", "double_support_ratio", "swing_ramp", "zmp_travel_x")
+
+
+def preset_fields(robot_name: str, preset: str) -> dict[str, float]:
+    """The GaitParams fields of ``preset`` for the robot (:data:`PRESET_FIELDS`)."""
+    from zmpwalk.walking.gait_setup import DOUBLE_SUPPORT_RATIO, SWING_HEIGHT, SWING_RAMP
+
+    if preset == "standard":
+        return {"swing_height": SWING_HEIGHT, "double_support_ratio": DOUBLE_SUPPORT_RATIO,
+                "swing_ramp": SWING_RAMP.get(robot_name, 0.0), "zmp_travel_x": 0.0}
+    if preset == "fast":
+        return {"swing_height": SWING_HEIGHT, "double_support_ratio": 0.05, "swing_ramp": 0.2,
+                "zmp_travel_x": 0.04}
+    if preset == "short":
+        return {"swing_height": 0.010, "double_support_ratio": 0.05, "swing_ramp": 0.15,
+                "zmp_travel_x": 0.04}
+    if preset == "low":
+        return {"swing_height": 0.008, "double_support_ratio": 0.05, "swing_ramp": 0.1,
+                "zmp_travel_x": 0.04}
+    from zmpwalk.errors import InvalidParameter
+
+    raise InvalidParameter(f"swing preset = {preset!r}; expected one of {', '.join(PRESET_ORDER)}")
+
+
+def preset_peak(robot_name: str, step_length: float, step_period: float, preset: str) -> float:
+    """Peak joint-target speed over its limit [-] of the preset's walk at its fixed-height rule
+    (:data:`REFERENCE_DURATION`, flat feet, multi-body correction); inf when it cannot be planned."""
+    return _peak(robot_name, float(step_length), float(step_period), preset)
+
+
+@functools.lru_cache(maxsize=512)
+def _peak(robot_name: str, step_length: float, step_period: float, preset: str) -> float:
+    from zmpwalk.robot import get_robot
+    from zmpwalk.walking.chain import plan_and_targets
+    from zmpwalk.walking.height_rule import fixed_height
+    from zmpwalk.walking.speed import target_speed_report
+
+    params = tuple(sorted(preset_fields(robot_name, preset).items()))
+    robot = get_robot(robot_name)
+    try:
+        C = fixed_height(robot, step_length, step_period, REFERENCE_DURATION, foot_roll=False,
+                         motor_safe=True, gait_params=params, multibody=True)
+        walk = plan_and_targets(robot, step_length, step_period, (C, 0.0, 0.0, 0.0, 0.0),
+                                REFERENCE_DURATION, multibody=True, foot_roll=False,
+                                motor_safe=True, gait_params=params)
+    except (Infeasible, Unreachable):
+        return float("inf")
+    return target_speed_report(robot, walk.targets.t, walk.targets.ctrl).peak_ratio
+
+
+@functools.lru_cache(maxsize=512)
+def swing_preset(robot_name: str, step_length: float, step_period: float) -> str:
+    """The swing preset of a motor-safe, flat-footed walk of the robot at this speed (see the
+    module docstring): the first of :data:`PRESET_ORDER` within the speed limits, else the
+    plannable one with the lowest peak, else ``"standard"``."""
+    peaks = {}
+    for preset in PRESET_ORDER:
+        peaks[preset] = preset_peak(robot_name, step_length, step_period, preset)
+        if peaks[preset] <= 1.0:
+            return preset
+    best = min(PRESET_ORDER, key=lambda p: (peaks[p], PRESET_ORDER.index(p)))
+    return best if peaks[best] < float("inf") else "standard"
