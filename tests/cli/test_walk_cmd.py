@@ -284,6 +284,7 @@ def test_gait_motor_safe_and_foot_roll_options(capsys):
     assert main(args) == 0
     safe = _strict_json(capsys.readouterr().out)
     assert safe["gait"] == "motor-safe" and safe["foot_roll"] is False
+    assert safe["swing_preset"] == "standard"
     assert safe["height_m"][0] == fixed_height("nao-v5", 0.10, 0.6, 4.0, motor_safe=True)
     assert 0.0 < safe["peak_target_speed_ratio"] <= 1.0  # the rule's speed condition holds
     assert main([*args, "--gait", "motor-safe"]) == 0
@@ -291,11 +292,12 @@ def test_gait_motor_safe_and_foot_roll_options(capsys):
     assert explicit["gait"] == "motor-safe" and explicit["sum_tau2"] == safe["sum_tau2"]
     assert main([*args, "--gait", "quintic"]) == 0
     rep = _strict_json(capsys.readouterr().out)
-    assert rep["gait"] == "quintic"
+    assert rep["gait"] == "quintic" and rep["swing_preset"] is None
     assert rep["height_m"][0] == fixed_height("nao-v5", 0.10, 0.6, 4.0, motor_safe=False)
     assert rep["height_m"][0] != safe["height_m"][0]
     assert main([*args, "--foot-roll", "on"]) == 0
-    assert _strict_json(capsys.readouterr().out)["foot_roll"] is True
+    rolled = _strict_json(capsys.readouterr().out)
+    assert rolled["foot_roll"] is True and rolled["swing_preset"] is None
 
 
 def test_gait_param_option(capsys):

@@ -90,3 +90,55 @@ def test_from_schedule_stops_with_the_last_rows_double_support():
     assert n_own >= n_base
     tl = build_timeline(StepSequence.from_schedule(BASE, [(0.0, 0.1, 0.4, short)], 6.0), 6.0)
     assert tl.zmp.t1[np.isfinite(tl.zmp.t1)].max() <= 6.0 - BASE.stop_hold_duration + 1e-9
+
+
+CRUISE = dataclasses.replace(BASE, swing_ramp=0.3)
+TRAVEL = dataclasses.replace(BASE, zmp_travel_x=0.04)
+
+
+def test_cruise_walk_gait_on_every_step_is_the_walk_gait_bit_for_bit():
+    """Per-segment ramps equal to the walk's scalar ramp give the very same foot motion."""
+    seq = StepSequence.from_schedule(CRUISE, ROWS, 10.0)
+    a = plan_walk(seq, FourierHeight(0.26, 0.0, 0.0, 0.0, 0.0, 0.6), 10.0)
+    seq_b = StepSequence.from_schedule(CRUISE, [(*r, CRUISE) for r in ROWS], 10.0)
+    b = plan_walk(seq_b, FourierHeight(0.26, 0.0, 0.0, 0.0, 0.0, 0.6), 10.0)
+    assert a.timeline.swing_ramps is None and b.timeline.swing_ramps is not None
+    for name in ("left_pos", "right_pos", "zmp", "com_pos"):
+        np.testing.assert_array_equal(getattr(a.samples(), name), getattr(b.samples(), name))
+
+
+def _peak_over_mean(plan, side, f):
+    """Peak horizontal speed of the swing landing on footstep ``f`` over its mean speed."""
+    t = np.linspace(f.t_lift, f.t_land, 4001)
+    v = np.linalg.norm(plan.foot_motion(side, t).vel[:, :2], axis=1)
+    p = plan.foot_motion(side, np.array([f.t_lift, f.t_land])).pos
+    return v.max() / (np.linalg.norm(p[1, :2] - p[0, :2]) / (f.t_land - f.t_lift))
+
+
+def test_a_step_swings_along_its_own_profile():
+    """Quintic swings peak at 1.875 x their mean speed, the cruise ramp 0.3 at 1 / 0.7 x
+    (analytic; 4001 samples per swing resolve the peak to 1e-5)."""
+    seq = StepSequence.from_schedule(BASE, [ROWS[0], (*ROWS[1], CRUISE), ROWS[2]], 10.0)
+    plan = plan_walk(seq, FourierHeight(0.26, 0.0, 0.0, 0.0, 0.0, 0.6), 10.0)
+    walking = plan.footsteps[2:-1]
+    own = [st.gait is CRUISE for st in seq.steps]
+    assert len(walking) == len(own) and any(own) and not all(own)
+    for f, cruise in zip(walking, own, strict=True):
+        assert _peak_over_mean(plan, f.side, f) == pytest.approx(1 / 0.7 if cruise else 1.875,
+                                                                 rel=1e-4)
+
+
+def test_a_step_moves_the_zmp_by_its_own_travel_and_the_reference_stays_continuous():
+    seq = StepSequence.from_schedule(BASE, [ROWS[0], (*ROWS[1], TRAVEL), ROWS[2]], 10.0)
+    tl = build_timeline(seq, 10.0)
+    z = tl.zmp
+    single = np.flatnonzero(z.code != 0)
+    # each single support ZMP segment travels by its step's zmp_travel_x (the closing step: the last's)
+    gaits = [st.params(BASE) for st in seq.steps] + [seq.steps[-1].params(BASE)]
+    assert len(single) == len(gaits)
+    for k, g in zip(single, gaits, strict=True):
+        assert z.p1[k][0] - z.p0[k][0] == pytest.approx(g.zmp_travel_x, abs=1e-12)
+        assert z.p1[k][1] == pytest.approx(z.p0[k][1], abs=1e-12)
+    assert any(g.zmp_travel_x > 0 for g in gaits) and any(g.zmp_travel_x == 0 for g in gaits)
+    # piecewise linear and continuous: each segment starts where the previous one ended
+    np.testing.assert_allclose(z.p0[1:], z.p1[:-1], atol=1e-12)

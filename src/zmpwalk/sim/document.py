@@ -18,7 +18,8 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
     ``"learned"``: given by the model ``model_spec``), ``height_m`` ``[C, b1, b2, a1, a2]``,
     ``foot_roll`` (toe-off and heel-strike used), ``gait_params`` (only when the walk sets
     any, :attr:`~zmpwalk.walking.WalkSpec.gait_params`), ``gait`` (``"motor-safe"``, the default, or ``"quintic"``),
-    every term of ``result`` under its own name, ``files`` (what was written), and
+    ``swing_preset`` (the motor-safe flat-footed walk's swing, :mod:`zmpwalk.walking.swing_choice`;
+    None otherwise), every term of ``result`` under its own name, ``files`` (what was written), and
     ``height_model`` when ``model_spec`` is given, then the physics: ``integrator`` and
     ``substeps`` (physics steps per 5 ms control period; with ``sim_dt_s``,
     :func:`zmpwalk.physics.physics_document`). The physics is the one the episode ran with, or for
@@ -42,6 +43,7 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
         "foot_roll": (spec.foot_roll if spec.foot_roll is not None
                       else foot_roll_default(spec.robot, spec.step_length, spec.step_period)),
         "gait": "motor-safe" if spec.motor_safe else "quintic",
+        "swing_preset": _swing_preset(spec),
         **result.terms,
         "files": files or {},
     }
@@ -52,3 +54,15 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
     report["integrator"] = physics["integrator"]
     report["substeps"] = physics["substeps"]
     return json_safe(report)
+
+
+def _swing_preset(spec) -> str | None:
+    """The walk's swing preset (:func:`zmpwalk.walking.swing_choice.swing_preset`): None for the
+    quintic gait, foot roll, or a walk whose gait parameters set the preset's fields themselves."""
+    from zmpwalk.walking.swing_choice import PRESET_FIELDS, swing_preset
+
+    roll = spec.foot_roll if spec.foot_roll is not None else foot_roll_default(
+        spec.robot, spec.step_length, spec.step_period)
+    if not spec.motor_safe or roll or set(PRESET_FIELDS) <= set(dict(spec.gait_params)):
+        return None
+    return swing_preset(spec.robot, spec.step_length, spec.step_period)

@@ -1,0 +1,76 @@
+"""Swing presets per speed (issue 11): the standard swing where its joint targets stay within the
+motors' speed limits, else the first faster preset that does (or the lowest peak).
+
+The peaks are the planned multi-body walks' (no physics): nao-v5 0.10 m / 0.6 s 0.816 with the
+standard swing; 0.14 m / 0.4 s 1.135 standard, 0.996 fast (docs/grid/README.md).
+"""
+
+from dataclasses import replace
+
+import pytest
+
+from zmpwalk.errors import InvalidParameter
+from zmpwalk.gait import StepSequence, build_timeline
+from zmpwalk.robot import get_robot
+from zmpwalk.walking import robot_gait
+from zmpwalk.walking.gait_setup import own_step_gait
+from zmpwalk.walking.swing_choice import (
+    PRESET_FIELDS,
+    PRESET_ORDER,
+    preset_fields,
+    preset_peak,
+    swing_preset,
+)
+
+V5 = get_robot("nao-v5")
+
+
+def _fields(g):
+    return {f: getattr(g, f) for f in PRESET_FIELDS}
+
+
+def test_within_the_limits_the_standard_swing_is_the_gait_of_before():
+    assert swing_preset("nao-v5", 0.10, 0.6) == "standard"
+    assert preset_peak("nao-v5", 0.10, 0.6, "standard") <= 1.0
+    g = robot_gait(V5, 0.10, 0.6)
+    assert _fields(g) == preset_fields("nao-v5", "standard")
+    assert g == robot_gait(V5, 0.10, 0.6, **preset_fields("nao-v5", "standard"))
+
+
+def test_over_the_limit_the_first_preset_within_it_is_taken():
+    peaks = {p: preset_peak("nao-v5", 0.14, 0.4, p) for p in PRESET_ORDER[:2]}
+    assert peaks["standard"] == pytest.approx(1.135, abs=5e-3)  # the knee, measured
+    assert peaks["fast"] <= 1.0
+    assert swing_preset("nao-v5", 0.14, 0.4) == "fast"
+    assert _fields(robot_gait(V5, 0.14, 0.4)) == preset_fields("nao-v5", "fast")
+
+
+def test_explicit_fields_and_other_gaits_bypass_the_choice():
+    std = preset_fields("nao-v5", "standard")
+    assert _fields(robot_gait(V5, 0.14, 0.4, **std)) == std  # all fields given: no choice
+    quintic = robot_gait(V5, 0.14, 0.4, motor_safe=False)
+    assert quintic.double_support_ratio == std["double_support_ratio"] and quintic.swing_ramp == 0.0
+    rolled = robot_gait(V5, 0.14, 0.4, foot_roll=True)
+    assert rolled.zmp_travel_x == 0.0 and rolled.swing_ramp == std["swing_ramp"]
+
+
+def test_unknown_preset_is_rejected_by_name():
+    with pytest.raises(InvalidParameter, match=r"^swing preset = 'slow'; expected one of "
+                                               r"standard, fast, short, low$"):
+        preset_fields("nao-v5", "slow")
+
+
+def test_a_multi_speed_walk_carries_each_speed_s_swing():
+    walk = robot_gait(V5, 0.10, 0.6)
+    assert own_step_gait(V5, walk, 0.10, 0.8) is None  # the same preset: the walk's gait
+    fast = own_step_gait(V5, walk, 0.14, 0.4)
+    assert _fields(fast) == preset_fields("nao-v5", "fast")
+    seq = StepSequence.from_schedule(walk, [(0.0, 0.10, 0.6), (4.0, 0.14, 0.4, fast)], 10.0)
+    tl = build_timeline(seq, 10.0)
+    sup = tl.support
+    double = [(a, b) for a, b, c in zip(sup.t0, sup.t1, sup.code, strict=True)
+              if c == 0 and 1.3 < a < 9.0 and b - a < 0.2]
+    # each step's double support is its own ratio of its own period (0.1 x 0.6, 0.05 x 0.4)
+    widths = sorted({round(b - a, 9) for a, b in double})
+    assert widths == [pytest.approx(0.02), pytest.approx(0.06)]
+    assert replace(walk, step_length=0.14, step_period=0.4) != fast
