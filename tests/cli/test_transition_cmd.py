@@ -58,9 +58,10 @@ def test_table_is_used(tmp_path, capsys):
      "for a step of each speed"),
     ([*OK, "--at", "4", "--table", "/nonexistent/t.json"], "argument --table: '/nonexistent/t.json': No such file or directory; expected an "
      "existing file"),
-    # a speed no fixed height can walk: the plan cannot be built at all
-    (["--from", "0.06,0.8", "--to", "0.18,0.4", "--at", "4"],
-     "no fixed height between 0.181 and 0.261 m keeps the walk in reach"),
+    # a speed no fixed height can walk: the plan cannot be built at all (0.18 m steps are
+    # plannable since the swing presets; 0.22 m is beyond the stretched leg)
+    (["--from", "0.06,0.8", "--to", "0.22,0.4", "--at", "4"],
+     "left foot target is out of reach by 3.284 mm"),
 ])
 def test_bad_input_exits_2_with_one_line(capsys, args, message):
     rc = main([*BASE, *args])

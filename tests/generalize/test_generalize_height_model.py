@@ -37,9 +37,10 @@ def test_outside_the_region_is_refused_with_the_region(rule):
 
 
 def test_speed_without_a_fixed_height_walk_is_refused():
-    with pytest.raises(OutsideSupport, match=r"^speed \(0\.18 m, 0\.6 s\) has no fixed-height walk "
-                       r"for nao-v5, so no learned height can be predicted there: no fixed height"):
-        hm.rule_height("nao-v5", 0.18, 0.6)
+    with pytest.raises(OutsideSupport, match=r"^speed \(0\.22 m, 0\.6 s\) has no fixed-height walk "
+                       r"for nao-v5, so no learned height can be predicted there: left foot target "
+                       r"is out of reach"):
+        hm.rule_height("nao-v5", 0.22, 0.6)
 
 
 def test_reach_guard_lowers_a_too_high_C_until_the_walk_plans():
@@ -128,16 +129,16 @@ def test_a_prediction_the_scan_guards_never_reaches_the_fine_search(monkeypatch)
     assert lowered == 3 * hm.GUARD_STEP and h[0] == C0 - 3 * hm.GUARD_STEP
 
 
-def test_fine_guard_on_the_real_planner_below_the_margin(monkeypatch):
-    # nao-rcss3d at 0.18 m / 0.6 s with zero amplitudes: C plans only from 240.046 to 240.304 mm
-    # (measured), 0.26 mm, narrower than GUARD_MARGIN, so the scan from 2 mm above the rule
-    # finds nothing; the fine search finds the window's middle (+- 5 um: the edges as measured).
+def test_the_real_planner_s_window_at_nao_rcss3d_0_18_m_0_6_s():
+    # With the standard swing C planned only from 240.046 to 240.304 mm there (0.26 mm, narrower
+    # than GUARD_MARGIN, the case the fine search was written for). Its default swing is now the
+    # "fast" preset (walking.swing_choice), whose window is millimetres wide (plannable from 240.07
+    # mm to beyond 244.27 mm, scanned in 0.2 mm steps): the whole-millimetre scan answers,
+    # unlowered from 2 mm above the rule.
     rule = fixed_height("nao-rcss3d", 0.18, 0.6)
-    with monkeypatch.context() as m:
-        _old_guard(m)
-        with pytest.raises(Unreachable):
-            hm.reach_guard("nao-rcss3d", 0.18, 0.6, [rule + 0.002, 0, 0, 0, 0])
     h, lowered = hm.reach_guard("nao-rcss3d", 0.18, 0.6, [rule + 0.002, 0, 0, 0, 0])
-    assert h[0] == pytest.approx(0.5 * (0.240046 + 0.240304), abs=5e-6)
+    assert lowered == 0.0 and h[0] == rule + 0.002
     assert hm.plannable("nao-rcss3d", 0.18, 0.6, h)
-    assert not hm.plannable("nao-rcss3d", 0.18, 0.6, h + [hm.GUARD_MARGIN, 0, 0, 0, 0])
+    assert hm.plannable("nao-rcss3d", 0.18, 0.6, h - [0.002, 0, 0, 0, 0])  # the rule itself
+    assert not hm.plannable("nao-rcss3d", 0.18, 0.6, h - [0.0025, 0, 0, 0, 0])  # below 240.07 mm
+

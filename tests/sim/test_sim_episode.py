@@ -145,7 +145,7 @@ def test_deterministic_and_thread_independent():
 
 
 def test_failures_become_statuses():
-    res = run_episodes([WalkSpec("nao-v5", 0.18, 0.4),
+    res = run_episodes([WalkSpec("nao-v5", 0.18, 0.4, motor_safe=False),  # quintic: no preset
                         WalkSpec("nao-v5", 0.06, 0.6, height=(0.35, 0, 0, 0, 0), duration=4.0),
                         WalkSpec("nao-v5", 0.06, 0.6, height=(0.25, 0, 0.2, 0, 0), duration=4.0)])
     assert res[0].status == "infeasible" and res[0].message.startswith("no fixed height between")
