@@ -92,6 +92,7 @@ def test_schedule_with_feedback_and_a_segment_gait(capsys):
     rep = json.loads(capsys.readouterr().out)
     assert rc == 0 and rep["status"] == "ok" and rep["fallen"] is False
     assert rep["feedback"] is True and rep["capture_step"] is True and rep["height_rise"] == "step"
+    assert rep["touch_average"] is True and rep["integrator"] == "euler" and rep["substeps"] == 8
     assert rep["gait_options"] == {"foot_roll": None, "motor_safe": True, "gait_params": {},
                                    "segments": [{"t_s": 2.0, "params": {"double_support_ratio": 0.05,
                                                                         "swing_height": 0.01}}]}

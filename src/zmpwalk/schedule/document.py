@@ -19,7 +19,8 @@ def schedule_document(sp: ScheduledPlan, result, files: dict[str, str] | None = 
     empty without a record) and ``files``; with gait options (:class:`ScheduleGait`) also
     ``gait_options`` (``foot_roll``, ``motor_safe``, ``gait_params``, ``segments``), and with
     ``rise="step"`` ``height_rise``. A closed-loop walk's terms
-    carry ``feedback``, ``capture_step`` and the stepping's counts (as ``zmpwalk walk``'s).
+    carry ``feedback``, ``capture_step``, ``touch_average`` and the stepping's counts (as
+    ``zmpwalk walk``'s).
     """
     segments = []
     if result.record is not None:

@@ -426,9 +426,10 @@ def run_schedule(robot: str, commands, duration: float, heights: str = "learned"
     gains = BalanceGains() if capture_step else BalanceGains(step=None)
     models = [model_variant(prepared.sm, mass_scale, friction)] if variant else None
     result = simulate_feedback([prepared], feedback=feedback, gains=gains, pushes=[pushes],
-                               models=models, record=record)[0]
+                               models=models, record=record, touch_average=True)[0]
     if result.status == "ok":
-        if feedback:
+        if feedback:  # what the feedback used, as walk --json reports it
             result.terms["capture_step"] = bool(capture_step)
+            result.terms["touch_average"] = True
         result.terms.update(mass_scale=float(mass_scale), friction=friction)
     return sp, result
