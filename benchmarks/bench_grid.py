@@ -17,12 +17,17 @@ Prints one JSON object: ``cells`` (one row per robot and speed) and ``summary`` 
   limit, before the servo's clip (:func:`zmpwalk.walking.speed.target_speed_report`);
 * ``sum_tau2`` [N^2 m^2], ``zmp_rms_error_m``, ``time_to_fall_s``, ``height_m`` (the fixed height),
   ``rule_height_m`` (the reach rule's);
+* ``swing_preset``: the cell's swing (:mod:`zmpwalk.walking.swing_choice`, as ``zmpwalk walk
+  --json`` reports it; None for the quintic gait, foot roll, or gait parameters that set it);
 * ``status``/``message``: a walk that cannot be planned names the binding limit (reach or the
   joint and its range) instead of a walk's numbers.
 
 Usage: ``python benchmarks/bench_grid.py [--robot nao-v5] [--duration 10] [--nthread 2]
 [--foot-roll auto|on|off] [--gait motor-safe|quintic] [--height fixed|rule] [--feedback on|off]
-[--gait-param NAME=VALUE ...] [--out grid.json]``. Deterministic: the same code gives the same numbers.
+[--gait-param NAME=VALUE ...] [--cells L,T ...] [--out grid.json]``. ``--cells`` walks only those
+cells (re-measuring the cells a change touched; the summary then counts them only,
+``benchmarks/merge_cells.py`` merges them into a full-grid file). Deterministic: the same code
+gives the same numbers.
 """
 
 from __future__ import annotations
@@ -37,6 +42,7 @@ from zmpwalk.atomic import atomic_write_text
 from zmpwalk.errors import ZmpWalkError
 from zmpwalk.robot import ROBOT_NAMES
 from zmpwalk.sim.baseline_height import baseline_height
+from zmpwalk.sim.document import _swing_preset
 from zmpwalk.sim.episode import prepare, simulate
 from zmpwalk.walking import WalkSpec, height_terms
 from zmpwalk.walking.speed import target_speed_report
@@ -51,16 +57,20 @@ def _finite(v):
 
 def grid(robots, duration: float, nthread: int, min_ratio: float, foot_roll: bool | None = None,
          height: str = "fixed", feedback: bool = True, motor_safe: bool = True,
-         gait_params: tuple = ()) -> dict:
+         gait_params: tuple = (), cells=None) -> dict:
+    """``cells``: the (step length, period) pairs to walk (default: all 12 per robot)."""
     rows = []
     for robot in robots:
         prepared, pending = [], []
         for L in STEP_LENGTHS:
             for T in STEP_PERIODS:
+                if cells is not None and (L, T) not in cells:
+                    continue
                 spec = WalkSpec(robot, L, T, duration=duration, foot_roll=foot_roll,
                                 motor_safe=motor_safe, gait_params=gait_params)
                 row = {"robot": robot, "step_length_m": L, "step_period_s": T}
                 try:
+                    row["swing_preset"] = _swing_preset(spec)
                     row["rule_height_m"] = float(height_terms(spec)[0])
                     if height == "fixed":
                         spec = replace(spec, height=(baseline_height(spec, nthread=nthread).height,
@@ -105,15 +115,19 @@ def grid(robots, duration: float, nthread: int, min_ratio: float, foot_roll: boo
     rows.sort(key=lambda x: order[(x["robot"], x["step_length_m"], x["step_period_s"])])
     summary = {}
     for robot in robots:
-        r = [x for x in rows if x["robot"] == robot]
-        summary[robot] = {
-            "walks": sum(x["walks"] for x in r), "cells": len(r),
-            "within_speed_limit": sum(x.get("peak_speed_ratio", math.inf) <= 1.0 for x in r),
-            "max_peak_speed_ratio": max((x["peak_speed_ratio"] for x in r if "peak_speed_ratio" in x),
-                                        default=None),
-        }
+        summary[robot] = summarise([x for x in rows if x["robot"] == robot])
     return {"gait": "motor-safe" if motor_safe else "quintic", "gait_params": dict(gait_params),
             "cells": rows, "summary": summary}
+
+
+def summarise(r: list[dict]) -> dict:
+    """One robot's summary of its rows: cells that walk, within the speed limits, the largest peak."""
+    return {
+        "walks": sum(x["walks"] for x in r), "cells": len(r),
+        "within_speed_limit": sum(x.get("peak_speed_ratio", math.inf) <= 1.0 for x in r),
+        "max_peak_speed_ratio": max((x["peak_speed_ratio"] for x in r if "peak_speed_ratio" in x),
+                                    default=None),
+    }
 
 
 def _gait_params(ap, items) -> tuple:
@@ -146,12 +160,25 @@ def main() -> None:
                     help="balance feedback (on: as zmpwalk walk by default; off: open loop)")
     ap.add_argument("--gait-param", action="append", default=[], metavar="NAME=VALUE",
                     help="replace a gait field in every cell, as zmpwalk walk --gait-param (repeatable)")
+    ap.add_argument("--cells", nargs="+", default=None, metavar="L,T",
+                    help="only these cells, e.g. 0.14,0.4 0.18,0.6 (default: all 12 per robot)")
     ap.add_argument("--out", help="also write the JSON here (atomically)")
     a = ap.parse_args()
+    cells = None
+    for c in a.cells or ():
+        try:
+            L, T = (float(v) for v in c.split(","))
+        except ValueError:
+            ap.error(f"--cells {c!r}: expected L,T (metres, seconds)")
+        match = [(x, y) for x in STEP_LENGTHS for y in STEP_PERIODS
+                 if abs(x - L) < 1e-9 and abs(y - T) < 1e-9]
+        if not match:
+            ap.error(f"--cells {c!r}: not a grid cell; expected L in {STEP_LENGTHS}, T in {STEP_PERIODS}")
+        cells = (cells or set()) | {match[0]}
     t0 = time.perf_counter()
     out = grid(a.robot or list(ROBOT_NAMES), a.duration, a.nthread, a.min_ratio,
                {"auto": None, "on": True, "off": False}[a.foot_roll], a.height, a.feedback == "on",
-               a.gait == "motor-safe", _gait_params(ap, a.gait_param))
+               a.gait == "motor-safe", _gait_params(ap, a.gait_param), cells)
     out["wall_s"] = time.perf_counter() - t0
     text = json.dumps(out, indent=1)
     if a.out:

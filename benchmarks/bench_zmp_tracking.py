@@ -21,10 +21,12 @@ off, ``multibody``: multibody on, ``feedback``: multibody on with feedback), 10 
 Prints one JSON object (also written atomically with ``--out``). Usage::
 
     python benchmarks/bench_zmp_tracking.py [--robots nao-v5 nao-rcss3d] [--out zmp.json]
-        [--mode NAME:field=value,...]... [--nthread 2] [--duration 10]
+        [--mode NAME:field=value,...]... [--nthread 2] [--duration 10] [--cells 0.14,0.4 ...]
 
 ``--mode`` replaces the default modes, e.g. ``--mode open:multibody=off`` ``--mode
-fb:multibody=on,feedback=on`` (values: on/off, true/false, none, numbers); with ``feedback=on``,
+fb:multibody=on,feedback=on`` (values: on/off, true/false, none, numbers); ``--cells L,T ...``
+measures only those cells of the grid (re-measuring the cells a change touched; the summary then
+covers them only, ``benchmarks/merge_cells.py`` merges them into a full-grid file); with ``feedback=on``,
 :class:`~zmpwalk.balance.BalanceGains` fields set the gains, e.g. ``--mode
 old:feedback=on,swing_z=0,swing_level=0,force_diff=0.0005,force_diff_stand=none``. The recorded walks run in one rollout per robot and length over
 ``--nthread`` threads, the rule walk once when it is also the baseline.
@@ -154,11 +156,14 @@ def _planned(robot: str, L: float, T: float, duration: float) -> dict:
             "rms_error_m": list(c.rms_error), "iterations": c.iterations, "converged": c.converged}
 
 
-def run(robots, modes: dict, duration: float, nthread: int) -> dict:
+def run(robots, modes: dict, duration: float, nthread: int, only=None) -> dict:
+    """``only``: the (step length, period) cells to measure (default: the whole grid)."""
     cells, jobs = [], []  # jobs: (cell, mode, kind, height)
     for robot in robots:
         for L in LENGTHS:
             for T in PERIODS:
+                if only is not None and (L, T) not in only:
+                    continue
                 cell = {"robot": robot, "step_length_m": L, "step_period_s": T,
                         "planned": _planned(robot, L, T, duration), "modes": {}}
                 cells.append(cell)
@@ -220,12 +225,27 @@ def main() -> None:
     ap.add_argument("--mode", action="append", type=parse_mode, default=None)
     ap.add_argument("--duration", type=float, default=10.0)
     ap.add_argument("--nthread", type=int, default=2)
+    ap.add_argument("--cells", nargs="+", default=None, metavar="L,T",
+                    help="only these grid cells, e.g. 0.14,0.4 0.18,0.6 (default: all 12)")
     ap.add_argument("--out", default=None)
     args = ap.parse_args()
     modes = dict(args.mode) if args.mode else DEFAULT_MODES
+    only = None
+    if args.cells:
+        only = set()
+        for c in args.cells:
+            try:
+                L, T = (float(v) for v in c.split(","))
+            except ValueError:
+                ap.error(f"--cells {c!r}: expected L,T (metres, seconds)")
+            match = [(a, b) for a in LENGTHS for b in PERIODS if abs(a - L) < 1e-9 and abs(b - T) < 1e-9]
+            if not match:
+                ap.error(f"--cells {c!r}: not a grid cell; expected L in {LENGTHS}, T in {PERIODS}")
+            only.add(match[0])
     t0 = time.perf_counter()
-    res = run(args.robots, modes, args.duration, args.nthread)
+    res = run(args.robots, modes, args.duration, args.nthread, only)
     res = {"benchmark": "zmp_tracking", "modes": modes, "duration_s": args.duration,
+           "cells_measured": None if only is None else sorted(only),
            "wall_s": time.perf_counter() - t0, "load_avg_1min": os.getloadavg()[0],
            "machine": platform.machine(), **res}
     if args.out:
