@@ -10,7 +10,7 @@ was, and recomputes the summary with the benchmark's own function. Kinds:
 * ``pushes``: ``benchmarks/bench_pushes.py`` (per robot: the cell rows, the walkable list, the push
   and model-error tables of each mode; modes, directions and forces must match).
 
-The merged file records what came from where under ``merged_cells`` (the cells replaced, the
+The merged file keeps the first file's indentation and records what came from where under ``merged_cells`` (the cells replaced, the
 re-measured file's ``wall_s``); the top-level ``wall_s`` stays the first file's.
 
 Usage: ``python benchmarks/merge_cells.py {grid,zmp_tracking,pushes} OLD.json NEW.json --out
@@ -63,7 +63,7 @@ def merge_rows(old_rows: list[dict], new_rows: list[dict], robot_order) -> tuple
 
 
 def merge_grid(old: dict, new: dict) -> tuple[dict, list]:
-    if old.get("gait") != new.get("gait") or old.get("gait_params") != new.get("gait_params"):
+    if old.get("gait") != new.get("gait") or old.get("gait_params", {}) != new.get("gait_params", {}):
         raise SystemExit("grid files of different gaits or gait parameters; expected the same")
     robots = list(dict.fromkeys([*old["summary"], *new["summary"]]))
     out = copy.deepcopy(old)
@@ -123,12 +123,15 @@ def main() -> None:
     ap.add_argument("--out", required=True)
     ap.add_argument("--note", default=None, help="what the re-measured cells changed (kept in the file)")
     a = ap.parse_args()
-    old, new = json.loads(Path(a.old).read_text()), json.loads(Path(a.new).read_text())
+    text = Path(a.old).read_text()
+    old, new = json.loads(text), json.loads(Path(a.new).read_text())
+    lines = text.splitlines()
+    indent = len(lines[1]) - len(lines[1].lstrip(" ")) if len(lines) > 1 else 1  # the old file's
     out, replaced = MERGERS[a.kind](old, new)
     out["merged_cells"] = [*old.get("merged_cells", []),
                            {"cells": replaced, "from": Path(a.new).name, "wall_s": new.get("wall_s"),
                             "note": a.note}]
-    atomic_write_text(a.out, json.dumps(json_safe(out), indent=1, allow_nan=False) + "\n")
+    atomic_write_text(a.out, json.dumps(json_safe(out), indent=indent or None, allow_nan=False) + "\n")
     print(json.dumps(json_safe(out["summary"]), indent=1, allow_nan=False))
 
 
