@@ -188,9 +188,9 @@ def test_scheduled_walk_json_plot_video(tmp_path, monkeypatch, capsys):
 @pytest.mark.parametrize(
     "args,pattern",
     [
-        (["walk", "--robot", "nao-v5", "--step-length", "0.18", "--step-period", "0.6",
+        (["walk", "--robot", "nao-v5", "--step-length", "0.20", "--step-period", "0.6",
           "--height", "learned"],
-         r"speed \(0\.18 m, 0\.6 s\) is outside the region the nao-v5 learned heights support; "
+         r"speed \(0\.2 m, 0\.6 s\) is outside the region the nao-v5 learned heights support; "
          r"expected a speed inside " + V5_REGION + "$"),
         ([*SCHED, "0:0.06,0.6; 4:0.1"],
          r"argument --schedule: schedule entry 2 '4:0\.1' is not T:L,P \(time \[s\]: step length "
@@ -201,8 +201,8 @@ def test_scheduled_walk_json_plot_video(tmp_path, monkeypatch, capsys):
         ([*SCHED, "2:0.06,0.6"],
          r"argument --schedule: schedule entry 1 '2:0\.06,0\.6' starts at 2 s; expected the first "
          r"command at 0 s$"),
-        ([*SCHED, "0:0.06,0.6; 4:0.18,0.6"],
-         r"speed \(0\.18 m, 0\.6 s\) is outside the region the nao-v5 learned heights support; "
+        ([*SCHED, "0:0.06,0.6; 4:0.10,0.3"],
+         r"speed \(0\.1 m, 0\.3 s\) is outside the region the nao-v5 learned heights support; "
          r"expected a speed inside " + V5_REGION + "$"),
         ([*SCHED, "0:0.06,0.6; 4:0.1,0.6; 4.5:0.12,0.8"],
          r"the command at 4 s \(0\.1 m, 0\.6 s\) gets 1 step before the command at 4\.5 s; "
