@@ -129,11 +129,14 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
     def mid():
         return 0.5 * (pos["left"] + pos["right"]) + off
 
+    def travel(q):  # half the heel-to-toe travel of the single support whose gait is q
+        return np.array([0.5 * q.zmp_travel_x, 0.0])
+
     def heel_zmp(side, q):  # where the ZMP enters a support foot (behind its point when it travels)
-        return pos[side] + off + inward[side] - np.array([0.5 * q.zmp_travel_x, 0.0])
+        return pos[side] + off + inward[side] - travel(q)
 
     def toe_zmp(side, q):  # where it leaves it (q: the gait of the single support on it)
-        return pos[side] + off + inward[side] + np.array([0.5 * q.zmp_travel_x, 0.0])
+        return pos[side] + off + inward[side] + travel(q)
 
     # the gait of each single support: the walking steps', then the closing step's (the last's)
     ss_gait = [st.params(p) for st in seq.steps] + [seq.steps[-1].params(p)]
@@ -225,6 +228,13 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
             f"expected duration >= {need:g} s"
         )
     zmp = [r for r in zmp if r[1] > r[0]]
+    own = any(st.gait is not None for st in seq.steps)
+
+    def per_row(values):  # a per-swing value on each kept feet row (None: the walk's own)
+        return None if not own else {
+            s: np.array([v for r, v in zip(feet[s], values[s], strict=True) if r[1] > r[0]], float)
+            for s in SIDES}
+
     return Timeline(
         footsteps=tuple(footsteps),
         boundaries=np.asarray(boundaries),
@@ -236,12 +246,8 @@ def build_timeline(seq: StepSequence, duration: float) -> Timeline:
         rolls={s: _rolls([rl for r, rl in zip(feet[s], rolls[s], strict=True) if r[1] > r[0]])
                for s in SIDES},
         params=p,
-        swing_heights=None if all(st.gait is None for st in seq.steps) else {
-            s: np.array([h for r, h in zip(feet[s], apex[s], strict=True) if r[1] > r[0]], float)
-            for s in SIDES},
-        swing_ramps=None if all(st.gait is None for st in seq.steps) else {
-            s: np.array([h for r, h in zip(feet[s], ramps[s], strict=True) if r[1] > r[0]], float)
-            for s in SIDES},
+        swing_heights=per_row(apex),
+        swing_ramps=per_row(ramps),
     )
 
 

@@ -6,6 +6,7 @@ from zmpwalk.jsonsafe import json_safe
 from zmpwalk.physics import physics_document
 from zmpwalk.walking import WalkSpec, height_terms
 from zmpwalk.walking.gait_setup import foot_roll_default
+from zmpwalk.walking.swing_choice import walk_preset
 
 
 def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None,
@@ -29,6 +30,8 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
     """
     physics = physics_document(getattr(result, "integrator", None) or integrator,
                                getattr(result, "sim_dt", None) or sim_dt)
+    roll = (spec.foot_roll if spec.foot_roll is not None
+            else foot_roll_default(spec.robot, spec.step_length, spec.step_period))
     report = {
         "status": result.status,
         "message": result.message,
@@ -40,10 +43,10 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
         "height_rule": ("fixed" if spec.height is None else
                         "given" if model_spec is None else "learned"),
         "height_m": height_terms(spec).tolist(),
-        "foot_roll": (spec.foot_roll if spec.foot_roll is not None
-                      else foot_roll_default(spec.robot, spec.step_length, spec.step_period)),
+        "foot_roll": roll,
         "gait": "motor-safe" if spec.motor_safe else "quintic",
-        "swing_preset": _swing_preset(spec),
+        "swing_preset": walk_preset(spec.robot, spec.step_length, spec.step_period,
+                                    spec.motor_safe, roll, dict(spec.gait_params)),
         **result.terms,
         "files": files or {},
     }
@@ -55,14 +58,3 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
     report["substeps"] = physics["substeps"]
     return json_safe(report)
 
-
-def _swing_preset(spec) -> str | None:
-    """The walk's swing preset (:func:`zmpwalk.walking.swing_choice.swing_preset`): None for the
-    quintic gait, foot roll, or a walk whose gait parameters set the preset's fields themselves."""
-    from zmpwalk.walking.swing_choice import PRESET_FIELDS, swing_preset
-
-    roll = spec.foot_roll if spec.foot_roll is not None else foot_roll_default(
-        spec.robot, spec.step_length, spec.step_period)
-    if not spec.motor_safe or roll or set(PRESET_FIELDS) <= set(dict(spec.gait_params)):
-        return None
-    return swing_preset(spec.robot, spec.step_length, spec.step_period)

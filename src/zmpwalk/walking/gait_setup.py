@@ -7,7 +7,7 @@ from dataclasses import replace
 from zmpwalk.gait import GaitParams
 from zmpwalk.gait.params import STEP_GAIT_FIELDS
 from zmpwalk.robot import Robot
-from zmpwalk.walking.swing_choice import PRESET_FIELDS, preset_fields, swing_preset
+from zmpwalk.walking.swing_choice import preset_fields, walk_preset
 
 #: Swing apex [m] and double-support fraction: the joint speed limits (knee 6.1-6.4 rad/s) bind
 #: in the swing; at 0.06 m / 0.4 s the knee target peaks at 1.30x (rcss3d) / 1.41x (V5) the
@@ -114,11 +114,8 @@ def robot_gait(robot: Robot, step_length: float, step_period: float, foot_roll: 
     )
     if foot_roll is None:
         foot_roll = foot_roll_default(robot, step_length, step_period)
-    swing = {}
-    if motor_safe and not foot_roll and not set(PRESET_FIELDS) <= set(overrides):
-        preset = swing_preset(robot.name, float(step_length), float(step_period))
-        if preset != "standard":
-            swing = preset_fields(robot.name, preset)
+    preset = walk_preset(robot.name, step_length, step_period, motor_safe, foot_roll, overrides)
+    swing = preset_fields(robot.name, preset) if preset not in (None, "standard") else {}
     fields = {**swing, **(FOOT_ROLL if foot_roll else {}), **overrides}
     return replace(gait, **fields) if fields else gait
 

@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import functools
 
-from zmpwalk.errors import Infeasible, Unreachable
+from zmpwalk.errors import Infeasible, InvalidParameter, Unreachable
 
 #: The order in which the presets are tried.
 PRESET_ORDER = ("standard", "fast", "short", "low")
@@ -55,8 +55,6 @@ def preset_fields(robot_name: str, preset: str) -> dict[str, float]:
     if preset == "low":
         return {"swing_height": 0.008, "double_support_ratio": 0.05, "swing_ramp": 0.1,
                 "zmp_travel_x": 0.04}
-    from zmpwalk.errors import InvalidParameter
-
     raise InvalidParameter(f"swing preset = {preset!r}; expected one of {', '.join(PRESET_ORDER)}")
 
 
@@ -98,3 +96,12 @@ def swing_preset(robot_name: str, step_length: float, step_period: float) -> str
             return preset
     best = min(PRESET_ORDER, key=lambda p: (peaks[p], PRESET_ORDER.index(p)))
     return best if peaks[best] < float("inf") else "standard"
+
+
+def walk_preset(robot_name: str, step_length: float, step_period: float, motor_safe: bool,
+                foot_roll: bool, overrides=()) -> str | None:
+    """The preset a walk takes, or None where the choice does not apply: the quintic gait, foot
+    roll, or gait overrides (names) that set every one of :data:`PRESET_FIELDS` themselves."""
+    if not motor_safe or foot_roll or set(PRESET_FIELDS) <= set(overrides):
+        return None
+    return swing_preset(robot_name, float(step_length), float(step_period))
