@@ -42,10 +42,11 @@ from zmpwalk.atomic import atomic_write_text
 from zmpwalk.errors import ZmpWalkError
 from zmpwalk.robot import ROBOT_NAMES
 from zmpwalk.sim.baseline_height import baseline_height
-from zmpwalk.sim.document import _swing_preset
 from zmpwalk.sim.episode import prepare, simulate
 from zmpwalk.walking import WalkSpec, height_terms
+from zmpwalk.walking.gait_setup import foot_roll_default
 from zmpwalk.walking.speed import target_speed_report
+from zmpwalk.walking.swing_choice import walk_preset
 
 STEP_LENGTHS = (0.06, 0.10, 0.14, 0.18)
 STEP_PERIODS = (0.4, 0.6, 0.8)
@@ -70,7 +71,9 @@ def grid(robots, duration: float, nthread: int, min_ratio: float, foot_roll: boo
                                 motor_safe=motor_safe, gait_params=gait_params)
                 row = {"robot": robot, "step_length_m": L, "step_period_s": T}
                 try:
-                    row["swing_preset"] = _swing_preset(spec)
+                    roll = foot_roll if foot_roll is not None else foot_roll_default(robot, L, T)
+                    row["swing_preset"] = walk_preset(robot, L, T, motor_safe, roll,
+                                                      dict(gait_params))
                     row["rule_height_m"] = float(height_terms(spec)[0])
                     if height == "fixed":
                         spec = replace(spec, height=(baseline_height(spec, nthread=nthread).height,
