@@ -46,11 +46,14 @@ def _ratio(w_i, w_0):
 
 
 @njit(cache=True)
-def rhs(s, p, prm, out):
+def rhs(s, p, prm, out, lg=1.0):
     """Write ``ds/dt`` into ``out`` for teaching value ``p`` [u] and constants ``prm``
-    (:class:`~zmpwalk.cpg.params.KernelParams`); return ``F = p - Q`` [u]."""
+    (:class:`~zmpwalk.cpg.params.KernelParams`); return ``F = p - Q`` [u]. ``lg`` [-] scales
+    every learning rule and the coupling (``eps, eta, eta_bias, tau`` and the phase-difference
+    rule ``dphi``: a programme's pause; 1.0: unchanged bit for bit)."""
     n = (s.shape[0] - 1) // 5
-    gamma, mu, eps, eta, eta_b, tau = prm.gamma, prm.mu, prm.eps, prm.eta, prm.eta_bias, prm.tau
+    gamma, mu = prm.gamma, prm.mu
+    eps, eta, eta_b, tau = lg * prm.eps, lg * prm.eta, lg * prm.eta_bias, lg * prm.tau
     q = s[5 * n]
     for i in range(n):
         q += s[3 * n + i] * s[i]
@@ -73,22 +76,45 @@ def rhs(s, p, prm, out):
         # the min_omega clamp; omega_gain 1.0 leaves dw bit for bit
         out[2 * n + i] = dw * prm.omega_gain if (w > prm.min_omega or dw > 0.0) else 0.0
         out[3 * n + i] = eta * x * f
-        out[4 * n + i] = dphi
+        out[4 * n + i] = lg * dphi
     out[5 * n] = eta_b * f
     return f
 
 
 @njit(cache=True)
-def output_derivs(s, p, pd, prm, ds):
+def add_program(s, sp, delta, out):
+    """Add the programming drive to ``out = ds/dt`` (in place): ``sp`` [1/s] is the rate
+    ``s'(t)`` of the programme's quintic, ``delta`` (4 N + 1,) ``[dtheta (N) [rad], domega (N)
+    [rad/s], dalpha (N) [u], dphi (N) [rad], dalpha_bias [u]]`` the total moves. Oscillator i
+    turns by ``sp dtheta_i`` on top of ``omega_i`` (``dx -= sp dtheta y``, ``dy += sp dtheta x``);
+    omega, alpha, phi and alpha_bias move by ``sp`` times their delta. With ``sp = 0`` every
+    term is an exact zero, so ``out`` is unchanged bit for bit."""
+    n = (s.shape[0] - 1) // 5
+    for i in range(n):
+        turn = sp * delta[i]
+        out[i] -= turn * s[n + i]
+        out[n + i] += turn * s[i]
+        out[2 * n + i] += sp * delta[n + i]
+        out[3 * n + i] += sp * delta[2 * n + i]
+        out[4 * n + i] += sp * delta[3 * n + i]
+    out[5 * n] += sp * delta[4 * n]
+
+
+@njit(cache=True)
+def output_derivs(s, p, pd, prm, ds, sp, spp, delta, lg, dlg):
     """Return ``(Q, dQ/dt, d2Q/dt2)`` [u, u/s, u/s^2] analytically from the ODE.
 
-    ``pd`` is ``dP/dt`` [u/s]; ``ds`` is scratch of the state's shape. Exact wherever the
-    right-hand side is smooth (not at a jump of P, nor when R_0 wraps while omega_i/omega_0 is
-    not an integer).
+    ``pd`` is ``dP/dt`` [u/s]; ``ds`` is scratch of the state's shape; ``sp``, ``spp``
+    [1/s, 1/s^2] are the programme's ``s'``, ``s''``, ``delta`` its moves
+    (:func:`add_program`; zeros: no programme) and ``lg``, ``dlg`` [-, 1/s] the learning gain
+    of :func:`rhs` and its rate. Exact wherever the right-hand side is smooth (not at a jump of
+    P, nor when R_0 wraps while omega_i/omega_0 is not an integer).
     """
     n = (s.shape[0] - 1) // 5
-    gamma, mu, eps, eta, eta_b, tau = prm.gamma, prm.mu, prm.eps, prm.eta, prm.eta_bias, prm.tau
-    f = rhs(s, p, prm, ds)
+    gamma, mu = prm.gamma, prm.mu
+    eps, eta, eta_b, tau = lg * prm.eps, lg * prm.eta, lg * prm.eta_bias, lg * prm.tau
+    f = rhs(s, p, prm, ds, lg)
+    add_program(s, sp, delta, ds)
     q = p - f
     qd = ds[5 * n]
     for i in range(n):
@@ -99,21 +125,23 @@ def output_derivs(s, p, pd, prm, ds):
     r0_phase = math.atan2(x0, -y0)
     r0_rate = (x0 * ds[n] - y0 * ds[0]) / r20 if r20 > R_FLOOR * R_FLOOR else 0.0
     w0, dw0 = s[2 * n], ds[2 * n]
-    qdd = eta_b * fd
+    qdd = eta_b * fd + spp * delta[4 * n] + dlg * prm.eta_bias * f
     for i in range(n):
         x, y, w, a = s[i], s[n + i], s[2 * n + i], s[3 * n + i]
         dx, dy, dw, da = ds[i], ds[n + i], ds[2 * n + i], ds[3 * n + i]
         r2 = x * x + y * y
         r2d = 2.0 * (x * dx + y * dy)
         ddx = gamma * (mu - r2) * dx - gamma * r2d * x - dw * y - w * dy + eps * fd
+        ddx += dlg * prm.eps * f
         if i > 0 and abs(w0) > 1e-12:
             ri_rate = (x * dy - y * dx) / r2 if r2 > R_FLOOR * R_FLOOR else 0.0
             ratio = w / w0
             ratio_d = (dw * w0 - w * dw0) / (w0 * w0)
             arg = ratio * r0_phase - math.atan2(x, -y) - s[4 * n + i]
             arg_d = ratio_d * r0_phase + ratio * r0_rate - ri_rate - ds[4 * n + i]
-            ddx += tau * math.cos(arg) * arg_d
-        dda = eta * (dx * f + x * fd)
+            ddx += tau * math.cos(arg) * arg_d + dlg * prm.tau * math.sin(arg)
+        ddx -= spp * delta[i] * y + sp * delta[i] * dy
+        dda = eta * (dx * f + x * fd) + spp * delta[2 * n + i] + dlg * prm.eta * x * f
         qdd += dda * x + 2.0 * da * dx + a * ddx
     return q, qd, qdd
 
@@ -135,33 +163,45 @@ def _check(s, prm):
 
 
 @njit(cache=True)
-def integrate(s0, h, p_half, pd_full, prm, z, zd, zdd):
+def integrate(s0, h, p_half, pd_full, prm, z, zd, zdd, sp_half, spp_full, lg_half, dlg_full,
+              delta):
     """RK4 over ``n = len(pd_full) - 1`` steps of ``h`` [s], in place on ``s0``.
 
     ``p_half`` (2 n + 1,) holds P at ``t0 + k h / 2``; ``pd_full`` (n + 1,) holds dP/dt at
-    ``t0 + k h``. Writes Q, dQ/dt, d2Q/dt2 at the n + 1 full steps into ``z, zd, zdd``.
+    ``t0 + k h``; ``sp_half`` (2 n + 1,) and ``spp_full`` (n + 1,) the programme's ``s'`` and
+    ``s''`` on the same grids, ``lg_half`` (2 n + 1,) and ``dlg_full`` (n + 1,) the learning
+    gain and its rate (:func:`rhs`; ones and zeros: none) and ``delta`` the programme's moves
+    (:func:`add_program`; all zeros: none).
+    Writes Q, dQ/dt, d2Q/dt2 at the n + 1 full steps into ``z, zd, zdd``.
     Returns ``(status, k)``: status OK, or NON_FINITE / EXPLODED first seen after step ``k``.
     """
     m = s0.shape[0]
     n = pd_full.shape[0] - 1
     k1, k2, k3, k4 = np.empty(m), np.empty(m), np.empty(m), np.empty(m)
     tmp = np.empty(m)
-    z[0], zd[0], zdd[0] = output_derivs(s0, p_half[0], pd_full[0], prm, tmp)
+    z[0], zd[0], zdd[0] = output_derivs(s0, p_half[0], pd_full[0], prm, tmp, sp_half[0],
+                                        spp_full[0], delta, lg_half[0], dlg_full[0])
     for k in range(n):
-        rhs(s0, p_half[2 * k], prm, k1)
+        rhs(s0, p_half[2 * k], prm, k1, lg_half[2 * k])
+        add_program(s0, sp_half[2 * k], delta, k1)
         for j in range(m):
             tmp[j] = s0[j] + 0.5 * h * k1[j]
-        rhs(tmp, p_half[2 * k + 1], prm, k2)
+        rhs(tmp, p_half[2 * k + 1], prm, k2, lg_half[2 * k + 1])
+        add_program(tmp, sp_half[2 * k + 1], delta, k2)
         for j in range(m):
             tmp[j] = s0[j] + 0.5 * h * k2[j]
-        rhs(tmp, p_half[2 * k + 1], prm, k3)
+        rhs(tmp, p_half[2 * k + 1], prm, k3, lg_half[2 * k + 1])
+        add_program(tmp, sp_half[2 * k + 1], delta, k3)
         for j in range(m):
             tmp[j] = s0[j] + h * k3[j]
-        rhs(tmp, p_half[2 * k + 2], prm, k4)
+        rhs(tmp, p_half[2 * k + 2], prm, k4, lg_half[2 * k + 2])
+        add_program(tmp, sp_half[2 * k + 2], delta, k4)
         for j in range(m):
             s0[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
         status = _check(s0, prm)
         if status != OK:
             return status, k + 1
-        z[k + 1], zd[k + 1], zdd[k + 1] = output_derivs(s0, p_half[2 * k + 2], pd_full[k + 1], prm, tmp)
+        z[k + 1], zd[k + 1], zdd[k + 1] = output_derivs(
+            s0, p_half[2 * k + 2], pd_full[k + 1], prm, tmp, sp_half[2 * k + 2],
+            spp_full[k + 1], delta, lg_half[2 * k + 2], dlg_full[k + 1])
     return OK, n

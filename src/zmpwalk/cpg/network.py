@@ -163,16 +163,63 @@ class Trajectory:
         return self.p - self.z
 
 
+#: Share of a programming window over which the learning gains fade out (at its start) and back
+#: in (at its end) [-] (:meth:`Programme.learning_gain`). The fades trade smoothness against
+#: accuracy: the learning still acts in them. Measured, largest output error after the window in
+#: six seeded 0.8 s -> 0.4 s changes (tests/cpg/test_programming.py) and the paper's change's
+#: planned peak |zdd| (10 trials, nao-v5 | nao-rcss3d): 0.1: 0.67 mm, 5.19 | 6.19 m/s^2;
+#: 0.15: 0.90 mm, 5.23 | 4.27; 0.2: 1.11 mm, 5.27 | 3.80; 0.25: 1.31 mm, 5.31 | 3.80.
+PAUSE_RAMP = 0.15
+
+
+@dataclasses.dataclass(frozen=True)
+class Programme:
+    """A programming drive of the network over ``[t_start, t_start + duration]`` [s]: the
+    state moves by ``delta`` along the quintic ``s(u) = 10 u^3 - 15 u^4 + 6 u^5``,
+    ``u = (t - t_start) / duration`` (:func:`zmpwalk.cpg._kernels.add_program`; ``delta``
+    ``(4 N + 1,)``: oscillator turns [rad], then omega [rad/s], alpha [u], phi [rad] and
+    alpha_bias [u] moves). ``s'`` and ``s''`` vanish at both ends, so the output and its first
+    two derivatives stay continuous where the drive starts and stops."""
+
+    t_start: float
+    duration: float
+    delta: np.ndarray
+
+    def rates(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(s'(t), s''(t))`` [1/s, 1/s^2]; 0 outside the window."""
+        d = self.duration
+        u = (np.asarray(t, float) - self.t_start) / d
+        inside = (u > 0.0) & (u < 1.0)
+        u = np.clip(u, 0.0, 1.0)
+        sp = np.where(inside, 30.0 * u**2 * (1.0 - u) ** 2 / d, 0.0)
+        spp = np.where(inside, 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / d**2, 0.0)
+        return sp, spp
+
+    def learning_gain(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(g(t), g'(t))`` [-, 1/s]: the factor on the learning and coupling gains, 1 outside
+        the window, 0 inside but for a quintic smoothstep down over the first and up over the
+        last :data:`PAUSE_RAMP` of it (so the output's acceleration stays continuous:
+        an abrupt pause would step its velocity by ``eta_bias F + sum eta x_i F x_i``)."""
+        d, r = self.duration, PAUSE_RAMP
+        u = np.clip((np.asarray(t, float) - self.t_start) / d, 0.0, 1.0)
+        v = np.clip(np.minimum(u, 1.0 - u) / r, 0.0, 1.0)
+        b = v**3 * (10.0 - 15.0 * v + 6.0 * v**2)
+        db = 30.0 * v**2 * (1.0 - v) ** 2 / (r * d) * np.where(u < 0.5, 1.0, -1.0)
+        db = np.where((v > 0.0) & (v < 1.0), db, 0.0)
+        return 1.0 - b, -db
+
+
 def integrate(
     state: CpgState, signal: Any, duration: float, params: HopfParams | None = None,
-    *, adapt_frequency: bool = True,
+    *, adapt_frequency: bool = True, programme: Programme | None = None,
 ) -> Trajectory:
     """Integrate the network for ``duration`` [s] while teaching ``signal``.
 
     Fixed RK4 steps of ``params.step``; a last shorter step lands exactly on
     ``state.t + duration``. The teaching signal is sampled at every half step. With
     ``adapt_frequency=False`` the intrinsic frequencies are held (``domega = 0``); everything
-    else (amplitudes, offset, phases, coupling) learns as usual.
+    else (amplitudes, offset, phases, coupling) learns as usual. ``programme`` adds its drive
+    (:class:`Programme`) on top of the learning dynamics.
 
     Raises:
         CpgDiverged: the state became non-finite or exceeded the guards; names time and state.
@@ -184,19 +231,36 @@ def integrate(
     rest = duration - n * h
     prm = params.kernel_params(adapt_frequency=adapt_frequency)
     s = np.array(state.vector)
+    n_delta = 4 * state.n + 1
+    if programme is not None and programme.delta.shape != (n_delta,):
+        raise InvalidParameter(f"programme delta has shape {programme.delta.shape}; expected "
+                               f"({n_delta},) for {state.n} oscillators")
+    delta = np.zeros(n_delta) if programme is None else np.asarray(programme.delta, float)
+
+    def rates(t):
+        if programme is None:
+            return np.zeros(t.shape), np.zeros(t.shape), np.ones(t.shape), np.zeros(t.shape)
+        return (*programme.rates(t), *programme.learning_gain(t))
+
     t_full = state.t + h * np.arange(n + 1)
-    p_half, _ = sample(signal, state.t + 0.5 * h * np.arange(2 * n + 1))
+    t_half = state.t + 0.5 * h * np.arange(2 * n + 1)
+    p_half, _ = sample(signal, t_half)
     _, pd = sample(signal, t_full)
+    rh, rf = rates(t_half), rates(t_full)
     z, zd, zdd = np.empty(n + 1), np.empty(n + 1), np.empty(n + 1)
-    status, k = _kernels.integrate(s, h, p_half, pd, prm, z, zd, zdd)
+    status, k = _kernels.integrate(s, h, p_half, pd, prm, z, zd, zdd, rh[0], rf[1], rh[2],
+                                   rf[3], delta)
     _raise_if_bad(status, state.t + k * h, s)
     p_full = p_half[::2]
     if rest > 1e-12:
         t_end = state.t + duration
-        ph, _ = sample(signal, np.array([t_full[-1], t_full[-1] + 0.5 * rest, t_end]))
+        t3 = np.array([t_full[-1], t_full[-1] + 0.5 * rest, t_end])
+        ph, _ = sample(signal, t3)
         _, pde = sample(signal, np.array([t_full[-1], t_end]))
         z2, zd2, zdd2 = np.empty(2), np.empty(2), np.empty(2)
-        status, _ = _kernels.integrate(s, rest, ph, pde, prm, z2, zd2, zdd2)
+        rh, rf = rates(t3), rates(t3[::2])
+        status, _ = _kernels.integrate(s, rest, ph, pde, prm, z2, zd2, zdd2, rh[0], rf[1],
+                                       rh[2], rf[3], delta)
         _raise_if_bad(status, t_end, s)
         t_full = np.append(t_full, t_end)
         p_full = np.append(p_full, ph[-1])
