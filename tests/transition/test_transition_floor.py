@@ -4,8 +4,9 @@ Tolerances: the guard is a closed-form C2 smooth maximum, so its derivatives mat
 differences of its own output to the differencing error (1e-6 relative at the step used) and it
 equals the source exactly above the corner. The paper-change case uses the learned nao-v5 heights
 of the 00:26 regeneration (written out so that a new table does not move the test): without the
-floor the CPG's plan leaves LAnklePitch's range (measured -1.2434 rad < -1.18944, sample 1060;
-its z runs 7.4 mm below the lowest height of either table series), with it the IK stays in range.
+floor (and without the programme of zmpwalk.cpg.programming) the CPG's plan leaves LAnklePitch's
+range (measured -1.2434 rad < -1.18944, sample 1060; its z runs 7.4 mm below the lowest height of
+either table series), with either the IK stays in range.
 """
 
 import numpy as np
@@ -51,21 +52,26 @@ TABLE = {(0.1, 0.8): [0.265766, 0.000260, -0.007210, 0.000710, 0.000750],
 
 
 @pytest.mark.parametrize("floor", [False, True])
-def test_paper_change_stays_in_the_ankle_range_only_with_the_floor(floor):
+@pytest.mark.parametrize("program", [False, True])
+def test_paper_change_stays_in_the_ankle_range_with_the_floor_or_the_programme(floor, program):
+    # Without either, the CPG's plan leaves the ankle's range (above); the floor alone holds z
+    # at the lowest table point; programmed (zmpwalk.cpg.programming) the CPG reaches the new
+    # speed's height within the first new step and stays within 1 mm of the lowest point
+    # without the floor (measured 0.9 mm below it).
     from zmpwalk.sim.episode import prepare_plan
     from zmpwalk.walking import WalkSpec
 
     spec = TransitionSpec("nao-v5", (0.10, 0.8), (0.14, 0.4), at=4.0, trials=1, table=TABLE,
-                          cpg_floor=floor)
+                          cpg_floor=floor, cpg_program=program)
     tp = plan_trial(spec, "cpg", 0, Perturbation(switch_jitter=0.027))
     z = tp.plan.samples().com_pos[:, 2]
     low = fourier_floor(*tp.heights)
     assert low == pytest.approx(0.22997, abs=5e-5)
     wspec = WalkSpec("nao-v5", 0.14, 0.4, duration=10.0)
-    if not floor:
+    if not floor and not program:
         assert z.min() < low - 0.004  # measured 7.4 mm below
         with pytest.raises(Unreachable, match="AnklePitch"):
             prepare_plan(wspec, tp.plan)
-    else:
-        assert z.min() >= low - 1e-9
-        prepare_plan(wspec, tp.plan)  # raises if out of reach or range
+        return
+    assert z.min() >= low - (1e-9 if floor else 1.5e-3)
+    prepare_plan(wspec, tp.plan)  # raises if out of reach or range

@@ -64,6 +64,10 @@ def register(subparsers) -> None:
     p.add_argument("--cpg-floor", choices=("on", "off"), default="on",
                    help="keep the CPG's height at or above the lowest point of either speed's "
                    "Fourier height (default on; off: the raw CPG output; abrupt/latched unchanged)")
+    p.add_argument("--cpg-program", choices=("on", "off"), default="on",
+                   help="program the CPG with the new speed's learned pattern over the first "
+                   "new step (default on; off: only re-seed its frequencies and let it re-learn "
+                   "the shape online; abrupt/latched unchanged)")
     p.add_argument("--json", action="store_true", help="print the full result as JSON")
     p.add_argument("--plot", default=None, type=output_file, metavar="PATH",
                    help="PNG figure to write (trial 0)")
@@ -82,7 +86,8 @@ def run(args: argparse.Namespace) -> int:
     table, _ = load_table(args.table, args.robot)
     spec = TransitionSpec(args.robot, args.before, args.after, args.at, trials=args.trials,
                           duration=args.duration, seed=args.seed, table=table,
-                          feedback=args.feedback == "on", cpg_floor=args.cpg_floor == "on")
+                          feedback=args.feedback == "on", cpg_floor=args.cpg_floor == "on",
+                          cpg_program=args.cpg_program == "on")
     result = run_transition(spec, nthread=args.threads, progress=None if not args.quiet else False)
     if args.plot:
         from zmpwalk.transition.figure import save_transition_plot

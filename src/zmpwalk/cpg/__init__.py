@@ -17,6 +17,7 @@ from zmpwalk.cpg.modulation import CpgHeightSource, CpgModulator, command_change
 from zmpwalk.cpg.network import (
     CpgDiverged,
     CpgState,
+    Programme,
     Trajectory,
     initial_state,
     initial_state_for,
@@ -24,6 +25,7 @@ from zmpwalk.cpg.network import (
     phase,
 )
 from zmpwalk.cpg.params import HopfParams
+from zmpwalk.cpg.programming import StoredPattern
 from zmpwalk.cpg.teaching import FourierSignal, TeachingSchedule, sample
 
 __all__ = [
@@ -34,6 +36,8 @@ __all__ = [
     "FourierSignal",
     "HopfParams",
     "LearnResult",
+    "Programme",
+    "StoredPattern",
     "TeachingSchedule",
     "Trajectory",
     "command_change",

@@ -51,13 +51,22 @@ from typing import Any
 
 import numpy as np
 
-from zmpwalk.cpg.network import CpgState, integrate
+from zmpwalk.cpg.network import CpgState, Programme, integrate
 from zmpwalk.cpg.params import HopfParams
+from zmpwalk.cpg.programming import StoredPattern, programme_delta
 from zmpwalk.cpg.teaching import TeachingSchedule
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.validate import check_finite, check_range
 
 _T_TOL = 1e-9
+
+#: Length of the programming window of :func:`command_change`, as a share of the new step
+#: period [-]. Measured on the paper's change (10 trials, shipped tables, planned), peak
+#: |zdd| [m/s^2] of the plan nao-v5 | nao-rcss3d: 0.5 (0.2 s): 8.25 | 4.46; 0.75: 5.30 | 3.78;
+#: 1.0: 6/10 nao-v5 trials out of RAnklePitch's range (the output up to 7.5 mm above the new
+#: height in the window). Without programming (the frequency re-seed alone): 4.83 | 5.2, and
+#: 3/10 nao-v5 trials out of LAnklePitch's range 0.8 s into the new steps.
+PROGRAMME_SHARE = 0.75
 
 
 class CpgModulator:
@@ -85,6 +94,8 @@ class CpgModulator:
         self.schedule = TeachingSchedule((state.t,), (signal,), blend_duration)
         self._retunes: tuple[tuple[float, float], ...] = ()
         self._holds: tuple[tuple[float, float], ...] = ()
+        self._programmes: tuple[tuple[float, float, StoredPattern], ...] = ()
+        self._deltas: dict[float, np.ndarray] = {}
         traj = integrate(state, signal, 0.0, self.params)
         self._hist = [np.array([[state.t, traj.z[0], traj.zd[0], traj.zdd[0]]])]
 
@@ -109,13 +120,20 @@ class CpgModulator:
         return self._retunes
 
     @property
+    def programmes(self) -> tuple[tuple[float, float, StoredPattern], ...]:
+        """Programming windows ``((t_start [s], duration [s], pattern), ...)``, executed ones
+        included (:mod:`zmpwalk.cpg.programming`)."""
+        return self._programmes
+
+    @property
     def holds(self) -> tuple[tuple[float, float], ...]:
         """Intervals ``((t_start, t_end) [s], ...)`` with the frequency adaptation off."""
         return self._holds
 
     def command(self, signal: Any, t_switch: float | None = None, *,
                 retune: float | None = None, retune_duration: float = 0.0,
-                hold_frequency: float = 0.0) -> None:
+                hold_frequency: float = 0.0, programme: StoredPattern | None = None,
+                programme_duration: float = 0.0) -> None:
         """Teach ``signal`` from ``t_switch`` [s] on (default: now); replaces later commands
         (and their re-seeds).
 
@@ -132,11 +150,16 @@ class CpgModulator:
                 still scales the frequencies) for this long from ``t_switch`` [s]; ``math.inf``:
                 until the next command (module docstring: while the teaching signal is a
                 transient, not a periodic signal). 0: adapt throughout.
+            programme: program the network with this stored pattern (the new signal's learned
+                network) over ``programme_duration`` [s] from ``t_switch``
+                (:mod:`zmpwalk.cpg.programming`; learning paused in the window). Use it
+                without ``retune``: the programme moves the frequencies itself.
 
         Raises:
             InvalidParameter: ``t_switch`` is before the current state time, ``retune`` is
                 not in (0, 10] or would put a frequency above ``params.max_omega``, or
-                ``retune_duration`` or ``hold_frequency`` < 0.
+                ``retune_duration`` or ``hold_frequency`` < 0, or ``programme`` comes with
+                ``retune`` or with a ``programme_duration`` not > 0.
         """
         t_switch = self.t if t_switch is None else check_finite("t_switch", t_switch, "s")
         if t_switch < self.t - _T_TOL:
@@ -156,6 +179,17 @@ class CpgModulator:
                     f"{self.params.max_omega:g} rad/s")
             kept = (*kept, *_ramp(t_switch, k, d, self.params.step))
         self._retunes = kept
+        progs = tuple(pr for pr in self._programmes if pr[0] < t_switch - _T_TOL)
+        if programme is not None:
+            if retune is not None and retune != 1.0:
+                raise InvalidParameter(
+                    f"retune = {retune:g} with a programme; expected None (the programme moves "
+                    "the frequencies)")
+            pd = check_range("programme_duration", programme_duration, 0.0, None, "s",
+                             lo_open=True)
+            progs = (*progs, (t_switch, pd, programme))
+        self._programmes = progs
+        self._deltas = {a: v for a, v in self._deltas.items() if a < t_switch - _T_TOL}
         holds = tuple((a, min(b, t_switch)) for a, b in self._holds if a < t_switch - _T_TOL)
         self._holds = (*holds, (t_switch, t_switch + hold)) if hold > 0.0 else holds
         self.schedule = self.schedule.then(t_switch, signal)
@@ -212,7 +246,8 @@ class CpgModulator:
         frequency adaptation off). Returns the state and rows (t, z, zd, zdd)."""
         retune_at = {tk: f for tk, f in self._retunes}
         ends = [tk for hold in self._holds for tk in hold if math.isfinite(tk)]
-        cuts = sorted({tk for tk in (*self.schedule.breakpoints, *retune_at, *ends)
+        windows = [tk for a, d, _ in self._programmes for tk in (a, a + d)]
+        cuts = sorted({tk for tk in (*self.schedule.breakpoints, *retune_at, *ends, *windows)
                        if state.t + _T_TOL < tk < t_target - _T_TOL})
         rows = []
         for t_b in [*cuts, t_target]:
@@ -220,11 +255,26 @@ class CpgModulator:
             if t_b - state.t <= _T_TOL:
                 continue
             held = any(a - _T_TOL <= state.t < b - _T_TOL for a, b in self._holds)
-            traj = integrate(state, self.schedule, t_b - state.t, self.params,
-                             adapt_frequency=not held)
+            prog = self._programme_at(state)
+            traj = integrate(state, self.schedule, t_b - state.t,
+                             self.params, adapt_frequency=not held, programme=prog)
             rows.append(np.column_stack([traj.t, traj.z, traj.zd, traj.zdd])[(1 if rows else 0):])
             state = traj.state
         return state, (np.concatenate(rows) if rows else None)
+
+    def _programme_at(self, state: CpgState) -> Programme | None:
+        """The drive of the programming window ``state`` is in, or None. Its moves are taken
+        from the first state that reaches the window's start (the real state or a planner's
+        copy of it: the same trajectory) and kept, so every later segment uses the same."""
+        for a, d, pattern in self._programmes:
+            if a - _T_TOL <= state.t < a + d - _T_TOL:
+                if a not in self._deltas:
+                    if abs(state.t - a) > _T_TOL:  # pragma: no cover - windows start on cuts
+                        raise RuntimeError(f"programme at {a:g} s entered at {state.t:g} s")
+                    self._deltas[a] = programme_delta(state, pattern.at(a, self.params),
+                                                      pattern.at(a + d, self.params))
+                return Programme(a, d, self._deltas[a])
+        return None
 
     def _prune(self) -> None:
         hist = np.concatenate(self._hist)
@@ -254,14 +304,18 @@ class CpgHeightSource:
 
 
 def command_change(cpg: CpgModulator, before: Any, after: Any,
-                   t_command: float, t_boundary: float, *, retune: bool = True) -> None:
+                   t_command: float, t_boundary: float, *, retune: bool = True,
+                   programme: StoredPattern | None = None) -> None:
     """Command ``cpg`` (running ``before``, a Fourier height with ``C`` and ``period``) to
     ``after`` in two parts (the speed-change experiment's, see
     :func:`zmpwalk.transition.cpg_source`): ``before``'s shape at ``after``'s C from
     ``t_command`` [s] with the frequencies held (module docstring), then ``after`` from
     ``t_boundary`` [s] with the frequencies re-seeded by ``before.period / after.period`` over
-    the blend, so the re-seed scales the frequencies locked onto before the command. Later
-    commands of ``cpg`` are replaced, so a schedule is commanded in time order.
+    the blend, so the re-seed scales the frequencies locked onto before the command; with
+    ``programme`` (``after``'s stored pattern, :mod:`zmpwalk.cpg.programming`) the network is
+    instead programmed with it over :data:`PROGRAMME_SHARE` of the first new step (the
+    frequencies held meanwhile). Later commands of ``cpg`` are replaced, so a
+    schedule is commanded in time order.
 
     Raises:
         InvalidParameter: ``t_boundary`` before ``t_command``, or either in the CPG's past.
@@ -274,6 +328,11 @@ def command_change(cpg: CpgModulator, before: Any, after: Any,
         cpg.command(dataclasses.replace(before, C=after.C), t_switch=t_command,
                     hold_frequency=math.inf)
     blend = cpg.schedule.blend_duration
+    if programme is not None:
+        window = PROGRAMME_SHARE * float(after.period)
+        cpg.command(after, t_switch=t_boundary, hold_frequency=window, programme=programme,
+                    programme_duration=window)
+        return
     cpg.command(after, t_switch=t_boundary, retune=period_ratio(before, after) if retune else None,
                 retune_duration=blend, hold_frequency=blend)
 

@@ -9,8 +9,9 @@ learned-height model (:mod:`zmpwalk.generalize`, ``heights="learned"``) or the f
 in :mod:`zmpwalk.transition.experiment`. The CPG is taught the first command's series before the
 walk (:func:`zmpwalk.transition.cpg_source`) and commanded each later series as in the
 speed-change experiment (:func:`zmpwalk.transition.command_change`): its C from ``t_k``, its
-shape, with the oscillators' frequencies re-seeded to the new period, from ``b_k``; its output,
-faded in before the first step and out after the last landing, is the planner's height.
+shape from ``b_k``, where the network is programmed with that series' stored pattern
+(:mod:`zmpwalk.cpg.programming`); its output, faded in before the first step and out after the
+last landing, is the planner's height.
 
 Every command must get :data:`MIN_STEPS` steps before the next command (or the stop), else the
 schedule is refused with a message naming the command.
@@ -255,6 +256,7 @@ def plan_schedule(robot: str, commands, duration: float, heights: str = "learned
             with ``guard=False``: then the IK runs later, in ``prepare_plan``).
     """
     from zmpwalk.transition import command_change, cpg_source, faded  # imports mujoco
+    from zmpwalk.transition.sources import stored_pattern
 
     commands = tuple(commands)
     if not commands:
@@ -302,7 +304,8 @@ def plan_schedule(robot: str, commands, duration: float, heights: str = "learned
         else:
             src = cpg_source(series[0], series[1], t_command(1), t_boundary=t_b[1])[0]
         for k in range(2, len(commands)):
-            command_change(src.cpg, series[k - 1], series[k], t_command(k), t_b[k])
+            command_change(src.cpg, series[k - 1], series[k], t_command(k), t_b[k],
+                           programme=stored_pattern(series[k]))
         height = faded(src, v[0][0], v[-1][0], gait.first_step_time, last_landing)
         return plan_walk(seq, height, duration)
 

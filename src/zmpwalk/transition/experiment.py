@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from zmpwalk.cpg.modulation import PROGRAMME_SHARE
 from zmpwalk.errors import InvalidParameter, Unreachable, ZmpWalkError
 from zmpwalk.gait import FourierHeight, StepSequence, WalkPlan, build_timeline, plan_walk
 from zmpwalk.gait.params import StepCommand
@@ -78,6 +79,9 @@ class TransitionSpec:
         cpg_floor: keep the CPG's height at or above the lowest point of either speed's Fourier
             height (:class:`zmpwalk.transition.sources.FloorGuard`); changes only the ``cpg``
             method's numbers (False: the CPG's raw output, as before).
+        cpg_program: program the CPG with the new speed's stored pattern at the first new step
+            (:mod:`zmpwalk.cpg.programming`; False: the frequency re-seed alone, the learning
+            rules re-learn the shape); changes only the ``cpg`` method's numbers.
     """
 
     robot: str
@@ -90,6 +94,7 @@ class TransitionSpec:
     table: HeightTable = field(default_factory=dict)
     feedback: bool = False
     cpg_floor: bool = True
+    cpg_program: bool = True
 
     def __post_init__(self) -> None:
         check_choice("robot", self.robot, ROBOT_NAMES)
@@ -177,7 +182,7 @@ def plan_trial(spec: TransitionSpec, method: str, trial: int = 0,
     f1 = FourierHeight.from_vector(v1, T1, t0=gait.first_step_time)
     f2 = FourierHeight.from_vector(v2, T2, t0=t_b - (k_b % 2) * T2)
     if method == "cpg":
-        src = cpg_source(f1, f2, t_cmd, t_boundary=t_b)[0]
+        src = cpg_source(f1, f2, t_cmd, t_boundary=t_b, programmed=spec.cpg_program)[0]
         if spec.cpg_floor:
             src = FloorGuard(src, fourier_floor(f1, f2))
     else:
@@ -325,7 +330,9 @@ def run_transition(spec: TransitionSpec, *, nthread: int = 2,
             "learn_final_error_m": learn.final_error, "online_eta_bias": ONLINE_ETA_BIAS,
             "blend_duration_s": CPG_BLEND_DURATION,
             "floor_m": (fourier_floor(*plans["cpg"][0].heights) if spec.cpg_floor else None),
-            "floor_width_m": CPG_FLOOR_WIDTH if spec.cpg_floor else None},
+            "floor_width_m": CPG_FLOOR_WIDTH if spec.cpg_floor else None,
+            "programmed": spec.cpg_program,
+            "programme_share": PROGRAMME_SHARE if spec.cpg_program else None},
         "methods": {m: _summary(outcomes[m]) for m in methods},
         "wall_s": time.perf_counter() - t0,
     }

@@ -37,6 +37,7 @@ import numpy as np
 
 from zmpwalk.cpg import CpgHeightSource, CpgModulator, HopfParams, LearnResult, learn
 from zmpwalk.cpg.modulation import command_change  # also zmpwalk.transition.command_change
+from zmpwalk.cpg.programming import StoredPattern
 from zmpwalk.gait import FourierHeight
 from zmpwalk.gait.envelope import FadedHeight
 from zmpwalk.walking.targets import HEIGHT_FADE_DURATION
@@ -64,6 +65,10 @@ CPG_BLEND_DURATION = 0.2
 #: 4.8). A corner below the floor (z unchanged down to the floor, at least 3 mm under it) left
 #: nao-v5's ankle range 10/10 (measured before the hold).
 CPG_FLOOR_WIDTH = 0.006
+
+#: Program the CPG with the new speed's stored pattern at the first new step
+#: (:mod:`zmpwalk.cpg.programming`) instead of the frequency re-seed alone.
+PROGRAMMED = True
 
 
 @dataclass(frozen=True)
@@ -170,11 +175,18 @@ def learned_cpg(signal: FourierHeight, params: HopfParams | None = None) -> Lear
     return _learned(signal, params or HopfParams())
 
 
+def stored_pattern(signal: FourierHeight, params: HopfParams | None = None) -> StoredPattern:
+    """``signal``'s learned network (:func:`learned_cpg`) as a stored pattern, in phase with it
+    at t = 0 (the learned time is a whole number of strides)."""
+    res = learned_cpg(signal, params)
+    return StoredPattern(res.state.retimed(0.0), signal, 2.0 * signal.period)
+
+
 def cpg_source(before: FourierHeight, after: FourierHeight, t_command: float,
                params: HopfParams | None = None, *, online_eta_bias: float | None = ONLINE_ETA_BIAS,
                blend_duration: float = CPG_BLEND_DURATION,
                t_boundary: float | None = None,
-               retune: bool = True) -> tuple[CpgHeightSource, LearnResult]:
+               retune: bool = True, programmed: bool = PROGRAMMED) -> tuple[CpgHeightSource, LearnResult]:
     """A fresh planner height source: the CPG taught ``before`` with ``params``, then run online
     with ``eta_bias = online_eta_bias`` [1/s] (None: keep ``params``') and commanded ``after``.
     Returns the source (stateful: one per plan) and the learning record.
@@ -210,5 +222,6 @@ def cpg_source(before: FourierHeight, after: FourierHeight, t_command: float,
     if t_boundary is None:
         cpg.command(after, t_switch=t_command)
     else:
-        command_change(cpg, before, after, t_command, t_boundary, retune=retune)
+        command_change(cpg, before, after, t_command, t_boundary, retune=retune,
+                       programme=stored_pattern(after) if programmed else None)
     return CpgHeightSource(cpg), res
