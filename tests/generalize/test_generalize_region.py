@@ -40,3 +40,18 @@ def test_degenerate_sets_support_only_their_speeds():
     assert r.contains(0.06, 0.6) and not r.contains(0.08, 0.6)
     with pytest.raises(InvalidParameter, match="no learned speeds"):
         SupportRegion.from_speeds(np.zeros((0, 2)))
+
+
+def test_heldout_speeds_cover_the_newly_walkable_part_inside_both_shipped_regions():
+    # Issue 11: the held-out table covers speeds in the part the swing presets opened. Every
+    # held-out speed must lie inside both shipped regions (else reproduce --heldout skips it),
+    # and at least three outside the 15-cell part walkable before (hull of WALKABLE, or > 0.14 m).
+    from zmpwalk.generalize import load_model
+    from zmpwalk.generalize.heldout import HELDOUT_SPEEDS
+
+    old = SupportRegion.from_speeds(WALKABLE, "nao-v5")
+    for robot in ("nao-v5", "nao-rcss3d"):
+        region = load_model(robot).region
+        assert all(region.contains(*s) for s in HELDOUT_SPEEDS), robot
+    new = [s for s in HELDOUT_SPEEDS if not old.contains(*s)]
+    assert new == [(0.12, 0.45), (0.15, 0.5), (0.16, 0.7)]

@@ -27,8 +27,13 @@ from zmpwalk.learn.runs import run_scenarios
 from zmpwalk.stats import mean_or_none, ratio_or_none
 from zmpwalk.walking import WalkSpec
 
-#: Off-grid speeds (step length [m], step period [s]) inside both robots' regions.
-HELDOUT_SPEEDS = ((0.08, 0.5), (0.07, 0.65), (0.09, 0.75), (0.12, 0.7), (0.12, 0.8))
+#: Off-grid speeds (step length [m], step period [s]) inside both robots' regions. The first five
+#: lie inside the grid part both robots walked before the swing presets (steps <= 0.14 m, not
+#: 0.14 m / 0.4 s); the last three in the part the presets opened (long steps, short periods:
+#: (0.12, 0.45) and (0.15, 0.5) are outside the hull of those 15 cells, (0.16, 0.7) beyond 0.14 m),
+#: each walked with a swing preset within the motors' speed limits (planned peak 0.87-0.98 x).
+HELDOUT_SPEEDS = ((0.08, 0.5), (0.07, 0.65), (0.09, 0.75), (0.12, 0.7), (0.12, 0.8),
+                  (0.12, 0.45), (0.15, 0.5), (0.16, 0.7))
 #: Largest accepted cost of the predicted gait over CMA-ES's at the same speed [-].
 CMA_TOLERANCE = 1.10
 
