@@ -2,7 +2,8 @@
 motors' speed limits, else the first faster preset that does (or the lowest peak).
 
 The peaks are the planned multi-body walks' (no physics): nao-v5 0.10 m / 0.6 s 0.816 with the
-standard swing; 0.14 m / 0.4 s 1.135 standard, 0.996 fast (docs/grid/README.md).
+standard swing; 0.14 m / 0.4 s 1.135 standard, 0.996 fast (docs/grid/README.md); 0.18 m / 0.4 s
+1.070 low, 1.054 lift, 0.978 glide; nao-rcss3d 0.18 m / 0.4 s 1.016 low, 0.984 lift.
 """
 
 from dataclasses import replace
@@ -45,6 +46,20 @@ def test_over_the_limit_the_first_preset_within_it_is_taken():
     assert _fields(robot_gait(V5, 0.14, 0.4)) == preset_fields("nao-v5", "fast")
 
 
+@pytest.mark.parametrize("robot,chosen,peaks", [
+    ("nao-v5", "glide", {"low": 1.070, "lift": 1.054, "glide": 0.978}),
+    ("nao-rcss3d", "lift", {"low": 1.016, "lift": 0.984}),
+])
+def test_the_0_18_m_0_4_s_steps_take_the_presets_after_low(robot, chosen, peaks):
+    # none of the first four keeps these within the limits (low is the closest); the next within
+    # them is taken: lift (11 mm apex) where it fits, else glide (8 mm, 70 mm of ZMP travel)
+    for preset, peak in peaks.items():
+        assert preset_peak(robot, 0.18, 0.4, preset) == pytest.approx(peak, abs=5e-3), preset
+    assert all(preset_peak(robot, 0.18, 0.4, p) > 1.0 for p in PRESET_ORDER[:4])
+    assert swing_preset(robot, 0.18, 0.4) == chosen
+    assert _fields(robot_gait(get_robot(robot), 0.18, 0.4)) == preset_fields(robot, chosen)
+
+
 def test_explicit_fields_and_other_gaits_bypass_the_choice():
     std = preset_fields("nao-v5", "standard")
     assert _fields(robot_gait(V5, 0.14, 0.4, **std)) == std  # all fields given: no choice
@@ -56,7 +71,7 @@ def test_explicit_fields_and_other_gaits_bypass_the_choice():
 
 def test_unknown_preset_is_rejected_by_name():
     with pytest.raises(InvalidParameter, match=r"^swing preset = 'slow'; expected one of "
-                                               r"standard, fast, short, low$"):
+                                               r"standard, fast, short, low, lift, glide$"):
         preset_fields("nao-v5", "slow")
 
 

@@ -12,8 +12,25 @@ which also shortens the legs' reach at lift-off and touch-down:
 * ``"fast"``: half the double support (5 % of the step), the cruise profile with a 20 % ramp and
   40 mm of heel-to-toe ZMP travel in single support;
 * ``"short"``: the same with a 10 mm apex and a 15 % ramp;
-* ``"low"``: the same with an 8 mm apex and a 10 % ramp (the lowest peak speeds, at the price of
-  the swing's largest accelerations and least clearance).
+* ``"low"``: the same with an 8 mm apex and a 10 % ramp (the lowest peak speeds of the first four,
+  at the price of the swing's largest accelerations and least clearance);
+* ``"lift"``: 5 % double support, an 11 mm apex, an 8 % ramp and 50 mm of ZMP travel;
+* ``"glide"``: 5 % double support, an 8 mm apex, an 8 % ramp and 70 mm of ZMP travel.
+
+The last two are for the 0.18 m / 0.4 s steps, where none of the first four keeps the motors'
+speeds (``low``: nao-v5 1.07 x, nao-rcss3d 1.02 x, the knee). There the peak is the trailing leg's
+knee extending through the double support into lift-off (the stance leg stretching behind the CoM,
+0.95-1.05 x from late single support to the first 5 ms of the swing): a longer heel-to-toe ZMP
+travel slows the CoM over that window and a shorter ramp turns the lifted leg's knee round sooner.
+They are tried after the first four, so every speed that one of those keeps within the limits
+walks as before; ``lift`` (more clearance) before ``glide``. Measured (euler 0.625 ms, 10 s walks
+at the baseline height, with the default balance feedback; open loop in brackets):
+
+* nao-rcss3d 0.18 m / 0.4 s takes ``lift`` (0.984 x, 240.3 mm): 0.981 of the distance (falls at
+  3.4 s). With ``low`` it fell at 7.9 s (3.2 s): its 8 mm apex lets the swing toe stub and the feet
+  slip in the first steps; with ``glide`` it falls at 3.6 s.
+* nao-v5 0.18 m / 0.4 s plans ``lift`` at 1.05 x and takes ``glide`` (0.978 x, the knee,
+  230.7 mm): 0.987 (0.974) of the distance; ``low`` walked 0.987 (0.981) at 1.07 x.
 
 :func:`swing_preset` takes the first of :data:`PRESET_ORDER` whose walk at its own fixed-height
 rule keeps every joint target within its limit; when none does, the plannable one with the lowest
@@ -32,7 +49,7 @@ import functools
 from zmpwalk.errors import Infeasible, InvalidParameter, Unreachable
 
 #: The order in which the presets are tried.
-PRESET_ORDER = ("standard", "fast", "short", "low")
+PRESET_ORDER = ("standard", "fast", "short", "low", "lift", "glide")
 #: The walk the choice is made on [s] (the grid's and the experiment's walks).
 REFERENCE_DURATION = 10.0
 #: The GaitParams fields a preset sets.
@@ -55,6 +72,12 @@ def preset_fields(robot_name: str, preset: str) -> dict[str, float]:
     if preset == "low":
         return {"swing_height": 0.008, "double_support_ratio": 0.05, "swing_ramp": 0.1,
                 "zmp_travel_x": 0.04}
+    if preset == "lift":
+        return {"swing_height": 0.011, "double_support_ratio": 0.05, "swing_ramp": 0.08,
+                "zmp_travel_x": 0.05}
+    if preset == "glide":
+        return {"swing_height": 0.008, "double_support_ratio": 0.05, "swing_ramp": 0.08,
+                "zmp_travel_x": 0.07}
     raise InvalidParameter(f"swing preset = {preset!r}; expected one of {', '.join(PRESET_ORDER)}")
 
 
