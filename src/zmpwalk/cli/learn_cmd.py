@@ -70,7 +70,8 @@ def register(subparsers) -> None:
                    help="small-budget demo: 2 scenarios x 2 iterations per robot")
     r.add_argument("--heldout", action="store_true",
                    help="also run the generalisation's held-out CMA-ES runs (one 240-trial run "
-                   "per held-out speed; off by default: it costs more than the learning grid)")
+                   "per held-out speed, 8 per robot; off by default: about 20 min for both "
+                   "robots on 2 workers)")
     r.add_argument("--ship-tables", action="store_true",
                    help="also write the learned tables into the package data (zmpwalk/data), "
                    "where walk --height learned and transition read them")

@@ -60,7 +60,8 @@ def reproduce(robot: str, out, config: CmaConfig | None = None, executor=None,
     """The paper's experiment for ``robot``: 12 scenarios (2 with ``quick``), results and report.
 
     ``heldout``: also run the generalisation's held-out CMA-ES (one 240-trial run per held-out
-    speed, more than the whole learning grid costs); off by default, the report says so."""
+    speed, :data:`zmpwalk.generalize.heldout.HELDOUT_SPEEDS`: 8 per robot, 20 min for both robots
+    on 2 workers, measured); off by default, the report says so."""
     out = Path(out) / robot
     config = config or CmaConfig()
     if quick:
