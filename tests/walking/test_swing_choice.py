@@ -3,7 +3,7 @@ motors' speed limits, else the first faster preset that does (or the lowest peak
 
 The peaks are the planned multi-body walks' (no physics): nao-v5 0.10 m / 0.6 s 0.816 with the
 standard swing; 0.14 m / 0.4 s 1.135 standard, 0.996 fast (docs/grid/README.md); 0.18 m / 0.4 s
-1.070 low, 1.054 lift, 0.978 glide; nao-rcss3d 0.18 m / 0.4 s 1.016 low, 0.984 lift.
+1.070 low (kept), 1.054 lift, 0.978 glide; nao-rcss3d 0.18 m / 0.4 s 1.016 low, 0.984 lift.
 """
 
 from dataclasses import replace
@@ -18,6 +18,7 @@ from zmpwalk.walking.gait_setup import own_step_gait
 from zmpwalk.walking.swing_choice import (
     PRESET_FIELDS,
     PRESET_ORDER,
+    PRESETS,
     preset_fields,
     preset_peak,
     swing_preset,
@@ -47,15 +48,18 @@ def test_over_the_limit_the_first_preset_within_it_is_taken():
 
 
 @pytest.mark.parametrize("robot,chosen,peaks", [
-    ("nao-v5", "glide", {"low": 1.070, "lift": 1.054, "glide": 0.978}),
+    ("nao-v5", "low", {"low": 1.070, "lift": 1.054, "glide": 0.978}),
     ("nao-rcss3d", "lift", {"low": 1.016, "lift": 0.984}),
 ])
-def test_the_0_18_m_0_4_s_steps_take_the_presets_after_low(robot, chosen, peaks):
-    # none of the first four keeps these within the limits (low is the closest); the next within
-    # them is taken: lift (11 mm apex) where it fits, else glide (8 mm, 70 mm of ZMP travel)
+def test_the_0_18_m_0_4_s_steps_take_lift_within_the_limits_else_low(robot, chosen, peaks):
+    # none of the first four keeps these within the limits (low is the closest); lift (11 mm
+    # apex) is taken where it fits (nao-rcss3d); on nao-v5 it does not, and the fallback is the
+    # lowest peak of the first four, low, although lift's is lower and glide (named, not chosen:
+    # the open-loop fragile walk of the module docstring) is within the limits
     for preset, peak in peaks.items():
         assert preset_peak(robot, 0.18, 0.4, preset) == pytest.approx(peak, abs=5e-3), preset
     assert all(preset_peak(robot, 0.18, 0.4, p) > 1.0 for p in PRESET_ORDER[:4])
+    assert "glide" not in PRESET_ORDER and "glide" in PRESETS
     assert swing_preset(robot, 0.18, 0.4) == chosen
     assert _fields(robot_gait(get_robot(robot), 0.18, 0.4)) == preset_fields(robot, chosen)
 

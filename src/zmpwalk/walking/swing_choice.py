@@ -15,26 +15,35 @@ which also shortens the legs' reach at lift-off and touch-down:
 * ``"low"``: the same with an 8 mm apex and a 10 % ramp (the lowest peak speeds of the first four,
   at the price of the swing's largest accelerations and least clearance);
 * ``"lift"``: 5 % double support, an 11 mm apex, an 8 % ramp and 50 mm of ZMP travel;
-* ``"glide"``: 5 % double support, an 8 mm apex, an 8 % ramp and 70 mm of ZMP travel.
+* ``"glide"``: 5 % double support, an 8 mm apex, an 8 % ramp and 70 mm of ZMP travel (named, not
+  chosen: below).
 
 The last two are for the 0.18 m / 0.4 s steps, where none of the first four keeps the motors'
 speeds (``low``: nao-v5 1.07 x, nao-rcss3d 1.02 x, the knee). There the peak is the trailing leg's
 knee extending through the double support into lift-off (the stance leg stretching behind the CoM,
 0.95-1.05 x from late single support to the first 5 ms of the swing): a longer heel-to-toe ZMP
 travel slows the CoM over that window and a shorter ramp turns the lifted leg's knee round sooner.
-They are tried after the first four, so every speed that one of those keeps within the limits
-walks as before; ``lift`` (more clearance) before ``glide``. Measured (euler 0.625 ms, 10 s walks
-at the baseline height, with the default balance feedback; open loop in brackets):
+``lift`` is tried after the first four, so every speed that one of those keeps within the limits
+walks as before. Measured (euler 0.625 ms, 10 s walks at the baseline height, with the default
+balance feedback; open loop in brackets):
 
 * nao-rcss3d 0.18 m / 0.4 s takes ``lift`` (0.984 x, 240.3 mm): 0.981 of the distance (falls at
   3.4 s). With ``low`` it fell at 7.9 s (3.2 s): its 8 mm apex lets the swing toe stub and the feet
   slip in the first steps; with ``glide`` it falls at 3.6 s.
-* nao-v5 0.18 m / 0.4 s plans ``lift`` at 1.05 x and takes ``glide`` (0.978 x, the knee,
-  230.7 mm): 0.987 (0.974) of the distance; ``low`` walked 0.987 (0.981) at 1.07 x.
+* nao-v5 0.18 m / 0.4 s plans ``lift`` at 1.05 x and keeps ``low`` (1.07 x, the knee; the servo
+  clips the 108 samples over the limit): 0.987 (0.981) of the distance. ``glide`` keeps its targets
+  within the limits (0.978 x, 230.7 mm) and walks 0.987 (0.974), but it is the worse walk, so it is
+  not in :data:`PRESET_ORDER`: open loop it walked 6 of 10 perturbed walks (torso mass +-5 %,
+  friction 0.7-1.0; the four with friction >= 0.88 fell at 3.2-3.5 s, ``low`` walked 10/10), with
+  the default feedback 8 of 32 pushes of the push grid felled it (``low``: 0/32), and CMA-ES learned
+  a gait 12.0 % dearer than the best fixed height there, which walked 4 of 10 perturbed re-walks
+  (``low``: +13.3 %, 10/10). Every within-limits variant tried (ramp 0.075-0.085, ZMP travel
+  0.075-0.09 m) walked 5-6 of the 10 perturbed walks: staying within the limits there takes at least
+  60 mm of ZMP travel, and 70-90 mm is what makes the walk sensitive to high friction.
 
 :func:`swing_preset` takes the first of :data:`PRESET_ORDER` whose walk at its own fixed-height
-rule keeps every joint target within its limit; when none does, the plannable one with the lowest
-peak (the standard one when none can be planned). The choice is made once per robot and speed on a
+rule keeps every joint target within its limit; when none does, the plannable one of
+:data:`FALLBACK_ORDER` with the lowest peak (the standard one when none can be planned). The choice is made once per robot and speed on a
 :data:`REFERENCE_DURATION` walk, so every walk of that speed (any duration, any height) uses the
 same swing. Measured open loop on euler 0.625 ms at the baseline heights
 (``benchmarks/bench_grid.py``, docs/grid/): the standard swing keeps every cell it is kept for,
@@ -48,8 +57,13 @@ import functools
 
 from zmpwalk.errors import Infeasible, InvalidParameter, Unreachable
 
-#: The order in which the presets are tried.
-PRESET_ORDER = ("standard", "fast", "short", "low", "lift", "glide")
+#: The order in which the presets are tried (module docstring; ``glide`` is named, not chosen).
+PRESET_ORDER = ("standard", "fast", "short", "low", "lift")
+#: Where none of :data:`PRESET_ORDER` keeps the limits, the lowest peak of these is taken (the flat
+#: apex family: ``lift``'s 11 mm apex is only taken within the limits).
+FALLBACK_ORDER = ("standard", "fast", "short", "low")
+#: Every named preset.
+PRESETS = (*PRESET_ORDER, "glide")
 #: The walk the choice is made on [s] (the grid's and the experiment's walks).
 REFERENCE_DURATION = 10.0
 #: The GaitParams fields a preset sets.
@@ -78,7 +92,7 @@ def preset_fields(robot_name: str, preset: str) -> dict[str, float]:
     if preset == "glide":
         return {"swing_height": 0.008, "double_support_ratio": 0.05, "swing_ramp": 0.08,
                 "zmp_travel_x": 0.07}
-    raise InvalidParameter(f"swing preset = {preset!r}; expected one of {', '.join(PRESET_ORDER)}")
+    raise InvalidParameter(f"swing preset = {preset!r}; expected one of {', '.join(PRESETS)}")
 
 
 def preset_peak(robot_name: str, step_length: float, step_period: float, preset: str) -> float:
@@ -111,13 +125,13 @@ def _peak(robot_name: str, step_length: float, step_period: float, preset: str) 
 def swing_preset(robot_name: str, step_length: float, step_period: float) -> str:
     """The swing preset of a motor-safe, flat-footed walk of the robot at this speed (see the
     module docstring): the first of :data:`PRESET_ORDER` within the speed limits, else the
-    plannable one with the lowest peak, else ``"standard"``."""
+    plannable one of :data:`FALLBACK_ORDER` with the lowest peak, else ``"standard"``."""
     peaks = {}
     for preset in PRESET_ORDER:
         peaks[preset] = preset_peak(robot_name, step_length, step_period, preset)
         if peaks[preset] <= 1.0:
             return preset
-    best = min(PRESET_ORDER, key=lambda p: (peaks[p], PRESET_ORDER.index(p)))
+    best = min(FALLBACK_ORDER, key=lambda p: (peaks[p], FALLBACK_ORDER.index(p)))
     return best if peaks[best] < float("inf") else "standard"
 
 
