@@ -99,6 +99,12 @@ class BalanceGains:
             it takes out [rad] (a push tilts the torso far more than a walk does).
         ankle_pitch_ds: A_p where not exactly one foot is loaded (double support) [rad / (m s)];
             None: ``ankle_pitch``.
+        ankle_pitch_calm: A_p while the walk is undisturbed (law 3's schedule on the DCM error)
+            [rad / (m s)]; None: no schedule. calm_error: the held DCM error up to which it applies
+            in full [m]; it fades linearly to ``ankle_pitch`` at twice that. calm_hold: the decay
+            time of the held error [s].
+        feedforward: law 9's share of the planned motion's torques added to the servo inputs
+            as ``tau* / kp`` (:mod:`zmpwalk.sim.feedforward`) [-] (0: off, 1: all of it).
     """
 
     k_dcm: float = 2.0
@@ -126,12 +132,16 @@ class BalanceGains:
     lift_leak: float = 0.05
     max_lift: float = 0.002
     ankle_pitch_ds: float | None = None
+    ankle_pitch_calm: float | None = None
+    calm_error: float = 0.01
+    calm_hold: float = 0.5
+    feedforward: float = 0.0
 
     def __post_init__(self) -> None:
         check_range("k_dcm", self.k_dcm, 1.0, 20.0, "", lo_open=True)
         for name in ("max_shift", "ankle_pitch", "ankle_roll", "max_ankle", "gyro_pitch",
                      "gyro_roll", "margin", "min_force", "force_diff", "max_dz", "swing_z",
-                     "max_lift", "swing_level", "max_level"):
+                     "max_lift", "swing_level", "max_level", "feedforward"):
             check_range(name, getattr(self, name), 0.0, None, "")
         for name in ("ankle_leak", "swing_leak", "tau_v", "force_leak", "lift_leak"):
             check_range(name, getattr(self, name), 0.0, None, "s", lo_open=True)
@@ -140,6 +150,10 @@ class BalanceGains:
             check_range("force_diff_stand", self.force_diff_stand, 0.0, None, "")
         if self.ankle_pitch_ds is not None:
             check_range("ankle_pitch_ds", self.ankle_pitch_ds, 0.0, None, "")
+        if self.ankle_pitch_calm is not None:
+            check_range("ankle_pitch_calm", self.ankle_pitch_calm, 0.0, None, "")
+        check_range("calm_error", self.calm_error, 0.0, None, "m", lo_open=True)
+        check_range("calm_hold", self.calm_hold, 0.0, None, "s", lo_open=True)
         check_range("stand_min", self.stand_min, 0.0, None, "s", lo_open=True)
 
 
@@ -257,6 +271,7 @@ class BalanceController:
         self.vel = np.zeros((B, 2))
         self.dz = np.zeros(B)
         self.lift = np.zeros((B, 2))
+        self.e_hold = np.zeros(B)
         self.c_prev = np.zeros((B, 2, 3))
         self.started = np.zeros(B, bool)
         self._ankle_cols = geometry.ankle.reshape(4)
@@ -338,6 +353,12 @@ class BalanceController:
         single = loaded[:, :1] != loaded[:, 1:]  # exactly one of the two feet
         ank = self.ankle[rows]
         rate = err * self._rate_gain  # (A_p err_x, -A_r err_y), the roll in single support only
+        if g.ankle_pitch_calm is not None:  # 3'. A_p scheduled on the held DCM error
+            hold = np.maximum(np.sqrt(np.einsum("bk,bk->b", e, e)),
+                              self.e_hold[rows] * np.exp(-dt / g.calm_hold))
+            self.e_hold[rows] = hold
+            calm = _clip(2.0 - hold / g.calm_error, 0.0, 1.0)[:, None]  # 1 calm ... 0 disturbed
+            rate[..., 0] = err[..., 0] * (g.ankle_pitch + calm * (g.ankle_pitch_calm - g.ankle_pitch))
         rate[..., 1] = np.where(single, rate[..., 1], 0.0)
         if g.ankle_pitch_ds is not None:  # the pitch admittance's own gain outside single support
             rate[..., 0] = np.where(single, rate[..., 0], err[..., 0] * g.ankle_pitch_ds)

@@ -36,6 +36,7 @@ from zmpwalk.balance import (
 )
 from zmpwalk.errors import InvalidParameter, SimulationError
 from zmpwalk.robot.sensor_names import GYRO_SENSOR, IMU_QUAT_SENSOR, TOUCH_SENSORS
+from zmpwalk.gait.segments import smoothstep5
 from zmpwalk.sim.disturbance import Push, torso_body
 from zmpwalk.sim.episode import (
     FALL_HEIGHT,
@@ -45,6 +46,7 @@ from zmpwalk.sim.episode import (
     _initial_state,
     _measure,
 )
+from zmpwalk.sim.feedforward import planned_torques_of
 from zmpwalk.sim.model import SimModel
 from zmpwalk.sim.stepper import Observation, control_size, run_batch
 
@@ -131,6 +133,25 @@ def _push_table(pushes: Sequence[Sequence[Push]], p0: int, sim_dt: float):
     return rows
 
 
+def deflection_input(p: PreparedEpisode, share: float) -> np.ndarray:
+    """(T, U) physics-rate servo input offsets [rad] of law 9: ``share`` times the planned
+    torques over the servo stiffness, ``share tau* / kp`` (:mod:`zmpwalk.sim.feedforward`), at
+    each walk sample's physics step, linear in between, faded in over the prelude as the
+    prelude's targets are (quintic smoothstep) and held after the walk."""
+    sm, K = p.sm, p.sm.n_substeps
+    ff = share * planned_torques_of(p) / sm.kp  # (N, U)
+    n_tot = p.servo.u.shape[0] // K
+    e = smoothstep5(np.linspace(0.0, 1.0, p.n_pre, endpoint=False))[0][:, None]
+    samples = np.empty((n_tot + 1, ff.shape[1]))
+    samples[:p.n_pre] = e * ff[0]
+    n = min(len(ff), n_tot - p.n_pre)
+    samples[p.n_pre:p.n_pre + n] = ff[:n]
+    samples[p.n_pre + n:] = ff[n - 1]
+    frac = (np.arange(K) / K)[None, :, None]
+    out = samples[:-1, None] + frac * (samples[1:] - samples[:-1])[:, None]
+    return out.reshape(n_tot * K, -1)
+
+
 def touch_columns(sm: SimModel) -> np.ndarray:
     """The sensordata columns of the touch zones of both soles."""
     return np.array([sm.sensor[n][0] for s in ("left", "right") for n in TOUCH_SENSORS[s]])
@@ -174,12 +195,14 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
     p0 = n_pre * K
     u = np.stack([p.servo.u for p in prepared])  # (B, T, U)
     n_periods = u.shape[1] // K
+    gains = gains or BalanceGains()
+    if feedback and gains.feedforward > 0.0:  # 9. the planned torques' servo deflection
+        u += np.stack([deflection_input(p, gains.feedforward) for p in prepared])
     if until_s is not None:
         n_periods = min(n_periods, n_pre + max(1, int(np.ceil(until_s / sm.ctrl_dt - 1e-9))))
     nu, nc = m.nu, control_size(m)
     force_cols = slice(nu + 6 * torso_body(sm), nu + 6 * torso_body(sm) + 3)
     table = _push_table(pushes, p0, sm.sim_dt)
-    gains = gains or BalanceGains()
     ratio = (sm.kv / sm.kp)[None, None, :]
     act_cols = [sm.robot.tree.joint(j) for j in sm.robot.constants.ACTUATOR_JOINTS.values()]
     frac = (np.arange(K) / K)[None, :, None]

@@ -1,0 +1,88 @@
+"""Servo deflection feed-forward: the joint torques of the planned motion (MuJoCo inverse dynamics).
+
+A position servo ``tau = kp (u - q) + kv (qd* - qd)`` needs a position error ``tau / kp`` to
+produce the torque the motion needs: at kp = 600 N m/rad a stance knee carrying 5-10 N m lags
+its target by 8-17 mrad, and the CoM, hence the ZMP, follows that error instead of the plan (at
+the fast 0.4 s steps it is half of the CoP's miss: four times stiffer leg servos took nao-v5
+0.10 m / 0.4 s from 19.5 to 9.9 mm RMS). Adding ``tau* / kp`` to the servo input, ``tau*`` the
+torque of the planned motion, removes that lag without changing the servo's stiffness.
+
+``tau*`` per control sample: the planned whole-body state (torso position, upright, the IK's
+hinge angles; velocities and accelerations by central differences) through ``mj_inverse``
+without contacts gives the generalised forces ``f``; the ground supplies the floating base's
+six, through the wrenches ``w_f`` (force and moment at each sole site) of the planned stance
+feet: ``J_b^T w = f_b`` (``J_b`` the feet's Jacobians' base columns), in double support the
+weighted minimum-norm solution with the load shares ``s_f`` of the planned ZMP's position
+between the feet (``w = S J_b (J_b^T S J_b)^-1 f_b``, ``S = diag(s_f)``); then
+``tau* = f_j - J_j^T w`` on the hinges. Everything is the plan's: no sensor is read.
+"""
+
+from __future__ import annotations
+
+import copy
+import weakref
+
+import mujoco
+import numpy as np
+
+from zmpwalk.gait import Support
+
+_CACHE: dict[int, np.ndarray] = {}
+
+
+def _load_split(zmp: np.ndarray, left: np.ndarray, right: np.ndarray, support: np.ndarray) -> np.ndarray:
+    """(N,) left foot's share of the load: 1 / 0 in single support, the ZMP's position on the
+    segment between the feet in double support (as law 5's desired split)."""
+    seg = left[:, :2] - right[:, :2]
+    a = np.einsum("nk,nk->n", zmp - right[:, :2], seg) / np.maximum(np.einsum("nk,nk->n", seg, seg), 1e-12)
+    a = np.clip(a, 0.0, 1.0)
+    a = np.where(support == Support.LEFT, 1.0, a)
+    return np.where(support == Support.RIGHT, 0.0, a)
+
+
+def planned_torques(sm, plan, targets) -> np.ndarray:
+    """(N, U) actuator torques [N m] of the planned motion at the control samples (module
+    docstring), in ctrl order."""
+    m = copy.copy(sm.model)
+    m.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+    d = mujoco.MjData(m)
+    s = plan.samples()
+    N, dt = len(targets.t), float(targets.t[1] - targets.t[0])
+    nv = m.nv
+    pos = np.zeros((N, nv))  # free joint (translation, rotation vector 0: upright) + hinges
+    pos[:, :3] = targets.p_world_torso
+    pos[:, 6:] = targets.q
+    vel = np.gradient(pos, dt, axis=0)
+    acc = np.gradient(vel, dt, axis=0)
+    share = _load_split(s.zmp[:N], s.left_pos[:N], s.right_pos[:N], np.asarray(s.support)[:N])
+    c = sm.robot.constants
+    sites = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, c.SOLE_SITES[f]) for f in ("left", "right")]
+    jp, jr = np.zeros((3, nv)), np.zeros((3, nv))
+    J = np.zeros((2, 6, nv))
+    tau = np.zeros((N, nv))
+    for k in range(N):
+        d.qpos[:3], d.qpos[3:7], d.qpos[7:] = pos[k, :3], (1.0, 0.0, 0.0, 0.0), pos[k, 6:]
+        d.qvel[:], d.qacc[:] = vel[k], acc[k]
+        mujoco.mj_inverse(m, d)
+        f = d.qfrc_inverse.copy()
+        for i, site in enumerate(sites):
+            mujoco.mj_jacSite(m, d, jp, jr, site)
+            J[i, :3], J[i, 3:] = jp, jr
+        w_s = np.array([share[k], 1.0 - share[k]])
+        Jb = J[:, :, :6].reshape(12, 6)  # rows: the 12 wrench components, columns: base dofs
+        S = np.repeat(w_s, 6)
+        A = Jb.T * S  # J_b^T S
+        w = S * (Jb @ np.linalg.solve(A @ Jb, f[:6]))
+        tau[k] = f - J.reshape(12, nv).T @ w
+    return tau[:, sm.act_dof]
+
+
+def planned_torques_of(p) -> np.ndarray:
+    """:func:`planned_torques` of a prepared episode, computed once per episode object."""
+    key = id(p)
+    out = _CACHE.get(key)
+    if out is None:
+        out = planned_torques(p.sm, p.plan, p.targets)
+        weakref.finalize(p, _CACHE.pop, key, None)
+        _CACHE[key] = out
+    return out
