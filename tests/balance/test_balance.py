@@ -351,3 +351,39 @@ def test_ankle_pitch_ds_sets_the_pitch_rate_only_with_both_feet_loaded(walk):
             assert np.array_equal(first_offsets(i, touch, ankle_pitch=1.0, ankle_pitch_ds=0.0), np.zeros(2))
     with pytest.raises(InvalidParameter, match=r"^ankle_pitch_ds = -1 is out of range"):
         BalanceGains(ankle_pitch_ds=-1.0)
+
+
+def test_ankle_pitch_calm_schedules_the_single_support_pitch_gain_on_the_held_dcm_error(walk):
+    """``ankle_pitch_calm`` is law 3's pitch gain while the held DCM error is at most
+    ``calm_error``, ``ankle_pitch`` from twice that, linear in between (one period of the
+    integrator from rest: the offset is dt A err, so the half-way gain gives the mean offset);
+    the held error decays with ``calm_hold`` and never drops below the current error."""
+    robot, w, ref = walk
+    geo = _geometry(robot)
+    ss = np.flatnonzero(ref.support == 1)[5]
+    heel = np.zeros((1, 2, 4))
+    heel[0, 0, 2:] = 25.0  # single support, the CoP on the left heel
+    sens = Sensors(np.eye(3)[None], np.zeros((1, 3)), ref.q[ss][None], heel)
+
+    def first(**kw):
+        ctl = BalanceController([ref], geo, BalanceGains(step=None, ankle_pitch=1.0, **kw), 0.005)
+        ctl.step(ss, np.array([0]), sens)
+        return ctl
+
+    plain = first().ankle[0, 0, 0]
+    calm = first(ankle_pitch_calm=5.0, calm_error=1.0)  # any error is calm
+    assert calm.ankle[0, 0, 0] == pytest.approx(5.0 * plain, rel=1e-12) and plain != 0.0
+    assert first(ankle_pitch_calm=5.0, calm_error=1e-9).ankle[0, 0, 0] == pytest.approx(plain, rel=1e-12)
+    held = calm.e_hold[0]
+    assert held > 0.0
+    half = first(ankle_pitch_calm=5.0, calm_error=held / 1.5)  # 2 - 1.5: half-way
+    assert half.ankle[0, 0, 0] == pytest.approx(3.0 * plain, rel=1e-9)
+    # the roll and the other foot are not scheduled
+    assert np.array_equal(calm.ankle[0, :, 1], first().ankle[0, :, 1])
+    # hold: the next period's held error is max(|e|, held exp(-dt / T))
+    calm.step(ss + 1, np.array([0]), sens)
+    assert calm.e_hold[0] >= held * np.exp(-0.005 / 0.5) - 1e-15
+    with pytest.raises(InvalidParameter, match=r"^ankle_pitch_calm = -1 is out of range"):
+        BalanceGains(ankle_pitch_calm=-1.0)
+    with pytest.raises(InvalidParameter, match=r"^calm_error = 0 m is out of range"):
+        BalanceGains(calm_error=0.0)

@@ -35,8 +35,8 @@ from zmpwalk.balance import (
     foot_geometry,
 )
 from zmpwalk.errors import InvalidParameter, SimulationError
-from zmpwalk.robot.sensor_names import GYRO_SENSOR, IMU_QUAT_SENSOR, TOUCH_SENSORS
 from zmpwalk.gait.segments import smoothstep5
+from zmpwalk.robot.sensor_names import GYRO_SENSOR, IMU_QUAT_SENSOR, TOUCH_SENSORS
 from zmpwalk.sim.disturbance import Push, torso_body
 from zmpwalk.sim.episode import (
     FALL_HEIGHT,

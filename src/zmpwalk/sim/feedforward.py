@@ -40,41 +40,55 @@ def _load_split(zmp: np.ndarray, left: np.ndarray, right: np.ndarray, support: n
     return np.where(support == Support.RIGHT, 0.0, a)
 
 
-def planned_torques(sm, plan, targets) -> np.ndarray:
-    """(N, U) actuator torques [N m] of the planned motion at the control samples (module
-    docstring), in ctrl order."""
+def planned_state(targets) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(N, nv) positions, velocities and accelerations of the planned motion: the free joint's
+    translation (the torso's planned position) and rotation vector (0: upright), then the
+    hinges; the derivatives by central differences (one-sided at the ends)."""
+    N, J = targets.q.shape
+    dt = float(targets.t[1] - targets.t[0])
+    pos = np.zeros((N, 6 + J))
+    pos[:, :3] = targets.p_world_torso
+    pos[:, 6:] = targets.q
+    vel = np.gradient(pos, dt, axis=0)
+    return pos, vel, np.gradient(vel, dt, axis=0)
+
+
+def inverse_dynamics(sm, plan, targets) -> tuple[np.ndarray, np.ndarray]:
+    """``(tau (N, nv), wrench (N, 2, 6))`` of the planned motion (module docstring): the
+    generalised forces without the ground's (zero on the free joint) and each sole site's ground
+    wrench (force, moment about the site; world frame) [N, N m], left foot first."""
     m = copy.copy(sm.model)
     m.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
     d = mujoco.MjData(m)
     s = plan.samples()
-    N, dt = len(targets.t), float(targets.t[1] - targets.t[0])
-    nv = m.nv
-    pos = np.zeros((N, nv))  # free joint (translation, rotation vector 0: upright) + hinges
-    pos[:, :3] = targets.p_world_torso
-    pos[:, 6:] = targets.q
-    vel = np.gradient(pos, dt, axis=0)
-    acc = np.gradient(vel, dt, axis=0)
+    pos, vel, acc = planned_state(targets)
+    N, nv = len(pos), m.nv
     share = _load_split(s.zmp[:N], s.left_pos[:N], s.right_pos[:N], np.asarray(s.support)[:N])
     c = sm.robot.constants
     sites = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, c.SOLE_SITES[f]) for f in ("left", "right")]
     jp, jr = np.zeros((3, nv)), np.zeros((3, nv))
     J = np.zeros((2, 6, nv))
-    tau = np.zeros((N, nv))
+    tau, wrench = np.zeros((N, nv)), np.zeros((N, 2, 6))
     for k in range(N):
         d.qpos[:3], d.qpos[3:7], d.qpos[7:] = pos[k, :3], (1.0, 0.0, 0.0, 0.0), pos[k, 6:]
         d.qvel[:], d.qacc[:] = vel[k], acc[k]
         mujoco.mj_inverse(m, d)
-        f = d.qfrc_inverse.copy()
+        f = d.qfrc_inverse
         for i, site in enumerate(sites):
             mujoco.mj_jacSite(m, d, jp, jr, site)
             J[i, :3], J[i, 3:] = jp, jr
-        w_s = np.array([share[k], 1.0 - share[k]])
-        Jb = J[:, :, :6].reshape(12, 6)  # rows: the 12 wrench components, columns: base dofs
-        S = np.repeat(w_s, 6)
-        A = Jb.T * S  # J_b^T S
-        w = S * (Jb @ np.linalg.solve(A @ Jb, f[:6]))
+        Jb = J[:, :, :6].reshape(12, 6)  # rows: the feet's 12 wrench components; columns: base dofs
+        S = np.repeat([share[k], 1.0 - share[k]], 6)
+        w = S * (Jb @ np.linalg.solve((Jb.T * S) @ Jb, f[:6]))  # J_b^T w = f_b, weighted min-norm
+        wrench[k] = w.reshape(2, 6)
         tau[k] = f - J.reshape(12, nv).T @ w
-    return tau[:, sm.act_dof]
+    return tau, wrench
+
+
+def planned_torques(sm, plan, targets) -> np.ndarray:
+    """(N, U) actuator torques [N m] of the planned motion at the control samples (module
+    docstring), in ctrl order."""
+    return inverse_dynamics(sm, plan, targets)[0][:, sm.act_dof]
 
 
 def planned_torques_of(p) -> np.ndarray:
