@@ -387,3 +387,38 @@ def test_ankle_pitch_calm_schedules_the_single_support_pitch_gain_on_the_held_dc
         BalanceGains(ankle_pitch_calm=-1.0)
     with pytest.raises(InvalidParameter, match=r"^calm_error = 0 m is out of range"):
         BalanceGains(calm_error=0.0)
+
+
+def test_swing_clearance_ramp_and_its_leg_offset(walk):
+    """Law 7's clearance: 0 in double support, rising linearly from the first swing sample and
+    falling to the last (``clear_ramp`` samples each), 1 in between; with law 7's integrator at
+    rest the swinging leg is raised by exactly ``swing_clear`` mid-swing (target and
+    feed-forward together: the integrator sees no error from it)."""
+    from zmpwalk.balance.controller import _swing_ramp
+
+    sup = np.array([[0, 1, 1, 1, 1, 1, 1, 0, 0, 2, 2, 0]]).T
+    r = _swing_ramp(sup, 2.0).ravel()
+    assert r.tolist() == [0, 0.5, 1, 1, 1, 1, 0.5, 0, 0, 0.5, 0.5, 0]
+    robot, w, ref = walk
+    geo = _geometry(robot)
+    ss = np.flatnonzero(ref.support == 1)
+    mid = ss[len(ss) // 4]
+    assert ref.support[mid - 10:mid + 10].tolist() == [1] * 20  # inside one swing
+    ctl = BalanceController([ref], geo, BalanceGains(step=None, swing_clear=0.001), 0.005)
+    base = BalanceController([ref], geo, BalanceGains(step=None), 0.005)
+    f_t = ref.foot_t[mid][None]
+    r_c = ctl._sample(mid, slice(0, 1))
+    r_b = base._sample(mid, slice(0, 1))
+    R = np.eye(3)[None]
+    # measured height = the planned one: the plain law is at rest, the clearance raises the right
+    # (swinging) leg by 1 mm, the integrator moving by dt K_h 1 mm
+    lb = base._swing_lift(slice(0, 1), np.array([0]), r_b, R, f_t)
+    lc = ctl._swing_lift(slice(0, 1), np.array([0]), r_c, R, f_t)
+    rel = R[0, 2] @ (f_t[0, 0] - f_t[0, 1])
+    planned = ref.feet[mid, 0, 2] - ref.feet[mid, 1, 2]
+    expect_b = 0.005 * 10.0 * (rel - planned)  # the plain law's one step (planned vs linearised)
+    assert lb[0, 1] == pytest.approx(expect_b, abs=1e-15) and lb[0, 0] == 0.0
+    assert lc[0, 1] - lb[0, 1] == pytest.approx(0.001 + 0.005 * 10.0 * 0.001, rel=1e-9)
+    assert lc[0, 0] == 0.0
+    with pytest.raises(InvalidParameter, match=r"^swing_clear = -1 is out of range"):
+        BalanceGains(swing_clear=-1.0)

@@ -105,6 +105,9 @@ class BalanceGains:
             time of the held error [s].
         feedforward: law 9's share of the planned motion's torques added to the servo inputs
             as ``tau* / kp`` (:mod:`zmpwalk.sim.feedforward`) [-] (0: off, 1: all of it).
+        swing_clear: law 7's extra clearance [m] (0: off): the swinging leg is shortened by it
+            over the planned swing, ramped in and out linearly over ``clear_ramp`` [s] at its
+            ends, so the foot lands at the planned touch-down instead of early.
     """
 
     k_dcm: float = 2.0
@@ -136,14 +139,16 @@ class BalanceGains:
     calm_error: float = 0.01
     calm_hold: float = 0.5
     feedforward: float = 0.0
+    swing_clear: float = 0.0
+    clear_ramp: float = 0.03
 
     def __post_init__(self) -> None:
         check_range("k_dcm", self.k_dcm, 1.0, 20.0, "", lo_open=True)
         for name in ("max_shift", "ankle_pitch", "ankle_roll", "max_ankle", "gyro_pitch",
                      "gyro_roll", "margin", "min_force", "force_diff", "max_dz", "swing_z",
-                     "max_lift", "swing_level", "max_level", "feedforward"):
+                     "max_lift", "swing_level", "max_level", "feedforward", "swing_clear"):
             check_range(name, getattr(self, name), 0.0, None, "")
-        for name in ("ankle_leak", "swing_leak", "tau_v", "force_leak", "lift_leak"):
+        for name in ("ankle_leak", "swing_leak", "tau_v", "force_leak", "lift_leak", "clear_ramp"):
             check_range(name, getattr(self, name), 0.0, None, "s", lo_open=True)
         check_range("min_load", self.min_load, 0.0, 1.0, "")
         if self.force_diff_stand is not None:
@@ -228,6 +233,20 @@ def _standing(support: np.ndarray, min_samples: float) -> np.ndarray:
     return out
 
 
+def _swing_ramp(support: np.ndarray, ramp_samples: float) -> np.ndarray:
+    """(N, P) in [0, 1]: over each single-support run (code != 0) of ``support (N, P)``, the
+    samples from its ends over ``ramp_samples`` (linear, 0 at the sample before lift-off and the
+    one after touch-down), 1 in between; 0 in double support."""
+    out = np.zeros(support.shape)
+    for c in range(support.shape[1]):
+        col = support[:, c] != 0
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], col.astype(np.int8), [0]])))
+        for a, b in zip(edges[::2], edges[1::2], strict=True):
+            k = np.arange(a, b)
+            out[a:b, c] = np.minimum(1.0, np.minimum(k - a + 1, b - k) / max(ramp_samples, 1.0))
+    return out
+
+
 class BalanceController:
     """The laws of the module docstring for a batch of B walks sharing one control clock.
 
@@ -264,6 +283,8 @@ class BalanceController:
         self._rate_gain = np.array([gains.ankle_pitch, -gains.ankle_roll])
         if gains.force_diff_stand is not None:  # law 5's gain in the standing double supports
             self.ref["standing"] = _standing(self.ref["support"], gains.stand_min / dt)
+        if gains.swing_clear:  # law 7's clearance ramp: 0 at lift-off and touch-down, 1 between
+            self.ref["clear_ramp"] = _swing_ramp(self.ref["support"], gains.clear_ramp / dt)
         B = len(refs)
         self.shift = np.zeros((B, 2))
         self.shift_vel = np.zeros((B, 2))
@@ -416,8 +437,13 @@ class BalanceController:
         rel = np.einsum("bk,bk->b", R[:, 2], f_t[:, 0] - f_t[:, 1])  # z_left - z_right, world
         plan = r["feet"][:, 0, 2] - r["feet"][:, 1, 2]
         err = np.stack([plan - rel, rel - plan], axis=1)  # per foot: planned minus measured height
+        if g.swing_clear:  # 7'. the target raised by the ramped clearance (fed forward below)
+            clear = np.where(swinging, g.swing_clear * r["clear_ramp"][:, None], 0.0)
+            err = err + clear
         lift = self.lift[rows]
         lift = lift + dt * np.where(swinging, g.swing_z * err, -lift / g.lift_leak)
         lift = _clip(lift, -g.max_lift, g.max_lift)
         self.lift[rows] = lift
+        if g.swing_clear:  # 7'. the swinging leg shortened by the clearance, ramped at both ends
+            lift = lift + clear
         return lift
