@@ -66,22 +66,25 @@ def inverse_dynamics(sm, plan, targets) -> tuple[np.ndarray, np.ndarray]:
     share = _load_split(s.zmp[:N], s.left_pos[:N], s.right_pos[:N], np.asarray(s.support)[:N])
     c = sm.robot.constants
     sites = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, c.SOLE_SITES[f]) for f in ("left", "right")]
-    jp, jr = np.zeros((3, nv)), np.zeros((3, nv))
-    J = np.zeros((2, 6, nv))
-    tau, wrench = np.zeros((N, nv)), np.zeros((N, 2, 6))
-    for k in range(N):
-        d.qpos[:3], d.qpos[3:7], d.qpos[7:] = pos[k, :3], (1.0, 0.0, 0.0, 0.0), pos[k, 6:]
-        d.qvel[:], d.qacc[:] = vel[k], acc[k]
+    qpos = np.empty((N, m.nq))
+    qpos[:, :3], qpos[:, 3:7], qpos[:, 7:] = pos[:, :3], (1.0, 0.0, 0.0, 0.0), pos[:, 6:]
+    J = np.zeros((N, 2, 6, nv))  # per sample and foot: translational, rotational Jacobian
+    f = np.empty((N, nv))
+    for k in range(N):  # MuJoCo calls only; the algebra is batched below
+        d.qpos[:], d.qvel[:], d.qacc[:] = qpos[k], vel[k], acc[k]
         mujoco.mj_inverse(m, d)
-        f = d.qfrc_inverse
+        f[k] = d.qfrc_inverse
         for i, site in enumerate(sites):
-            mujoco.mj_jacSite(m, d, jp, jr, site)
-            J[i, :3], J[i, 3:] = jp, jr
-        Jb = J[:, :, :6].reshape(12, 6)  # rows: the feet's 12 wrench components; columns: base dofs
-        S = np.repeat([share[k], 1.0 - share[k]], 6)
-        w = S * (Jb @ np.linalg.solve((Jb.T * S) @ Jb, f[:6]))  # J_b^T w = f_b, weighted min-norm
-        wrench[k] = w.reshape(2, 6)
-        tau[k] = f - J.reshape(12, nv).T @ w
+            if share[k] != float(i):  # a foot without load (share 0) keeps zero rows: w_f = 0
+                mujoco.mj_jacSite(m, d, J[k, i, :3], J[k, i, 3:], site)
+    Jw = J.reshape(N, 12, nv)  # rows: the feet's 12 wrench components
+    Jb = Jw[:, :, :6]  # their base columns
+    S = np.repeat(np.stack([share, 1.0 - share], axis=1), 6, axis=1)  # (N, 12)
+    A = np.matmul(np.swapaxes(Jb, 1, 2) * S[:, None, :], Jb)  # J_b^T S J_b
+    x = np.linalg.solve(A, f[:, :6, None])[..., 0]
+    w = S * np.matmul(Jb, x[..., None])[..., 0]  # J_b^T w = f_b, the weighted minimum norm
+    tau = f - np.matmul(np.swapaxes(Jw, 1, 2), w[..., None])[..., 0]
+    wrench = w.reshape(N, 2, 6)
     return tau, wrench
 
 
