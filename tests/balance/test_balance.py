@@ -226,7 +226,7 @@ def test_swing_height_law_raises_a_swing_foot_that_is_low(walk):
     i = np.flatnonzero(ref.support == 1)[20]  # left single support: the right foot swings
     touch = np.zeros((1, 2, 4))
     touch[0, 0] = 11.0
-    gains = BalanceGains(step=None, swing_z=10.0, force_diff=0.0)
+    gains = BalanceGains(step=None, swing_z=10.0, force_diff=0.0, swing_clear=0.0)  # law 7 alone
     ctl = BalanceController([ref], geo, gains, 0.005)
     ctl.step(i, np.array([0]), Sensors(np.eye(3)[None], np.zeros((1, 3)), ref.q[i][None], touch))
     assert np.abs(ctl.lift).max() < 1e-9  # measured ~1e-17 (the IK's torso-frame feet)
@@ -329,6 +329,7 @@ def test_ankle_pitch_ds_sets_the_pitch_rate_only_with_both_feet_loaded(walk):
     geo = _geometry(robot)
 
     def first_offsets(i, touch, **kw):
+        kw.setdefault("ankle_pitch_calm", None)  # no schedule: the gains as named
         ctl = BalanceController([ref], geo, BalanceGains(step=None, **kw), 0.005)
         ctl.step(i, np.array([0]), Sensors(np.eye(3)[None], np.zeros((1, 3)), ref.q[i][None], touch))
         return ctl.ankle[0, :, 0]
@@ -366,6 +367,7 @@ def test_ankle_pitch_calm_schedules_the_single_support_pitch_gain_on_the_held_dc
     sens = Sensors(np.eye(3)[None], np.zeros((1, 3)), ref.q[ss][None], heel)
 
     def first(**kw):
+        kw.setdefault("ankle_pitch_calm", None)  # the plain law unless given
         ctl = BalanceController([ref], geo, BalanceGains(step=None, ankle_pitch=1.0, **kw), 0.005)
         ctl.step(ss, np.array([0]), sens)
         return ctl
@@ -405,7 +407,7 @@ def test_swing_clearance_ramp_and_its_leg_offset(walk):
     mid = ss[len(ss) // 4]
     assert ref.support[mid - 10:mid + 10].tolist() == [1] * 20  # inside one swing
     ctl = BalanceController([ref], geo, BalanceGains(step=None, swing_clear=0.001), 0.005)
-    base = BalanceController([ref], geo, BalanceGains(step=None), 0.005)
+    base = BalanceController([ref], geo, BalanceGains(step=None, swing_clear=0.0), 0.005)
     f_t = ref.foot_t[mid][None]
     r_c = ctl._sample(mid, slice(0, 1))
     r_b = base._sample(mid, slice(0, 1))

@@ -60,6 +60,28 @@ simulator's CoM. Control period ``dt`` = 5 ms (the NAO's DCM runs at 10-12 ms). 
    far more, and a sole levelled against a push's tilt lands askew once the torso rights itself
    (unclipped, 8 of 30 lateral test pushes fell).
 
+9. Servo deflection feed-forward (``gains.feedforward`` > 0, :mod:`zmpwalk.sim.feedforward`):
+   ``feedforward`` times the planned motion's joint torques over the servo stiffness,
+   ``tau* / kp``, is added to the servo inputs (the plan's, not a sensor's: computed once per
+   episode by MuJoCo inverse dynamics). A position servo lags its target by ``tau / kp``, and at
+   the fast steps that lag moved the CoM, hence the CoP, by as much as the ankle law corrected:
+   its share was half of nao-v5 0.10 m / 0.4 s's 19.5 mm CoP error (four times stiffer leg
+   servos: 9.9 mm). 0.75 measured better than 1 and 0.5 over the grid.
+
+Law 3's schedule (``gains.ankle_pitch_calm``): the single-support pitch gain is
+``ankle_pitch_calm`` while the *held* DCM error ``|e|_h = max(|e|, |e|_h exp(-dt / calm_hold))``
+is at most ``calm_error`` and ``ankle_pitch`` from twice that (linear between). The 0.4 s steps'
+CoP error repeats every step, which A_p = 1 follows too slowly; A_p = 3 everywhere let 8 of 608
+pushes fall (lateral, nao-rcss3d, on the 1.25 ms physics), and A_p = 12 oscillated (CoP error
+70-125 mm). The undisturbed walks keep ``|e|`` under 2.7-5.1 mm (8.3 at nao-v5 0.18 m / 0.4 s),
+while a 1 N s push on the ~5 kg robot changes the CoM velocity by ~0.2 m/s, ``|e|`` by ~30 mm: the
+pushed walk runs on the old gain.
+Law 7's clearance (``gains.swing_clear``): the swing foot is held that much above the plan's
+height over the swing, ramped to 0 over ``clear_ramp`` at lift-off and touch-down; the plan's
+bump leaves the foot within 0.5 mm of the floor for its last ~60 ms, and the feet touched
+20-25 ms early (about 10 N for 10-15 ms, then bounced), the CoP then between the feet in
+planned single support.
+
 Positive ankle pitch presses the toes (moves the CoP forward), positive ankle roll lifts the
 sole's left edge (moves the CoP right): hence the signs.
 """
@@ -134,12 +156,12 @@ class BalanceGains:
     stand_min: float = 0.3
     lift_leak: float = 0.05
     max_lift: float = 0.002
-    ankle_pitch_ds: float | None = None
-    ankle_pitch_calm: float | None = None
+    ankle_pitch_ds: float | None = 1.0
+    ankle_pitch_calm: float | None = 5.0
     calm_error: float = 0.01
     calm_hold: float = 0.5
-    feedforward: float = 0.0
-    swing_clear: float = 0.0
+    feedforward: float = 0.75
+    swing_clear: float = 0.001
     clear_ramp: float = 0.03
 
     def __post_init__(self) -> None:
