@@ -73,7 +73,7 @@ Law 3's schedule (``gains.ankle_pitch_calm``): the single-support pitch gain is
 is at most ``calm_error`` and ``ankle_pitch`` from twice that (linear between). The 0.4 s steps'
 CoP error repeats every step, which A_p = 1 follows too slowly; A_p = 3 everywhere let 8 of 608
 pushes fall (lateral, nao-rcss3d, on the 1.25 ms physics), and A_p = 12 oscillated (CoP error
-70-125 mm). The undisturbed walks keep ``|e|`` under 2.7-5.1 mm (8.3 at nao-v5 0.18 m / 0.4 s),
+70-125 mm). The undisturbed walks keep ``|e|`` under 2.9-5.2 mm (about 8 at nao-v5 0.18 m / 0.4 s),
 while a 1 N s push on the ~5 kg robot changes the CoM velocity by ~0.2 m/s, ``|e|`` by ~30 mm: the
 pushed walk runs on the old gain.
 Law 7's clearance (``gains.swing_clear``): the swing foot is held that much above the plan's
