@@ -70,6 +70,17 @@ REFERENCE_DURATION = 10.0
 PRESET_FIELDS = ("swing_height", "double_support_ratio", "swing_ramp", "zmp_travel_x")
 
 
+#: The presets other than ``standard`` (module docstring), as their :data:`PRESET_FIELDS` values:
+#: apex [m] (None: the standard swing's), double support [-], cruise ramp [-], ZMP travel [m].
+_FIXED = {
+    "fast": (None, 0.05, 0.2, 0.04),
+    "short": (0.010, 0.05, 0.15, 0.04),
+    "low": (0.008, 0.05, 0.1, 0.04),
+    "lift": (0.011, 0.05, 0.08, 0.05),
+    "glide": (0.008, 0.05, 0.08, 0.07),
+}
+
+
 def preset_fields(robot_name: str, preset: str) -> dict[str, float]:
     """The GaitParams fields of ``preset`` for the robot (:data:`PRESET_FIELDS`)."""
     from zmpwalk.walking.gait_setup import DOUBLE_SUPPORT_RATIO, SWING_HEIGHT, SWING_RAMP
@@ -77,22 +88,11 @@ def preset_fields(robot_name: str, preset: str) -> dict[str, float]:
     if preset == "standard":
         return {"swing_height": SWING_HEIGHT, "double_support_ratio": DOUBLE_SUPPORT_RATIO,
                 "swing_ramp": SWING_RAMP.get(robot_name, 0.0), "zmp_travel_x": 0.0}
-    if preset == "fast":
-        return {"swing_height": SWING_HEIGHT, "double_support_ratio": 0.05, "swing_ramp": 0.2,
-                "zmp_travel_x": 0.04}
-    if preset == "short":
-        return {"swing_height": 0.010, "double_support_ratio": 0.05, "swing_ramp": 0.15,
-                "zmp_travel_x": 0.04}
-    if preset == "low":
-        return {"swing_height": 0.008, "double_support_ratio": 0.05, "swing_ramp": 0.1,
-                "zmp_travel_x": 0.04}
-    if preset == "lift":
-        return {"swing_height": 0.011, "double_support_ratio": 0.05, "swing_ramp": 0.08,
-                "zmp_travel_x": 0.05}
-    if preset == "glide":
-        return {"swing_height": 0.008, "double_support_ratio": 0.05, "swing_ramp": 0.08,
-                "zmp_travel_x": 0.07}
-    raise InvalidParameter(f"swing preset = {preset!r}; expected one of {', '.join(PRESETS)}")
+    if preset not in _FIXED:
+        raise InvalidParameter(f"swing preset = {preset!r}; expected one of {', '.join(PRESETS)}")
+    apex, ds, ramp, travel = _FIXED[preset]
+    return {"swing_height": SWING_HEIGHT if apex is None else apex, "double_support_ratio": ds,
+            "swing_ramp": ramp, "zmp_travel_x": travel}
 
 
 def preset_peak(robot_name: str, step_length: float, step_period: float, preset: str) -> float:
