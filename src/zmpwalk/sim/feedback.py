@@ -19,7 +19,6 @@ starts with the planned walk (the keyframe prelude runs open loop). An episode l
 
 from __future__ import annotations
 
-import weakref
 from collections.abc import Sequence
 
 import mujoco
@@ -46,6 +45,7 @@ from zmpwalk.sim.episode import (
     _initial_state,
     _measure,
 )
+from zmpwalk.sim.episode_cache import remember
 from zmpwalk.sim.feedforward import planned_torques_of
 from zmpwalk.sim.model import SimModel
 from zmpwalk.sim.stepper import Observation, control_size, run_batch
@@ -99,7 +99,7 @@ class SensorReader:
 
 
 #: Balance references per prepared episode, by object id; an entry leaves with its episode
-#: (``weakref.finalize``), so an id is never reused while its entry is here.
+#: (:func:`zmpwalk.sim.episode_cache.remember`), so an id is never reused while its entry is here.
 _REFERENCES: dict[int, BalanceReference] = {}
 
 
@@ -108,16 +108,12 @@ def reference_of(p: PreparedEpisode, com_shift: bool = False, stepping: bool = F
     episode object (a batch of pushed copies, a push sweep over several calls and repeated runs
     of one walk share it); ``com_shift`` and ``stepping`` as there (a cached reference without a
     part asked for is rebuilt with it, keeping the parts it had)."""
-    key = id(p)
-    cached = _REFERENCES.get(key)
+    cached = _REFERENCES.get(id(p))
     if cached is None or (com_shift and cached.dq_dcom is None) or (stepping and cached.step is None):
-        if cached is None:
-            weakref.finalize(p, _REFERENCES.pop, key, None)
-        else:
+        if cached is not None:
             com_shift, stepping = com_shift or cached.dq_dcom is not None, stepping or cached.step is not None
-        cached = balance_reference(p.sm.robot, p.plan, p.targets.q, p.targets.p_world_torso, com_shift,
-                                   stepping)
-        _REFERENCES[key] = cached
+        cached = remember(_REFERENCES, p, balance_reference(
+            p.sm.robot, p.plan, p.targets.q, p.targets.p_world_torso, com_shift, stepping))
     return cached
 
 

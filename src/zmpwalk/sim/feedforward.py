@@ -20,12 +20,12 @@ between the feet (``w = S J_b (J_b^T S J_b)^-1 f_b``, ``S = diag(s_f)``); then
 from __future__ import annotations
 
 import copy
-import weakref
 
 import mujoco
 import numpy as np
 
 from zmpwalk.gait import Support
+from zmpwalk.sim.episode_cache import remember
 
 _CACHE: dict[int, np.ndarray] = {}
 
@@ -96,10 +96,7 @@ def planned_torques(sm, plan, targets) -> np.ndarray:
 
 def planned_torques_of(p) -> np.ndarray:
     """:func:`planned_torques` of a prepared episode, computed once per episode object."""
-    key = id(p)
-    out = _CACHE.get(key)
+    out = _CACHE.get(id(p))
     if out is None:
-        out = planned_torques(p.sm, p.plan, p.targets)
-        weakref.finalize(p, _CACHE.pop, key, None)
-        _CACHE[key] = out
+        out = remember(_CACHE, p, planned_torques(p.sm, p.plan, p.targets))
     return out

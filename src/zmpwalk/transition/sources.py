@@ -176,10 +176,15 @@ def learned_cpg(signal: FourierHeight, params: HopfParams | None = None) -> Lear
 
 
 def stored_pattern(signal: FourierHeight, params: HopfParams | None = None) -> StoredPattern:
-    """``signal``'s learned network (:func:`learned_cpg`) as a stored pattern, in phase with it
-    at t = 0 (the learned time is a whole number of strides)."""
+    """``signal``'s learned network (:func:`learned_cpg`) as a stored pattern, retimed to t = 0:
+    a whole number of strides ``2 L`` earlier, so in the same phase (learning runs whole strides
+    from t = 0)."""
     res = learned_cpg(signal, params)
-    return StoredPattern(res.state.retimed(0.0), signal, 2.0 * signal.period)
+    stride = 2.0 * signal.period
+    shift = res.state.t - round(res.state.t / stride) * stride
+    if abs(shift) > 1e-6:  # pragma: no cover - learn() always runs whole strides from t = 0
+        raise RuntimeError(f"learned CPG time {res.state.t:g} s is not a whole number of strides")
+    return StoredPattern(res.state.retimed(0.0), signal, stride)
 
 
 def cpg_source(before: FourierHeight, after: FourierHeight, t_command: float,
@@ -202,22 +207,20 @@ def cpg_source(before: FourierHeight, after: FourierHeight, t_command: float,
        legs ran out of reach by up to 0.28 mm. The frequencies are held meanwhile
        (``hold_frequency``): the offset's settling is a transient, not a periodic signal to
        lock onto (:mod:`zmpwalk.cpg.modulation`);
-    2. from ``t_boundary`` it is taught ``after`` and every oscillator frequency is re-seeded by
+    2. from ``t_boundary`` it is taught ``after``; with ``programmed`` (the default) the network
+       is programmed with ``after``'s stored pattern (:func:`stored_pattern`,
+       :mod:`zmpwalk.cpg.programming`) over :data:`zmpwalk.cpg.modulation.PROGRAMME_SHARE` of
+       the new step. Without it every oscillator frequency is re-seeded by
        ``before.period / after.period`` over the blend (:meth:`zmpwalk.cpg.CpgModulator.command`,
        ``retune``, ``retune_duration``; held over the blend too, so the re-seed scales the
-       frequencies locked onto before the command):
-       without it the oscillators stay within 0.2 rad/s of the old frequencies 5 s on
-       (``retune=False``: no re-seed).
+       frequencies locked onto before the command): without that the oscillators stay within
+       0.2 rad/s of the old frequencies 5 s on (``retune=False``: no re-seed).
     """
     params = params or HopfParams()
     res = learned_cpg(before, params)
+    state = stored_pattern(before, params).state
     if online_eta_bias is not None:
         params = dataclasses.replace(params, eta_bias=online_eta_bias)
-    stride = 2.0 * before.period
-    shift = res.state.t - round(res.state.t / stride) * stride
-    if abs(shift) > 1e-6:  # pragma: no cover - learn() always runs whole strides from t = 0
-        raise RuntimeError(f"learned CPG time {res.state.t:g} s is not a whole number of strides")
-    state = res.state.retimed(0.0)  # a whole number of strides earlier: same phase
     cpg = CpgModulator(state, before, params, blend_duration=blend_duration)
     if t_boundary is None:
         cpg.command(after, t_switch=t_command)
