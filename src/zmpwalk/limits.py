@@ -43,6 +43,9 @@ POPSIZE = (2, 1000)
 #: Walks that score each learning trial (1 = the nominal walk alone; each more walk is one more
 #: episode per trial, so 16 is already 16x the physics of a run).
 SCORE_WALKS = (1, 16)
+#: Which learning scenarios walk with the balance feedback (a choice, not a range:
+#: :attr:`zmpwalk.learn.cmaes.CmaConfig.feedback`).
+LEARN_FEEDBACK = ("auto", "on", "off")
 #: Video frame width and height [px] (multiples of 8; the offscreen buffer is 1280 x 720).
 VIDEO_WIDTH = (16, 1280)
 VIDEO_HEIGHT = (16, 720)

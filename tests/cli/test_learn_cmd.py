@@ -68,6 +68,8 @@ def test_reproduce_quick_both_robots(tmp_path, capsys):
     (["reproduce", "--score-walks", "17"],
      "argument --score-walks: score_walks = 17 is out of range; expected 1 <= score_walks <= 16"),
     ([*LEARN, "--out", "x", "--score-walks", "2.5"], "argument --score-walks: '2.5' is not an integer"),
+    (["reproduce", "--feedback", "maybe"],
+     "argument --feedback: invalid choice: 'maybe' (choose from 'auto', 'on', 'off')"),
 ])
 def test_errors_are_one_line_exit_2(argv, message, capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)

@@ -7,6 +7,7 @@ from gen_helpers import fake_doc, fake_rule, truth
 import zmpwalk.generalize.crossval as cv
 import zmpwalk.generalize.height_model as hm
 import zmpwalk.sim.episode as episode
+from zmpwalk.errors import InvalidParameter
 from zmpwalk.generalize import from_results
 from zmpwalk.walking import WalkSpec
 
@@ -36,7 +37,7 @@ class FakeResult:
 
 def test_walk_jittered_means_nominal_and_falls(monkeypatch, rule):
     monkeypatch.setattr(episode, "run_episodes",
-                        lambda specs, nthread=1: [FakeResult(s) for s in specs])
+                        lambda specs, nthread=1, feedback=False: [FakeResult(s) for s in specs])
     specs = [WalkSpec("nao-v5", 0.1, 0.6, (0.26, 0, 0, 0, 0)),
              WalkSpec("nao-v5", 0.1, 0.6, (0.3, 0, 0, 0, 0)),
              WalkSpec("nao-v5", 0.1, 0.6, None),
@@ -53,6 +54,26 @@ def test_walk_jittered_means_nominal_and_falls(monkeypatch, rule):
     assert d["sum_tau2"] == pytest.approx(1e4 * (1 + 100 * 0.02995))
     assert (e["unplannable"], e["fallen"], e["fallen_nominal"]) == (1, True, True)
     assert d["message"] == "out of reach"
+
+
+def test_walk_jittered_walks_the_flagged_specs_with_the_feedback_and_keeps_the_order(monkeypatch, rule):
+    calls = []
+
+    def fake(specs, nthread=1, feedback=False):
+        calls.append((feedback, [s.height[0] for s in specs]))
+        return [FakeResult(s) for s in specs]
+
+    monkeypatch.setattr(episode, "run_episodes", fake)
+    specs = [WalkSpec("nao-v5", 0.1, 0.6, (0.26, 0, 0, 0, 0)),
+             WalkSpec("nao-v5", 0.1, 0.6, (0.27, 0, 0, 0, 0)),
+             WalkSpec("nao-v5", 0.1, 0.6, (0.28, 0, 0, 0, 0))]
+    out = cv.walk_jittered(specs, (-1e-4, 0.0, 1e-4), feedback=[False, True, False])
+    # one call per mode; the flagged spec's three jittered walks (and only those) with the feedback
+    assert [f for f, _ in calls] == [False, True]
+    assert calls[1][1] == pytest.approx([0.2699, 0.27, 0.2701])
+    assert [r["sum_tau2_nominal"] for r in out] == pytest.approx([2e4, 3e4, 4e4])
+    with pytest.raises(InvalidParameter, match=r"^2 feedback flags for 3 specs; expected one each$"):
+        cv.walk_jittered(specs, feedback=[True, False])
 
 
 def test_selection_prefers_fewer_falls_then_the_simpler_within_the_margin():

@@ -19,3 +19,10 @@ def test_largest_reduction_with_the_papers_baseline_first():
 
 def test_failed_or_fallen_scenarios_are_never_shown():
     assert pick_scenario([_s(0.06, 0.5, 0.5, status="failed"), _s(0.1, 0.4, 0.4, fallen=True)]) is None
+
+
+def test_a_scenario_learned_with_the_feedback_is_not_shown():
+    """The video renders open-loop walks; the feedback scenario's larger saving is passed over."""
+    scen = [_s(0.06, 0.05, 0.04), _s(0.18, 0.30, 0.30) | {"feedback": True}]
+    s, base = pick_scenario(scen)
+    assert (s["step_length_m"], base) == (0.06, "fixed_offset")

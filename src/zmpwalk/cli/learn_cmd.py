@@ -7,7 +7,7 @@ from pathlib import Path
 
 from zmpwalk.cli.common import finite_float, int_in, output_dir, scheduler_url
 from zmpwalk.errors import CheckpointError, ZmpWalkError
-from zmpwalk.limits import ITERATIONS, POPSIZE, SCORE_WALKS, SEED, WORKERS, describe
+from zmpwalk.limits import ITERATIONS, LEARN_FEEDBACK, POPSIZE, SCORE_WALKS, SEED, WORKERS, describe
 from zmpwalk.robot.registry import ROBOT_NAMES as ROBOT_CHOICES
 
 #: What ``learn`` writes under --out (checked before any work).
@@ -33,6 +33,9 @@ def _common(p) -> None:
                    "K-1 seeded perturbed ones (torso mass +-5 %%, friction 0.7-1.0, the same draws "
                    "for every trial), averaged; a fall in any walk is a fall (default 1: the "
                    "nominal walk alone)")
+    p.add_argument("--feedback", choices=LEARN_FEEDBACK, default="auto",
+                   help="walk the trials with the balance feedback: auto (default) where no "
+                   "fixed height stays up open loop, on everywhere, off nowhere")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--evaluator", default=None, help=argparse.SUPPRESS)  # tests: module:function
 
@@ -114,7 +117,7 @@ def run_learn(args: argparse.Namespace) -> int:
 
     scenario = Scenario(args.robot, args.step_length, args.step_period)
     config = CmaConfig(popsize=args.popsize, iterations=args.iterations, seed=args.seed, cost=args.cost,
-                       score_walks=args.score_walks)
+                       score_walks=args.score_walks, feedback=args.feedback)
     checkpoint = Path(args.out) / "checkpoint.pkl"
     if args.resume and not checkpoint.exists():
         raise _nothing_to_resume("at", str(checkpoint))
@@ -151,7 +154,8 @@ def run_reproduce(args: argparse.Namespace) -> int:
     from zmpwalk.pipeline import reproduce
 
     robots = ROBOT_CHOICES if args.robot == "all" else (args.robot,)
-    config = CmaConfig(seed=args.seed, cost=args.cost, score_walks=args.score_walks)
+    config = CmaConfig(seed=args.seed, cost=args.cost, score_walks=args.score_walks,
+                       feedback=args.feedback)
     if args.resume and not any(any((Path(args.out) / r / "checkpoints").glob("*.pkl"))
                                for r in robots):
         raise _nothing_to_resume("under", str(Path(args.out) / "<robot>" / "checkpoints"))

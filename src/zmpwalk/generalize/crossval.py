@@ -25,7 +25,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from zmpwalk.errors import Unreachable
+from zmpwalk.errors import InvalidParameter, Unreachable
 from zmpwalk.generalize import height_model
 from zmpwalk.generalize.height_model import MODEL_SPECS, fit_height_model, reach_guard
 from zmpwalk.generalize.table import LearnedTable
@@ -66,16 +66,21 @@ def loo_predictions(table: LearnedTable, specs=MODEL_SPECS, *, guard: bool = Tru
 CV_OFFSETS = (-2e-4, -1e-4, 0.0, 1e-4, 2e-4)
 
 
-def walk_jittered(specs, offsets=CV_OFFSETS, *, nthread: int = 2) -> list[dict]:
+def walk_jittered(specs, offsets=CV_OFFSETS, *, nthread: int = 2, feedback=None) -> list[dict]:
     """Walk every episode spec at C + each offset [m] (a None height = the fixed-height rule,
     made explicit); per spec: ``sum_tau2`` (mean over the walks that ran and stayed up, None if
     none), ``sum_tau2_nominal`` and ``fallen_nominal`` (the walk at offset 0, when it is one of
     them; a walk that cannot be planned counts as fallen), ``falls`` (walks that ran and fell),
     ``unplannable`` (offsets the planner or IK refused, e.g. a joint limit 0.2 mm away),
     ``walks``, ``fallen`` (a fall, or the nominal walk unplannable) and the first refusal's
-    ``message``."""
+    ``message``. ``feedback``: per spec, walk it with the balance feedback (default: none; a
+    speed learned with the feedback, :attr:`LearnedTable.feedback`)."""
     from zmpwalk.sim.episode import run_episodes  # imports mujoco
 
+    specs = list(specs)
+    flags = [False] * len(specs) if feedback is None else [bool(f) for f in feedback]
+    if len(flags) != len(specs):
+        raise InvalidParameter(f"{len(flags)} feedback flags for {len(specs)} specs; expected one each")
     expanded = []
     for sp in specs:
         base = (np.array(sp.height, float) if sp.height is not None else
@@ -84,8 +89,15 @@ def walk_jittered(specs, offsets=CV_OFFSETS, *, nthread: int = 2) -> list[dict]:
             v = base.copy()
             v[0] += dc
             expanded.append(replace(sp, height=tuple(v)))
-    res = run_episodes(expanded, nthread=nthread)
-    out, m = [], len(offsets)
+    m = len(offsets)
+    res: list = [None] * len(expanded)
+    for mode in (False, True):
+        idx = [i for i in range(len(expanded)) if flags[i // m] == mode]
+        if idx:
+            for i, r in zip(idx, run_episodes([expanded[i] for i in idx], nthread=nthread,
+                                              feedback=mode), strict=True):
+                res[i] = r
+    out = []
     for k in range(len(specs)):
         group = res[k * m:(k + 1) * m]
         ran = [r.status == "ok" for r in group]
@@ -148,7 +160,7 @@ def loo_energy(table: LearnedTable, specs=MODEL_SPECS, *, nthread: int = 2,
     for spec in specs:
         eps += [WalkSpec(table.robot, L, T, tuple(p), duration)
                 for (L, T), p in zip(speeds, preds[spec], strict=True)]
-    res = walk_jittered(eps, offsets, nthread=nthread)
+    res = walk_jittered(eps, offsets, nthread=nthread, feedback=table.feedback * (2 + len(specs)))
     n = len(speeds)
     rule, learned = res[:n], res[n:2 * n]
     rows, summary = [], {}

@@ -77,7 +77,8 @@ def compare(model: HeightModel, cma: list[dict], *, nthread: int = 2, duration: 
                 WalkSpec(robot, L, T, None, duration),
                 WalkSpec(robot, L, T, (float(pred[0]), 0.0, 0.0, 0.0, 0.0), duration),
                 WalkSpec(robot, L, T, learned if ok else tuple(pred), duration)]
-    res = walk_jittered(eps, offsets, nthread=nthread)
+    res = walk_jittered(eps, offsets, nthread=nthread,
+                        feedback=[bool(rec.get("feedback")) for rec in cma for _ in range(4)])
     for k, (row, rec) in enumerate(zip(rows, cma, strict=True)):
         for name, r in zip(names, res[4 * k:4 * k + 4], strict=True):
             row[f"sum_tau2_{name}"] = r["sum_tau2_nominal"]

@@ -35,7 +35,7 @@ from zmpwalk.validate import check_choice
 
 #: Per-speed numbers kept from ``results.json`` (None where the run has none).
 COST_KEYS = ("sum_tau2_learned", "sum_tau2_fixed_offset", "sum_tau2_best_fixed", "sum_tau2_rule",
-             "rule_height_m", "joule_learned_J")
+             "rule_height_m", "joule_learned_J", "feedback")
 
 
 @dataclass(frozen=True)
@@ -76,6 +76,14 @@ class LearnedTable:
         """``{"L,T": [C, b1, b2, a1, a2]}`` (the package-data table)."""
         return {f"{L:g},{T:g}": [float(v) for v in p]
                 for (L, T), p in zip(self.speeds, self.params, strict=True)}
+
+    @property
+    def feedback(self) -> tuple[bool, ...]:
+        """Per speed, whether its gait was learned (and is walked) with the balance feedback
+        (its scenario's ``feedback``; False where the costs do not say)."""
+        if not self.costs:
+            return (False,) * len(self)
+        return tuple(bool(c.get("feedback")) for c in self.costs)
 
     def without(self, i: int) -> LearnedTable:
         """The table with row ``i`` left out (for leave-one-out)."""

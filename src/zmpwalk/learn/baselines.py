@@ -29,7 +29,7 @@ from zmpwalk.walking.baseline_scan import BaselineHeight, scan_baseline
 
 
 def walking_start(robot: str, step_length: float, step_period: float, duration: float,
-                  executor) -> BaselineHeight:
+                  executor, feedback: bool = False) -> BaselineHeight:
     """The learning start and top of the fixed-height search: the baseline height of the walk
     (:mod:`zmpwalk.walking.baseline_scan`: the highest 2 mm step at or below the reach rule whose
     walk stays up), each batch of heights evaluated by ``executor`` (the scenario's own
@@ -37,13 +37,17 @@ def walking_start(robot: str, step_length: float, step_period: float, duration: 
 
     Raises:
         Infeasible: the walk has no reach rule.
+
+    ``feedback``: the walks of the scan run with the balance feedback (the scenario's mode).
     """
+    from zmpwalk.learn.grid import Scenario
     from zmpwalk.walking import fixed_height
 
     rule = float(fixed_height(robot, float(step_length), float(step_period), float(duration)))
+    scenario = Scenario(robot, step_length, step_period, duration, feedback)
 
     def stays_up(heights):
-        trials = [(robot, step_length, step_period, (h, 0.0, 0.0, 0.0, 0.0), duration) for h in heights]
+        trials = [scenario.trial(fixed(h)) for h in heights]
         return [r["status"] == "ok" and not r["terms"].get("fallen", True)
                 for r in executor.evaluate(trials)]
 

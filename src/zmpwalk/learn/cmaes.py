@@ -24,8 +24,11 @@ import numpy as np
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.learn.bounds import ParamSpace
 from zmpwalk.learn.objective import COSTS
-from zmpwalk.limits import ITERATIONS, POPSIZE, SCORE_WALKS, SEED
+from zmpwalk.limits import ITERATIONS, LEARN_FEEDBACK, POPSIZE, SCORE_WALKS, SEED
 from zmpwalk.validate import check_choice, check_int, check_range
+
+#: :attr:`CmaConfig.feedback` values.
+FEEDBACK_MODES = LEARN_FEEDBACK
 
 
 @dataclass(frozen=True)
@@ -44,6 +47,13 @@ class CmaConfig:
             perturbed ones, averaged (:mod:`zmpwalk.learn.score_walks`); 1 = the nominal walk
             alone (and then absent from :meth:`as_dict`, so documents of K = 1 stay those of
             earlier versions).
+        feedback: which scenarios walk with the balance feedback (:mod:`zmpwalk.balance`):
+            ``"auto"`` (default) those whose open-loop fixed-height scan finds no height that
+            stays up (the rest walk open loop, as before), ``"on"`` all, ``"off"`` none (a
+            scenario without an open-loop start then fails). A scenario learned with the
+            feedback walks every trial, baseline and re-evaluation with it
+            (:attr:`zmpwalk.learn.grid.Scenario.feedback`). Absent from :meth:`as_dict` when
+            ``"auto"``.
     """
 
     popsize: int = 8
@@ -53,6 +63,7 @@ class CmaConfig:
     cost: str = "tau2"
     fixed_budget: int = 12
     score_walks: int = 1
+    feedback: str = "auto"
 
     def __post_init__(self) -> None:
         for name, (lo, hi) in (("popsize", POPSIZE), ("iterations", ITERATIONS), ("seed", SEED),
@@ -60,6 +71,7 @@ class CmaConfig:
             object.__setattr__(self, name, check_int(name, getattr(self, name), lo, hi))
         check_range("sigma0", self.sigma0, 0.0, 1.0, lo_open=True)
         check_choice("cost", self.cost, COSTS)
+        check_choice("feedback", self.feedback, FEEDBACK_MODES)
 
     @property
     def trials(self) -> int:
@@ -70,6 +82,8 @@ class CmaConfig:
         out = asdict(self)
         if out["score_walks"] == 1:
             del out["score_walks"]
+        if out["feedback"] == "auto":
+            del out["feedback"]
         return out
 
 

@@ -2,8 +2,9 @@
 
 A **trial** is the tuple ``(robot, step_length [m], step_period [s], height, duration [s])`` with
 ``height`` = ``(C, b1, b2, a1, a2)`` [m] or ``None`` (the robot's fixed-height rule), optionally
-followed by a model error ``(torso_mass_ratio, friction)`` (a perturbed scoring walk,
-:mod:`zmpwalk.learn.score_walks`; the plan stays nominal); a **result**
+followed by a model error ``(torso_mass_ratio, friction)`` or None (a perturbed scoring walk,
+:mod:`zmpwalk.learn.score_walks`; the plan stays nominal) and by ``True`` for a walk with the
+balance feedback (:attr:`zmpwalk.learn.grid.Scenario.feedback`); a **result**
 is ``{"status": str, "message": str, "terms": dict}``, the fields of
 :class:`zmpwalk.sim.episode.EpisodeResult`. Both are plain data so that they pickle small and
 cheaply to worker processes and Dask workers.
@@ -35,6 +36,10 @@ Trial = tuple  # (robot, step_length, step_period, height | None, duration)
 MUJOCO = "zmpwalk.learn.evaluators:mujoco_batch"
 FAKE = "zmpwalk.learn.evaluators:fake_batch"
 SLOW_FAKE = "zmpwalk.learn.evaluators:slow_fake_batch"
+#: Walking speed [m/s] above which a :func:`fake_episode` falls open loop.
+FAKE_OPEN_LOOP_SPEED = 0.4
+#: Energy factor of a :func:`fake_episode` walked with the feedback.
+FAKE_FEEDBACK_COST = 1.03
 #: Chunk of the early exit of :func:`mujoco_batch` [s]: 200 control periods per rollout call.
 EARLY_EXIT_S = 1.0
 
@@ -63,26 +68,36 @@ def run_batch(name: str, trials: Sequence[Trial]) -> list[dict]:
 
 
 def mujoco_batch(trials: Sequence[Trial]) -> list[dict]:
-    """MuJoCo episodes for ``trials`` (one :func:`run_episodes` call, ``nthread=1``, early exit).
+    """MuJoCo episodes for ``trials`` (one :func:`run_episodes` call per mode, ``nthread=1``).
 
-    A trial with a model error is walked on :func:`_perturbed_model` of it; equal plans (the K
-    scoring walks of one trial) are planned and solved once.
+    Open-loop trials exit early (:data:`EARLY_EXIT_S`); trials with the feedback
+    (:func:`run_episodes` ``feedback=True``) stop in the control period of their fall. A trial
+    with a model error is walked on :func:`_perturbed_model` of it; equal plans (the K scoring
+    walks of one trial) are planned and solved once.
     """
     from zmpwalk.sim.episode import run_episodes
 
-    specs = [
-        WalkSpec(robot=t[0], step_length=t[1], step_period=t[2],
-                 height=None if t[3] is None else tuple(float(v) for v in t[3]), duration=t[4])
-        for t in trials
-    ]
-    models = None
-    if any(len(t) > 5 and t[5] is not None for t in trials):
-        models = [_perturbed_model(t[0], *map(float, t[5])) if len(t) > 5 and t[5] is not None
-                  else None for t in trials]
-    return [
-        {"status": str(res.status), "message": str(res.message), "terms": _plain(res.terms)}
-        for res in run_episodes(specs, nthread=1, early_exit_s=EARLY_EXIT_S, models=models)
-    ]
+    out: list[dict | None] = [None] * len(trials)
+    for feedback in (False, True):
+        idx = [i for i, t in enumerate(trials) if (len(t) > 6 and bool(t[6])) == feedback]
+        if not idx:
+            continue
+        part = [trials[i] for i in idx]
+        specs = [
+            WalkSpec(robot=t[0], step_length=t[1], step_period=t[2],
+                     height=None if t[3] is None else tuple(float(v) for v in t[3]), duration=t[4])
+            for t in part
+        ]
+        models = None
+        if any(len(t) > 5 and t[5] is not None for t in part):
+            models = [_perturbed_model(t[0], *map(float, t[5])) if len(t) > 5 and t[5] is not None
+                      else None for t in part]
+        results = run_episodes(specs, nthread=1, early_exit_s=None if feedback else EARLY_EXIT_S,
+                               models=models, feedback=feedback)
+        for i, res in zip(idx, results, strict=True):
+            out[i] = {"status": str(res.status), "message": str(res.message),
+                      "terms": _plain(res.terms)}
+    return out  # type: ignore[return-value]
 
 
 @functools.lru_cache(maxsize=64)
@@ -119,7 +134,9 @@ def fake_episode(trial: Trial) -> dict:
     With the rule height ``R`` (:func:`zmpwalk.walking.fixed_height`, the learning start): the energy is lowest at ``C = R - 12 mm``, ``b2 = -4 mm``,
     ``a1 = 3 mm`` (about 30 % below the start), the robot falls when ``C < R - 35 mm`` (earlier the
     lower), the IK fails when the peak height exceeds ``R + 12 mm``, and the walk comes up short
-    when ``|b1| > 12 mm``.
+    when ``|b1| > 12 mm``. Open loop, a walk faster than :data:`FAKE_OPEN_LOOP_SPEED` (the grid's
+    0.18 m / 0.4 s) falls at 3 s at every height; with the feedback (a true 7th element) it
+    walks, and every walk with the feedback costs :data:`FAKE_FEEDBACK_COST` more.
     """
     robot, step_length, step_period, height, duration = trial[:5]
     try:
@@ -143,8 +160,14 @@ def fake_episode(trial: Trial) -> dict:
         for k in ("sum_tau2", "joule_energy_J", "mech_work_J"):
             terms[k] *= 1.0 + 4.0 * (mass - 1.0) + 0.1 * (1.0 - friction) * 1e3 * (rule - C)
         rule += 0.02 * (1.0 - friction)
+    feedback = len(trial) > 6 and bool(trial[6])
+    if feedback:
+        for k in ("sum_tau2", "joule_energy_J", "mech_work_J"):
+            terms[k] *= FAKE_FEEDBACK_COST
     terms["cot"] = terms["joule_energy_J"] / (5.0 * 9.81 * d_cmd) if d_cmd > 0 else math.inf
-    if C < rule - 0.035:
+    if not feedback and float(step_length) / float(step_period) > FAKE_OPEN_LOOP_SPEED:
+        terms.update(fallen=True, time_to_fall_s=3.0, sum_tau2=terms["sum_tau2"] * 0.3)
+    elif C < rule - 0.035:
         t_fall = max(0.0, duration * (1.0 - (rule - 0.035 - C) / 0.005))
         terms.update(fallen=True, time_to_fall_s=t_fall, sum_tau2=e * t_fall / duration)
     elif abs(b1) > 0.012:

@@ -46,14 +46,21 @@ def default_workers() -> int:
 
 
 def _key(trial: Trial) -> tuple:
-    """A hashable identity of a trial: floats as floats, the height as a tuple (or None), and a
-    model error (a 6th element) as a tuple when there is one."""
+    """A hashable identity of a trial: floats as floats, the height as a tuple (or None), a
+    model error (a 6th element) as a tuple when there is one, and ``"feedback"`` last for a
+    trial walked with the balance feedback (a true 7th element)."""
     robot, step_length, step_period, height, duration = trial[:5]
     h = None if height is None else tuple(float(v) for v in height)
     key = (str(robot), float(step_length), float(step_period), h, float(duration))
     if len(trial) > 5 and trial[5] is not None:
         key += (tuple(float(v) for v in trial[5]),)
+    if _feedback(trial):
+        key += ("feedback",)
     return key
+
+
+def _feedback(trial: Trial) -> bool:
+    return len(trial) > 6 and bool(trial[6])
 
 
 def chunks(trials: Sequence[Trial], n_chunks: int) -> list[list[Trial]]:

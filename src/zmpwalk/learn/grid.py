@@ -23,12 +23,15 @@ class Scenario:
         step_length: forward distance between successive footholds [m] (0 < L <= 0.3).
         step_period: duration of one step [s] (0.2 <= T <= 2).
         duration: length of each trial [s] (the paper: 10).
+        feedback: walk every trial with the balance feedback (:mod:`zmpwalk.balance`) instead of
+            open loop (:attr:`zmpwalk.learn.cmaes.CmaConfig.feedback` says which scenarios do).
     """
 
     robot: str
     step_length: float
     step_period: float
     duration: float = 10.0
+    feedback: bool = False
 
     def __post_init__(self) -> None:
         check_choice("robot", self.robot, ROBOT_NAMES)
@@ -38,6 +41,7 @@ class Scenario:
                            check_range("step_period", self.step_period, 0.2, 2.0, "s"))
         object.__setattr__(self, "duration",
                            check_range("duration", self.duration, 1.0, 60.0, "s"))
+        object.__setattr__(self, "feedback", bool(self.feedback))
 
     @property
     def key(self) -> str:
@@ -48,9 +52,11 @@ class Scenario:
         return f"{self.robot}_L{L}_T{T}"
 
     def trial(self, height) -> tuple:
-        """The evaluator trial for ``height`` ``(C, b1, b2, a1, a2)`` [m] (or None)."""
+        """The evaluator trial for ``height`` ``(C, b1, b2, a1, a2)`` [m] (or None); with the
+        feedback its 6th element is the model error slot (None: nominal) and its 7th True."""
         h = None if height is None else tuple(float(v) for v in height)
-        return (self.robot, self.step_length, self.step_period, h, self.duration)
+        trial = (self.robot, self.step_length, self.step_period, h, self.duration)
+        return trial + (None, True) if self.feedback else trial
 
 
 def paper_grid(robot: str, duration: float = 10.0) -> list[Scenario]:

@@ -14,6 +14,7 @@ report, video and generalisation) is :mod:`zmpwalk.pipeline`; before issue 14 it
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from pathlib import Path
 
 from zmpwalk.errors import ZmpWalkError
@@ -62,8 +63,9 @@ def summary(scenarios: list[dict]) -> dict:
 def document(robot: str, config: CmaConfig, runs, session_wall_s: float, executor) -> dict:
     """The ``results.json`` document of ``runs``; its ``physics`` is the MuJoCo integrator, step
     and substeps every trial ran with (:func:`zmpwalk.physics.physics_document`: the project's, or
-    ``ZMPWALK_PHYSICS``'s; Dask workers started elsewhere must share the variable). Learning walks
-    open loop, so no balance feedback (nor its touch averaging) is part of the run."""
+    ``ZMPWALK_PHYSICS``'s; Dask workers started elsewhere must share the variable). A scenario
+    walks open loop unless its record's ``feedback`` is true (:attr:`CmaConfig.feedback`): then
+    every walk of it ran with the default balance feedback, its touch averaging included."""
     scenarios = [r.result() for r in runs]
     return {
         "physics": physics_document(),
@@ -77,6 +79,21 @@ def document(robot: str, config: CmaConfig, runs, session_wall_s: float, executo
         "summary": summary(scenarios),
         "scenarios": scenarios,
     }
+
+
+def _start(s: Scenario, config: CmaConfig, executor):
+    """``(scenario, start, open-loop scan or None)``: the scenario in its feedback mode
+    (:attr:`CmaConfig.feedback`) and its fixed-height start; with ``"auto"``, a scenario whose
+    open-loop scan finds no height that stays up is scanned again with the feedback and, when
+    one stays up there, learned with it (the open-loop scan is then returned beside it)."""
+    mode = getattr(config, "feedback", "auto")  # checkpoints of earlier versions: auto
+    s = replace(s, feedback=(mode == "on"))
+    start = walking_start(s.robot, s.step_length, s.step_period, s.duration, executor, s.feedback)
+    if start.walks or mode != "auto":
+        return s, start, None
+    fb = replace(s, feedback=True)
+    closed = walking_start(s.robot, s.step_length, s.step_period, s.duration, executor, True)
+    return (fb, closed, start) if closed.walks else (s, start, None)
 
 
 def run_scenarios(scenarios: list[Scenario], config: CmaConfig, out: Path, executor,
@@ -97,7 +114,7 @@ def run_scenarios(scenarios: list[Scenario], config: CmaConfig, out: Path, execu
                   flag=progress) as scan_bar:
         for s, p in zip(scenarios, paths, strict=True):
             try:
-                start = walking_start(s.robot, s.step_length, s.step_period, s.duration, executor)
+                s, start, open_loop = _start(s, config, executor)
                 space = space_for(s.robot, s.step_length, s.step_period, s.duration,
                                   start=start.height)
             except ZmpWalkError as exc:  # no fixed-height walk to start from: report, go on
@@ -106,6 +123,8 @@ def run_scenarios(scenarios: list[Scenario], config: CmaConfig, out: Path, execu
                 continue
             run = open_run(ScenarioRun(s, config, space), p, resume)
             run.baseline_search = start.as_dict()
+            if open_loop is not None:
+                run.baseline_search["open_loop"] = open_loop.as_dict()
             runs.append(run)
             scan_bar.update(1)
     paths = [None if not r.space_ok else p for r, p in zip(runs, paths, strict=True)]

@@ -206,6 +206,7 @@ class ScenarioRun:
         out = {
             "robot": sc.robot, "step_length_m": sc.step_length, "step_period_s": sc.step_period,
             "duration_s": sc.duration, "cost": self.config.cost,
+            "feedback": bool(getattr(sc, "feedback", False)),
             "status": "failed" if self.failure else ("ok" if self.done else "incomplete"),
             "message": self.failure,
             "rule_height_m": self.space.rule_height if self.space_ok else None,

@@ -54,8 +54,9 @@ def perturbations(k: int, seed: int) -> list[tuple[float, float]]:
 
 
 def expand(trial: tuple, perts: list[tuple[float, float]]) -> list[tuple]:
-    """The K evaluator trials of one trial: itself, then one per perturbation (a 6th element)."""
-    return [trial] + [tuple(trial) + (p,) for p in perts]
+    """The K evaluator trials of one trial: itself, then one per perturbation (its 6th element;
+    a feedback trial's 7th stays)."""
+    return [trial] + [tuple(trial)[:5] + (p,) + tuple(trial)[6:] for p in perts]
 
 
 def _num(terms: dict, name: str) -> float | None:

@@ -7,7 +7,8 @@ contact sequence of the nominal model. :func:`robustness` walks each learned gai
 inertia +-5 %, sole-floor friction 0.7-1.0; the switch jitter has no meaning at constant speed and
 is unused), and the fixed-height walk at the learned offset under the *same* draws, so each pair
 is compared under one perturbation. The plan and the IK stay the nominal robot's (a model error
-the open-loop walk has to live with).
+the open-loop walk has to live with); a scenario learned with the balance feedback is walked with
+it.
 
 Per scenario it records how many of the ``n`` walks stay up and cover at least
 :data:`COVERED` of the commanded distance (the whole-grid issue's criterion), the smallest
@@ -58,9 +59,23 @@ def scenario_key(scenario: dict) -> str:
     return f"L{scenario['step_length_m']:.2f}_T{scenario['step_period_s']:.1f}"
 
 
+def simulate_as_learned(scenario: dict, prepared, **kw):
+    """Simulate ``prepared`` episodes as the scenario was learned: open loop, or with the default
+    balance feedback where its record says ``feedback`` (keywords: ``models``, ``nthread``,
+    ``record``)."""
+    if scenario.get("feedback"):
+        from zmpwalk.sim.feedback import simulate_feedback  # imports mujoco
+
+        return simulate_feedback(prepared, feedback=True, **kw)
+    from zmpwalk.sim.episode import simulate  # imports mujoco
+
+    return simulate(prepared, **kw)
+
+
 def scenario_robustness(scenario: dict, n: int, seed: int, nthread: int = 1) -> dict:
-    """The perturbed re-walks of one finished scenario record (``results.json`` form)."""
-    from zmpwalk.sim.episode import prepare, simulate  # imports mujoco
+    """The perturbed re-walks of one finished scenario record (``results.json`` form), walked as
+    it was learned (:func:`simulate_as_learned`)."""
+    from zmpwalk.sim.episode import prepare  # imports mujoco
     from zmpwalk.sim.model import load_sim_model
     from zmpwalk.transition.perturb import draw, perturbed_model
 
@@ -77,7 +92,8 @@ def scenario_robustness(scenario: dict, n: int, seed: int, nthread: int = 1) -> 
             out[tag] = {"walked": 0, "message": str(exc)}
             per[tag] = [(False, None, None)] * n
             continue
-        per[tag] = [_walked(r) for r in simulate([prep] * n, nthread=nthread, models=models)]
+        per[tag] = [_walked(r) for r in simulate_as_learned(scenario, [prep] * n, nthread=nthread,
+                                                             models=models)]
         ratios = [r for _, r, _ in per[tag] if r is not None]
         walked = [e for ok, _, e in per[tag] if ok]
         out[tag] = {"walked": sum(ok for ok, _, _ in per[tag]),

@@ -1,7 +1,8 @@
 """Where the learned heights save energy: per joint, and over step length and period.
 
 For every finished scenario of a ``reproduce`` document, the learned walk and the fixed-height walk
-at the learned offset C are walked again on the nominal model with their torque traces kept, and
+at the learned offset C are walked again on the nominal model (as learned: open loop or with the
+feedback) with their torque traces kept, and
 the paper's cost ``sum tau^2`` is split per joint (:mod:`zmpwalk.report.per_joint`). The split of
 each walk adds up to that walk's ``sum_tau2`` (checked: the record carries the relative mismatch,
 which is round-off). The grid-wide table sums the joints over all scenarios, so it says which
@@ -13,20 +14,20 @@ single 25 % number folds together.
 from __future__ import annotations
 
 from zmpwalk.errors import ZmpWalkError
-from zmpwalk.pipeline.robustness import gait_specs, scenario_key
+from zmpwalk.pipeline.robustness import gait_specs, scenario_key, simulate_as_learned
 from zmpwalk.report.per_joint import per_joint_comparison, per_joint_tau2
 from zmpwalk.stats import mean_or_none
 from zmpwalk.walking import WalkSpec
 
 
-def _walk_per_joint(spec: WalkSpec) -> tuple[dict[str, float], float] | None:
-    from zmpwalk.sim.episode import prepare, simulate  # imports mujoco
+def _walk_per_joint(spec: WalkSpec, scenario: dict) -> tuple[dict[str, float], float] | None:
+    from zmpwalk.sim.episode import prepare  # imports mujoco
 
     try:
         prep = prepare(spec)
     except ZmpWalkError:
         return None
-    (res,) = simulate([prep], record=True)
+    (res,) = simulate_as_learned(scenario, [prep], record=True)
     if res.status != "ok" or res.record is None:
         return None
     sm, rec = prep.sm, res.record
@@ -43,7 +44,7 @@ def savings(doc: dict) -> dict:
         if s.get("status") != "ok" or not s.get("params") or s.get("fallen_fixed_offset"):
             continue
         specs = gait_specs(s)
-        learned, fixed = _walk_per_joint(specs["learned"]), _walk_per_joint(specs["offset"])
+        learned, fixed = _walk_per_joint(specs["learned"], s), _walk_per_joint(specs["offset"], s)
         if learned is None or fixed is None:
             continue
         recs[scenario_key(s)] = {"rows": per_joint_comparison(learned[0], fixed[0]),

@@ -38,8 +38,9 @@ def table(doc: dict) -> list[str]:
             continue
         p = s["params"]
         walk = "fell" if s["fallen_learned"] else f"ok, {_num(s.get('distance_learned_m'), '{:.2f}')} m"
+        fb = " (feedback)" if s.get("feedback") else ""
         rows.append(
-            f"| {s['step_length_m']:.2f} | {s['step_period_s']:.1f} | {_mm(p['C'])} | "
+            f"| {s['step_length_m']:.2f} | {s['step_period_s']:.1f}{fb} | {_mm(p['C'])} | "
             f"{', '.join(_mm(p[k]) for k in ('b1', 'b2', 'a1', 'a2'))} | "
             f"{_num(s['sum_tau2_learned'])} | {_num(s['sum_tau2_fixed_offset'])}"
             f"{' (fell)' if s.get('fallen_fixed_offset') and s['sum_tau2_fixed_offset'] is not None else ''} | "
@@ -126,6 +127,20 @@ def physics_line(doc: dict) -> str:
             "open loop (no balance feedback).")
 
 
+def _feedback_line(doc: dict) -> str:
+    """Which scenarios walked with the balance feedback (the config's ``feedback`` mode)."""
+    mode = doc["config"].get("feedback", "auto")
+    fb = [f"{s['step_length_m']:.2f} m / {s['step_period_s']:.1f} s" for s in doc["scenarios"]
+          if s.get("feedback")]
+    if mode == "on":
+        return " Every scenario walked with the default balance feedback."
+    if not fb:
+        return " Every scenario walked open loop."
+    return (f" Open loop, except {', '.join(fb)} (marked *feedback*): no fixed height stays up open "
+            "loop there, so that scenario's every walk (start, baselines, trials, re-evaluation, "
+            "perturbed re-walks) ran with the default balance feedback.")
+
+
 def write_report(doc: dict, folder, extra_lines: list[str] | None = None) -> Path:
     """Write ``folder/report.md`` and its figures in ``folder/figures``; returns the report path.
 
@@ -147,7 +162,8 @@ def write_report(doc: dict, folder, extra_lines: list[str] | None = None) -> Pat
         + (f" Each trial scored as the mean `{cfg['cost']}` over {cfg['score_walks']} walks (the nominal "
            f"one and {cfg['score_walks'] - 1} seeded perturbed ones, the same for every trial; a fall in "
            "any walk is a fall); the energies below are those means." if cfg.get("score_walks", 1) > 1
-           else ""),
+           else "")
+        + _feedback_line(doc),
         "",
         "## Headline, measured beside the paper",
         "",

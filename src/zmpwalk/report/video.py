@@ -24,10 +24,12 @@ HALF_SIZE = (320, 240)
 
 
 def pick_scenario(scenarios: list[dict]) -> tuple[dict, str] | None:
-    """The scenario to show and its baseline (``"fixed_offset"`` or ``"best_fixed"``)."""
+    """The scenario to show and its baseline (``"fixed_offset"`` or ``"best_fixed"``): the largest
+    saving among the open-loop scenarios (the video renders open-loop walks, so a scenario
+    learned with the feedback is not shown)."""
     best = None
     for s in scenarios:
-        if s.get("status") != "ok" or s.get("fallen_learned"):
+        if s.get("status") != "ok" or s.get("fallen_learned") or s.get("feedback"):
             continue
         for key, base in (("reduction_vs_offset", "fixed_offset"), ("reduction_vs_best_fixed", "best_fixed")):
             r = s.get(key)

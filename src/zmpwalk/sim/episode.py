@@ -366,10 +366,13 @@ def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1, record: bool = 
                  sim_dt: float | None = None,
                  early_exit_s: float | None = None,
                  models: Sequence[mujoco.MjModel | None] | None = None,
-                 integrator: str | None = None) -> list[EpisodeResult]:
+                 integrator: str | None = None, feedback: bool = False) -> list[EpisodeResult]:
     """Simulate episodes (deterministic; per-episode failures become a status, never raise).
 
     ``early_exit_s``: see :func:`simulate` (a fallen walk stops at the end of its chunk).
+    ``feedback``: walk with the default balance feedback
+    (:func:`zmpwalk.sim.feedback.simulate_feedback`; a fallen walk stops in the control period of
+    its fall, so ``early_exit_s`` must be None).
     ``models``: optional per-spec model variants (None: the robot's model), e.g. perturbed
     (:func:`zmpwalk.sim.perturb.perturbed_model`); equal specs are planned and solved once.
     ``sim_dt``, ``integrator``: as in :func:`prepare_targets`.
@@ -380,6 +383,19 @@ def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1, record: bool = 
     """
     if models is not None and len(models) != len(specs):
         raise InvalidParameter(f"{len(models)} models for {len(specs)} specs; expected one each")
+    if feedback and early_exit_s is not None:
+        raise InvalidParameter(f"early_exit_s = {early_exit_s!r} with feedback; expected None (a "
+                               "walk with the feedback stops in the control period of its fall)")
+    if feedback:
+        from zmpwalk.sim.feedback import simulate_feedback
+
+        def sim(prepared, models):
+            return simulate_feedback(prepared, feedback=True, models=models, nthread=nthread,
+                                     record=record)
+    else:
+        def sim(prepared, models):
+            return simulate(prepared, nthread=nthread, record=record, early_exit_s=early_exit_s,
+                            models=models)
     results: list[EpisodeResult | None] = [None] * len(specs)
     where: dict[WalkSpec, list[int]] = {}  # each distinct walk and the specs that ask for it
     for i, spec in enumerate(specs):
@@ -399,9 +415,7 @@ def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1, record: bool = 
         for items in groups.values():
             m = None if models is None else [models[i] if models[i] is not None else p.sm.model
                                              for i, p in items]
-            for (i, _), res in zip(items, simulate([p for _, p in items], nthread=nthread,
-                                                   record=record, early_exit_s=early_exit_s,
-                                                   models=m), strict=True):
+            for (i, _), res in zip(items, sim([p for _, p in items], m), strict=True):
                 results[i] = res
     return results  # type: ignore[return-value]
 
