@@ -3,7 +3,7 @@ motors' speed limits, else the first faster preset that does (or the lowest peak
 
 The peaks are the planned multi-body walks' (no physics): nao-v5 0.10 m / 0.6 s 0.816 with the
 standard swing; 0.14 m / 0.4 s 1.135 standard, 0.996 fast (docs/grid/README.md); 0.18 m / 0.4 s
-1.070 low (kept), 1.054 lift, 0.978 glide; nao-rcss3d 0.18 m / 0.4 s 1.016 low, 0.984 lift.
+1.070 low (kept), 1.054 lift, 0.978 glide, 0.992 toe; nao-rcss3d 0.18 m / 0.4 s 1.016 low, 0.984 lift.
 """
 
 from dataclasses import replace
@@ -19,6 +19,7 @@ from zmpwalk.walking.swing_choice import (
     PRESET_FIELDS,
     PRESET_ORDER,
     PRESETS,
+    TOE_OFF_FIELDS,
     preset_fields,
     preset_peak,
     swing_preset,
@@ -75,7 +76,7 @@ def test_explicit_fields_and_other_gaits_bypass_the_choice():
 
 def test_unknown_preset_is_rejected_by_name():
     with pytest.raises(InvalidParameter, match=r"^swing preset = 'slow'; expected one of "
-                                               r"standard, fast, short, low, lift, glide$"):
+                                               r"standard, fast, short, low, lift, glide, toe$"):
         preset_fields("nao-v5", "slow")
 
 
@@ -93,3 +94,24 @@ def test_a_multi_speed_walk_carries_each_speed_s_swing():
     widths = sorted({round(b - a, 9) for a, b in double})
     assert widths == [pytest.approx(0.02), pytest.approx(0.06)]
     assert replace(walk, step_length=0.14, step_period=0.4) != fast
+
+
+def test_the_toe_preset_adds_a_toe_off_and_keeps_the_knee_within_its_limit():
+    # toe-off 0.05 rad over the last 80 % of the 20 ms double support, no heel-strike: the trailing
+    # heel rises before lift-off, so the stance knee stretches less there (low: 1.070 x, that knee)
+    toe = preset_fields("nao-v5", "toe")
+    assert set(toe) == set(PRESET_FIELDS) | set(TOE_OFF_FIELDS)
+    assert (toe["toe_off_angle"], toe["toe_off_fraction"]) == (0.05, 0.8)
+    assert all(f not in preset_fields("nao-v5", p) for p in PRESET_ORDER for f in TOE_OFF_FIELDS)
+    g = robot_gait(V5, 0.18, 0.4, **toe)
+    assert g.foot_roll and g.heel_strike_angle == 0.0 and g.toe_off_angle == 0.05
+    assert preset_peak("nao-v5", 0.18, 0.4, "toe") == pytest.approx(0.992, abs=3e-3)
+    # the same swing without the toe-off is over the limit: the toe-off is what keeps it
+    flat = tuple(sorted({**toe, "toe_off_angle": 0.0}.items()))
+    from zmpwalk.walking.chain import plan_and_targets
+    from zmpwalk.walking.height_rule import fixed_height
+    from zmpwalk.walking.speed import target_speed_report
+    C = fixed_height(V5, 0.18, 0.4, 10.0, foot_roll=False, gait_params=flat)
+    w = plan_and_targets(V5, 0.18, 0.4, (C, 0.0, 0.0, 0.0, 0.0), 10.0, multibody=True,
+                         foot_roll=False, gait_params=flat)
+    assert target_speed_report(V5, w.targets.t, w.targets.ctrl).peak_ratio > 1.02

@@ -16,7 +16,10 @@ which also shortens the legs' reach at lift-off and touch-down:
   at the price of the swing's largest accelerations and least clearance);
 * ``"lift"``: 5 % double support, an 11 mm apex, an 8 % ramp and 50 mm of ZMP travel;
 * ``"glide"``: 5 % double support, an 8 mm apex, an 8 % ramp and 70 mm of ZMP travel (named, not
-  chosen: below).
+  chosen: below);
+* ``"toe"``: 5 % double support, an 8 mm apex, an 8.5 % ramp, 50 mm of ZMP travel and a toe-off of
+  0.05 rad over the last 80 % of the double support (no heel-strike): the only preset that sets
+  :data:`TOE_OFF_FIELDS` as well (below).
 
 The last two are for the 0.18 m / 0.4 s steps, where none of the first four keeps the motors'
 speeds (``low``: nao-v5 1.07 x, nao-rcss3d 1.02 x, the knee). There the peak is the trailing leg's
@@ -40,6 +43,19 @@ balance feedback; open loop in brackets):
   (``low``: +13.3 %, 10/10). Every within-limits variant tried (ramp 0.075-0.085, ZMP travel
   0.075-0.09 m) walked 5-6 of the 10 perturbed walks: staying within the limits there takes at least
   60 mm of ZMP travel, and 70-90 mm is what makes the walk sensitive to high friction.
+* ``toe`` at nao-v5 0.18 m / 0.4 s (branch knee18): the toe-off lifts the trailing heel in the
+  16 ms before lift-off, so the stance knee stretches less (the peak is that knee at lift-off,
+  1.7 s, as with ``low``): 0.992 x at its own fixed height, 230.7 mm (the same as ``low``'s; the
+  closing step's LAnklePitch dorsiflexion bounds the heights from below at 230.5 mm), no sample
+  clipped. 10 s walks: 0.998 of the distance with the feedback (CoP vs planned ZMP 44.3 mm RMS,
+  70.8 % of the single support in the polygon; ``low``: 34.5 mm, 76.0 %), 0.975 open loop; open
+  loop 9 of the 10 perturbed walks of the robustness draw (``low`` 10/10) and the three scoring
+  walks of ``learn --score-walks 3``. It is near a cliff: on 20 fresh draws (seed 2025) it walked
+  13 (``low`` 20); the falls are again at friction >= 0.85, and its neighbours (apex 7 mm, ramp
+  9 %, toe-off 0.04 rad over 60 %) walked 5-8 of the 10. Within the limits at the rule height it
+  needs all of 50 mm of ZMP travel, a ramp <= 9.5 % and a 0.04-0.05 rad toe-off; 45 mm or a 10 %
+  ramp stay over 1.0 x (the first and the last full steps bind), and toe-off alone on ``low``
+  reaches 1.04 x.
 
 :func:`swing_preset` takes the first of :data:`PRESET_ORDER` whose walk at its own fixed-height
 rule keeps every joint target within its limit; when none does, the plannable one of
@@ -63,11 +79,14 @@ PRESET_ORDER = ("standard", "fast", "short", "low", "lift")
 #: apex family: ``lift``'s 11 mm apex is only taken within the limits).
 FALLBACK_ORDER = ("standard", "fast", "short", "low")
 #: Every named preset.
-PRESETS = (*PRESET_ORDER, "glide")
+PRESETS = (*PRESET_ORDER, "glide", "toe")
 #: The walk the choice is made on [s] (the grid's and the experiment's walks).
 REFERENCE_DURATION = 10.0
-#: The GaitParams fields a preset sets.
+#: The GaitParams fields every preset sets.
 PRESET_FIELDS = ("swing_height", "double_support_ratio", "swing_ramp", "zmp_travel_x")
+#: The GaitParams fields the ``toe`` preset sets on top of :data:`PRESET_FIELDS` (a toe-off in the
+#: double support before each lift-off from behind; no heel-strike).
+TOE_OFF_FIELDS = ("toe_off_angle", "toe_off_fraction")
 
 
 #: The presets other than ``standard`` (module docstring), as their :data:`PRESET_FIELDS` values:
@@ -78,11 +97,15 @@ _FIXED = {
     "low": (0.008, 0.05, 0.1, 0.04),
     "lift": (0.011, 0.05, 0.08, 0.05),
     "glide": (0.008, 0.05, 0.08, 0.07),
+    "toe": (0.008, 0.05, 0.085, 0.05),
 }
+#: The :data:`TOE_OFF_FIELDS` of the presets that roll the rear foot: angle [rad], fraction [-].
+_TOE_OFF = {"toe": (0.05, 0.8)}
 
 
 def preset_fields(robot_name: str, preset: str) -> dict[str, float]:
-    """The GaitParams fields of ``preset`` for the robot (:data:`PRESET_FIELDS`)."""
+    """The GaitParams fields of ``preset`` for the robot (:data:`PRESET_FIELDS`, and
+    :data:`TOE_OFF_FIELDS` for ``toe``)."""
     from zmpwalk.walking.gait_setup import DOUBLE_SUPPORT_RATIO, SWING_HEIGHT, SWING_RAMP
 
     if preset == "standard":
@@ -91,8 +114,11 @@ def preset_fields(robot_name: str, preset: str) -> dict[str, float]:
     if preset not in _FIXED:
         raise InvalidParameter(f"swing preset = {preset!r}; expected one of {', '.join(PRESETS)}")
     apex, ds, ramp, travel = _FIXED[preset]
-    return {"swing_height": SWING_HEIGHT if apex is None else apex, "double_support_ratio": ds,
-            "swing_ramp": ramp, "zmp_travel_x": travel}
+    fields = {"swing_height": SWING_HEIGHT if apex is None else apex, "double_support_ratio": ds,
+              "swing_ramp": ramp, "zmp_travel_x": travel}
+    if preset in _TOE_OFF:
+        fields.update(zip(TOE_OFF_FIELDS, _TOE_OFF[preset], strict=True))
+    return fields
 
 
 def preset_peak(robot_name: str, step_length: float, step_period: float, preset: str) -> float:
