@@ -43,16 +43,19 @@ balance feedback; open loop in brackets):
   (``low``: +13.3 %, 10/10). Every within-limits variant tried (ramp 0.075-0.085, ZMP travel
   0.075-0.09 m) walked 5-6 of the 10 perturbed walks: staying within the limits there takes at least
   60 mm of ZMP travel, and 70-90 mm is what makes the walk sensitive to high friction.
-* ``toe`` at nao-v5 0.18 m / 0.4 s (branch knee18): the toe-off lifts the trailing heel in the
+* ``toe`` at nao-v5 0.18 m / 0.4 s (named, not chosen): the toe-off lifts the trailing heel in the
   16 ms before lift-off, so the stance knee stretches less (the peak is that knee at lift-off,
   1.7 s, as with ``low``): 0.992 x at its own fixed height, 230.7 mm (the same as ``low``'s; the
   closing step's LAnklePitch dorsiflexion bounds the heights from below at 230.5 mm), no sample
   clipped. 10 s walks: 0.998 of the distance with the feedback (CoP vs planned ZMP 44.3 mm RMS,
   70.8 % of the single support in the polygon; ``low``: 34.5 mm, 76.0 %), 0.975 open loop; open
   loop 9 of the 10 perturbed walks of the robustness draw (``low`` 10/10) and the three scoring
-  walks of ``learn --score-walks 3``. It is near a cliff: on 20 fresh draws (seed 2025) it walked
-  13 (``low`` 20); the falls are again at friction >= 0.85, and its neighbours (apex 7 mm, ramp
-  9 %, toe-off 0.04 rad over 60 %) walked 5-8 of the 10. Within the limits at the rule height it
+  walks of ``learn --score-walks 3``. It is near a cliff: on 20 fresh draws it walked 13 (seed
+  2025) and 17 (seed 4242), ``low`` 20 and 20 (``glide`` 5 of seed 4242's); the falls are again at
+  friction >= 0.85, and it costs more: ``sum_tau2`` 41009 against ``low``'s 34012 with the
+  feedback (+20.6 %), 51551 against 47853 open loop. Pushes with the feedback 0/32 and model
+  errors 0/3, as ``low``; its neighbours (apex 7 mm, ramp 9 %, toe-off 0.04 rad over 60 %)
+  walked 5-8 of the 10. Within the limits at the rule height it
   needs all of 50 mm of ZMP travel, a ramp <= 9.5 % and a 0.04-0.05 rad toe-off; 45 mm or a 10 %
   ramp stay over 1.0 x (the first and the last full steps bind), and toe-off alone on ``low``
   reaches 1.04 x.
@@ -73,7 +76,8 @@ import functools
 
 from zmpwalk.errors import Infeasible, InvalidParameter, Unreachable
 
-#: The order in which the presets are tried (module docstring; ``glide`` is named, not chosen).
+#: The order in which the presets are tried (module docstring; ``glide`` and ``toe`` are named,
+#: not chosen).
 PRESET_ORDER = ("standard", "fast", "short", "low", "lift")
 #: Where none of :data:`PRESET_ORDER` keeps the limits, the lowest peak of these is taken (the flat
 #: apex family: ``lift``'s 11 mm apex is only taken within the limits).
