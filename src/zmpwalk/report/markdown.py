@@ -122,23 +122,25 @@ def physics_line(doc: dict) -> str:
     src = {"project": "the project's", "given": "given"}.get(ph.get("source"), ph.get("source"))
     ctrl = ph.get("ctrl_dt_s", CTRL_DT)  # documents before the substeps were recorded: derived
     n = ph.get("substeps", round(ctrl / ph["sim_dt_s"]))
+    scen = doc.get("scenarios", [])
+    n_fb = sum(bool(sc.get("feedback")) for sc in scen)
+    mode = ("open loop (no balance feedback)." if n_fb == 0 else
+            "with the default balance feedback." if n_fb == len(scen) else
+            "open loop, except the scenarios marked *feedback*, with the default balance feedback.")
     return (f" Physics: MuJoCo `{ph['integrator']}`, step {1e3 * ph['sim_dt_s']:g} ms "
-            f"({n} substeps per {1e3 * ctrl:g} ms control period; {src}), "
-            "open loop (no balance feedback).")
+            f"({n} substeps per {1e3 * ctrl:g} ms control period; {src}), {mode}")
 
 
 def _feedback_line(doc: dict) -> str:
-    """Which scenarios walked with the balance feedback (the config's ``feedback`` mode)."""
-    mode = doc["config"].get("feedback", "auto")
-    fb = [f"{s['step_length_m']:.2f} m / {s['step_period_s']:.1f} s" for s in doc["scenarios"]
-          if s.get("feedback")]
-    if mode == "on":
-        return " Every scenario walked with the default balance feedback."
-    if not fb:
-        return " Every scenario walked open loop."
-    return (f" Open loop, except {', '.join(fb)} (marked *feedback*): no fixed height stays up open "
-            "loop there, so that scenario's every walk (start, baselines, trials, re-evaluation, "
-            "perturbed re-walks) ran with the default balance feedback.")
+    """Why some scenarios walked with the balance feedback (``auto``: no open-loop start)."""
+    scen = doc["scenarios"]
+    fb = [f"{sc['step_length_m']:.2f} m / {sc['step_period_s']:.1f} s" for sc in scen
+          if sc.get("feedback")]
+    if not fb or len(fb) == len(scen):
+        return ""
+    return (f" Feedback at {', '.join(fb)}: no fixed height stays up open loop there, so that "
+            "scenario's every walk (start, baselines, trials, re-evaluation, perturbed re-walks) "
+            "ran with the default balance feedback (`--feedback auto`).")
 
 
 def write_report(doc: dict, folder, extra_lines: list[str] | None = None) -> Path:
