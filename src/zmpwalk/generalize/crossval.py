@@ -75,7 +75,7 @@ def walk_jittered(specs, offsets=CV_OFFSETS, *, nthread: int = 2, feedback=None)
     ``walks``, ``fallen`` (a fall, or the nominal walk unplannable) and the first refusal's
     ``message``. ``feedback``: per spec, walk it with the balance feedback (default: none; a
     speed learned with the feedback, :attr:`LearnedTable.feedback`)."""
-    from zmpwalk.sim.episode import run_episodes  # imports mujoco
+    from zmpwalk.sim.episode import run_episodes_by_mode  # imports mujoco
 
     specs = list(specs)
     flags = [False] * len(specs) if feedback is None else [bool(f) for f in feedback]
@@ -90,13 +90,7 @@ def walk_jittered(specs, offsets=CV_OFFSETS, *, nthread: int = 2, feedback=None)
             v[0] += dc
             expanded.append(replace(sp, height=tuple(v)))
     m = len(offsets)
-    res: list = [None] * len(expanded)
-    for mode in (False, True):
-        idx = [i for i in range(len(expanded)) if flags[i // m] == mode]
-        if idx:
-            for i, r in zip(idx, run_episodes([expanded[i] for i in idx], nthread=nthread,
-                                              feedback=mode), strict=True):
-                res[i] = r
+    res = run_episodes_by_mode(expanded, [f for f in flags for _ in range(m)], nthread=nthread)
     out = []
     for k in range(len(specs)):
         group = res[k * m:(k + 1) * m]

@@ -67,37 +67,36 @@ def run_batch(name: str, trials: Sequence[Trial]) -> list[dict]:
     return out
 
 
+def with_feedback(trial: Trial) -> bool:
+    """Whether ``trial`` is walked with the balance feedback (a true 7th element)."""
+    return len(trial) > 6 and bool(trial[6])
+
+
 def mujoco_batch(trials: Sequence[Trial]) -> list[dict]:
-    """MuJoCo episodes for ``trials`` (one :func:`run_episodes` call per mode, ``nthread=1``).
+    """MuJoCo episodes for ``trials`` (:func:`~zmpwalk.sim.episode.run_episodes_by_mode`:
+    one ``run_episodes`` call per mode, ``nthread=1``).
 
     Open-loop trials exit early (:data:`EARLY_EXIT_S`); trials with the feedback
     (:func:`run_episodes` ``feedback=True``) stop in the control period of their fall. A trial
     with a model error is walked on :func:`_perturbed_model` of it; equal plans (the K scoring
     walks of one trial) are planned and solved once.
     """
-    from zmpwalk.sim.episode import run_episodes
+    from zmpwalk.sim.episode import run_episodes_by_mode
 
-    out: list[dict | None] = [None] * len(trials)
-    for feedback in (False, True):
-        idx = [i for i, t in enumerate(trials) if (len(t) > 6 and bool(t[6])) == feedback]
-        if not idx:
-            continue
-        part = [trials[i] for i in idx]
-        specs = [
-            WalkSpec(robot=t[0], step_length=t[1], step_period=t[2],
-                     height=None if t[3] is None else tuple(float(v) for v in t[3]), duration=t[4])
-            for t in part
-        ]
-        models = None
-        if any(len(t) > 5 and t[5] is not None for t in part):
-            models = [_perturbed_model(t[0], *map(float, t[5])) if len(t) > 5 and t[5] is not None
-                      else None for t in part]
-        results = run_episodes(specs, nthread=1, early_exit_s=None if feedback else EARLY_EXIT_S,
-                               models=models, feedback=feedback)
-        for i, res in zip(idx, results, strict=True):
-            out[i] = {"status": str(res.status), "message": str(res.message),
-                      "terms": _plain(res.terms)}
-    return out  # type: ignore[return-value]
+    specs = [
+        WalkSpec(robot=t[0], step_length=t[1], step_period=t[2],
+                 height=None if t[3] is None else tuple(float(v) for v in t[3]), duration=t[4])
+        for t in trials
+    ]
+    models = None
+    if any(len(t) > 5 and t[5] is not None for t in trials):
+        models = [_perturbed_model(t[0], *map(float, t[5])) if len(t) > 5 and t[5] is not None
+                  else None for t in trials]
+    return [
+        {"status": str(res.status), "message": str(res.message), "terms": _plain(res.terms)}
+        for res in run_episodes_by_mode(specs, [with_feedback(t) for t in trials], nthread=1,
+                                        early_exit_s=EARLY_EXIT_S, models=models)
+    ]
 
 
 @functools.lru_cache(maxsize=64)
@@ -160,7 +159,7 @@ def fake_episode(trial: Trial) -> dict:
         for k in ("sum_tau2", "joule_energy_J", "mech_work_J"):
             terms[k] *= 1.0 + 4.0 * (mass - 1.0) + 0.1 * (1.0 - friction) * 1e3 * (rule - C)
         rule += 0.02 * (1.0 - friction)
-    feedback = len(trial) > 6 and bool(trial[6])
+    feedback = with_feedback(trial)
     if feedback:
         for k in ("sum_tau2", "joule_energy_J", "mech_work_J"):
             terms[k] *= FAKE_FEEDBACK_COST

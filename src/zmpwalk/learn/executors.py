@@ -30,7 +30,7 @@ from concurrent.futures import ProcessPoolExecutor
 from typing import Protocol
 
 from zmpwalk.errors import InvalidParameter
-from zmpwalk.learn.evaluators import MUJOCO, Trial, resolve, run_batch
+from zmpwalk.learn.evaluators import MUJOCO, Trial, resolve, run_batch, with_feedback
 from zmpwalk.limits import WORKERS
 from zmpwalk.validate import check_int
 
@@ -54,13 +54,9 @@ def _key(trial: Trial) -> tuple:
     key = (str(robot), float(step_length), float(step_period), h, float(duration))
     if len(trial) > 5 and trial[5] is not None:
         key += (tuple(float(v) for v in trial[5]),)
-    if _feedback(trial):
+    if with_feedback(trial):
         key += ("feedback",)
     return key
-
-
-def _feedback(trial: Trial) -> bool:
-    return len(trial) > 6 and bool(trial[6])
 
 
 def chunks(trials: Sequence[Trial], n_chunks: int) -> list[list[Trial]]:

@@ -420,6 +420,32 @@ def run_episodes(specs: Sequence[WalkSpec], *, nthread: int = 1, record: bool = 
     return results  # type: ignore[return-value]
 
 
+def run_episodes_by_mode(specs: Sequence[WalkSpec], feedback: Sequence[bool], *,
+                         models: Sequence[mujoco.MjModel | None] | None = None,
+                         early_exit_s: float | None = None, **kw) -> list[EpisodeResult]:
+    """:func:`run_episodes` with a per-spec ``feedback`` flag: one call for the open-loop specs
+    (with ``early_exit_s``) and one for those walked with the feedback (which stop in the control
+    period of their fall), results in ``specs``' order; ``models`` and ``kw`` as there."""
+    specs, flags = list(specs), [bool(f) for f in feedback]
+    if len(flags) != len(specs):
+        raise InvalidParameter(f"{len(flags)} feedback flags for {len(specs)} specs; expected one each")
+    out: list[EpisodeResult | None] = [None] * len(specs)
+    for mode in (False, True):
+        idx = [i for i, f in enumerate(flags) if f == mode]
+        if not idx:
+            continue
+        extra = dict(kw)  # only what is set, so a stand-in run_episodes may take less
+        if models is not None:
+            extra["models"] = [models[i] for i in idx]
+        if mode:
+            extra["feedback"] = True
+        elif early_exit_s is not None:
+            extra["early_exit_s"] = early_exit_s
+        for i, res in zip(idx, run_episodes([specs[i] for i in idx], **extra), strict=True):
+            out[i] = res
+    return out  # type: ignore[return-value]
+
+
 def run_episode(spec: WalkSpec, *, record: bool = True, progress: bool | None = None,
                 sim_dt: float | None = None, integrator: str | None = None) -> EpisodeResult:
     """One episode; raises the planning/IK error instead of returning a failed status.
