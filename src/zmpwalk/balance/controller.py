@@ -68,6 +68,18 @@ simulator's CoM. Control period ``dt`` = 5 ms (the NAO's DCM runs at 10-12 ms). 
    its share was half of nao-v5 0.10 m / 0.4 s's 19.5 mm CoP error (four times stiffer leg
    servos: 9.9 mm). 0.75 measured better than 1 and 0.5 over the grid.
 
+10. Heading (``gains.heading`` > 0): each stance foot turns on the floor under the swing leg's
+   yaw moment (nao-v5 0.18 m / 0.4 s: -0.45 deg in every left stance, +0.55-0.67 deg in every
+   right one), and the swing foot lands parallel to it, so the walk's heading random-walks and
+   drifts (-3 deg after 8 s there, the feet 68 mm right of the plan, the CoP with them: that
+   drift was the whole of its CoP error past 2 s). The stance foot's world yaw error, measured
+   ``e_st = yaw(R) + J_yaw,st dq`` (IMU yaw + encoders; the planned torso does not turn), is taken
+   out of the swing foot before it lands: the relative yaw of the feet (left minus right, hinge
+   motion ``dq_dyaw``) moves over the swing from its value at lift-off ``u_0`` to
+   ``u* = -+heading e_st`` (``+ e_l`` in left stance, ``- e_r`` in right stance),
+   ``u = u_0 + (u* - u_0) s(phase / heading_end)`` with the smoothstep ``s``, and is held over the
+   double support (both feet planted). ``|u|`` <= ``max_heading``.
+
 Law 3's schedule (``gains.ankle_pitch_calm``): the single-support pitch gain is
 ``ankle_pitch_calm`` while the *held* DCM error ``|e|_h = max(|e|, |e|_h exp(-dt / calm_hold))``
 is at most ``calm_error`` and ``ankle_pitch`` from twice that (linear between). The 0.4 s steps'
@@ -130,6 +142,9 @@ class BalanceGains:
         swing_clear: law 7's extra clearance [m] (0: off): the swinging leg is shortened by it
             over the planned swing, ramped in and out linearly over ``clear_ramp`` [s] at its
             ends, so the foot lands at the planned touch-down instead of early.
+        heading: law 10's share of the stance foot's measured yaw error the swing foot takes out
+            [-] (0: off). heading_end: the share of the swing by which it is taken out [-].
+            max_heading: the largest relative yaw of the feet it commands [rad].
     """
 
     k_dcm: float = 2.0
@@ -163,12 +178,16 @@ class BalanceGains:
     feedforward: float = 0.75
     swing_clear: float = 0.001
     clear_ramp: float = 0.03
+    heading: float = 0.0
+    heading_end: float = 0.7
+    max_heading: float = 0.1
 
     def __post_init__(self) -> None:
         check_range("k_dcm", self.k_dcm, 1.0, 20.0, "", lo_open=True)
         for name in ("max_shift", "ankle_pitch", "ankle_roll", "max_ankle", "gyro_pitch",
                      "gyro_roll", "margin", "min_force", "force_diff", "max_dz", "swing_z",
-                     "max_lift", "swing_level", "max_level", "feedforward", "swing_clear"):
+                     "max_lift", "swing_level", "max_level", "feedforward", "swing_clear", "heading",
+                     "max_heading"):
             check_range(name, getattr(self, name), 0.0, None, "")
         for name in ("ankle_leak", "swing_leak", "tau_v", "force_leak", "lift_leak", "clear_ramp"):
             check_range(name, getattr(self, name), 0.0, None, "s", lo_open=True)
@@ -182,6 +201,7 @@ class BalanceGains:
         check_range("calm_error", self.calm_error, 0.0, None, "m", lo_open=True)
         check_range("calm_hold", self.calm_hold, 0.0, None, "s", lo_open=True)
         check_range("stand_min", self.stand_min, 0.0, None, "s", lo_open=True)
+        check_range("heading_end", self.heading_end, 0.0, 1.0, "", lo_open=True)
 
 
 @dataclass(frozen=True)
@@ -269,6 +289,18 @@ def _swing_ramp(support: np.ndarray, ramp_samples: float) -> np.ndarray:
     return out
 
 
+def _swing_phase(support: np.ndarray) -> np.ndarray:
+    """(N, P) in (0, 1]: over each single-support run (code != 0) of ``support (N, P)`` the share
+    of the run elapsed at each sample (1 at its last sample); 0 in double support."""
+    out = np.zeros(support.shape)
+    for c in range(support.shape[1]):
+        col = support[:, c] != 0
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], col.astype(np.int8), [0]])))
+        for a, b in zip(edges[::2], edges[1::2], strict=True):
+            out[a:b, c] = np.arange(1, b - a + 1) / (b - a)
+    return out
+
+
 class BalanceController:
     """The laws of the module docstring for a batch of B walks sharing one control clock.
 
@@ -297,6 +329,10 @@ class BalanceController:
                 raise InvalidParameter("max_shift > 0 or a re-planning step law needs references "
                                        "built with com_shift=True")
             keys.append("dq_dcom")
+        if gains.heading > 0.0:  # law 10 reads the yaw Jacobians and turns the feet by dq_dyaw
+            if any(r.dq_dyaw is None for r in order):
+                raise InvalidParameter("heading > 0 needs references built with heading=True")
+            keys += ["J_yaw", "dq_dyaw", "foot_yaw"]
         self.ref = {k: np.ascontiguousarray(np.stack([getattr(r, k) for r in order], axis=1))
                     for k in keys}
         # law 5's desired split in planned single support: 1 on the left foot, 0 on the right
@@ -307,7 +343,12 @@ class BalanceController:
             self.ref["standing"] = _standing(self.ref["support"], gains.stand_min / dt)
         if gains.swing_clear:  # law 7's clearance ramp: 0 at lift-off and touch-down, 1 between
             self.ref["clear_ramp"] = _swing_ramp(self.ref["support"], gains.clear_ramp / dt)
+        if gains.heading > 0.0:  # law 10's smoothstep over the swing, complete at heading_end
+            x = np.minimum(1.0, _swing_phase(self.ref["support"]) / gains.heading_end)
+            self.ref["turn_share"] = x * x * (3.0 - 2.0 * x)
         B = len(refs)
+        self.turn = np.zeros(B)
+        self.turn_start = np.zeros(B)
         self.shift = np.zeros((B, 2))
         self.shift_vel = np.zeros((B, 2))
         self.ankle = np.zeros((B, 2, 2))
@@ -445,10 +486,25 @@ class BalanceController:
         out = np.einsum("bjk,bk->bj", r["dq_dfoot"], legs)
         if shift is not None:
             out = np.einsum("bjk,bk->bj", r["dq_dcom"], shift) + out
+        if g.heading > 0.0:  # 10. the swing foot turned to the planned world yaw
+            out += self._heading(rows, r, s.R, dq)[:, None] * r["dq_dyaw"]
         if self.stepper is not None:
             self.stepper.add_joints(i, a, r, out)
         out += ank_out.reshape(len(a), 4) @ self._ankle_scatter  # four distinct hinges
         return out
+
+    def _heading(self, rows, r, R, dq) -> np.ndarray:
+        """Law 10's relative foot yaw (b,) [rad], left minus right."""
+        g = self.g
+        sup = r["support"]
+        err = np.arctan2(R[:, 1, 0], R[:, 0, 0])[:, None] + np.einsum("bfj,bj->bf", r["J_yaw"], dq)
+        want = g.heading * np.where(sup == 1, err[:, 0], -err[:, 1])
+        start = np.where(sup == 0, self.turn[rows], self.turn_start[rows])  # held at lift-off
+        turn = np.where(sup == 0, start, start + (want - start) * r["turn_share"])
+        turn = _clip(turn, -g.max_heading, g.max_heading)
+        self.turn_start[rows] = start
+        self.turn[rows] = turn
+        return turn
 
     def _swing_lift(self, rows, a, r, R, f_t) -> np.ndarray:
         """Law 7's leg-length offsets (b, 2) [m]: the planned swing foot's height error integrated

@@ -20,6 +20,12 @@ For every control sample ``i`` of the plan (N of them), with the planned hinge a
   the foot-force difference control.
 * the plan's CoM (position, velocity), ZMP, feet and support phase, and the pendulum frequency
   ``omega = sqrt(g / (z_com - z_sole))`` [1/s].
+* with ``heading=True``, the heading law's data (law 10 of :mod:`zmpwalk.balance.controller`):
+  ``J_yaw[i]`` (2, J), the rate of each foot's yaw about the torso's z axis per hinge (the z
+  components of the hinge axes of its leg, torso frame), ``dq_dyaw[i]`` (J,), the hinge motion
+  that turns the left foot by +1/2 and the right by -1/2 rad about the torso's z axis (a unit
+  relative yaw, left minus right; the legs' IK at the feet turned by +-0.5 mrad, the HipYawPitch
+  free: on nao-v5 the shared motor turns both feet), and the planned foot yaws ``foot_yaw[i]`` (2,).
 * with ``stepping=True``, the capture-point step law's data (:mod:`zmpwalk.balance.stepping`):
   ``dq_dxy[i]`` (J, 2, 2), the hinge motion that moves foot f by a unit horizontal vector (x, y)
   relative to the upright torso (the leg's IK at the foot moved by 1 mm, the other foot fixed),
@@ -56,6 +62,8 @@ class BalanceReference:
         support: (N,) support codes (0 double, 1 left, 2 right). omega: (N,) [1/s].
         leg_hinges: (L,) hinge indices of the leg joints (the only ones the Jacobians cover).
         step: the step law's data (``stepping=True``), else None.
+        J_yaw: (N, 2, J) [1] foot yaw rate per hinge; dq_dyaw: (N, J) [rad/rad]; foot_yaw: (N, 2)
+            [rad] (``heading=True``, else None).
     """
 
     q: np.ndarray
@@ -73,6 +81,9 @@ class BalanceReference:
     omega: np.ndarray
     leg_hinges: np.ndarray
     step: StepReference | None = None
+    J_yaw: np.ndarray | None = None
+    dq_dyaw: np.ndarray | None = None
+    foot_yaw: np.ndarray | None = None
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -142,6 +153,26 @@ def _jacobians(robot: Robot, q: np.ndarray, legs: np.ndarray):
             np.ascontiguousarray(J_com.transpose(2, 0, 1)), np.ascontiguousarray(J_foot.transpose(3, 0, 1, 2)))
 
 
+def _yaw_jacobian(robot: Robot, q: np.ndarray, legs: np.ndarray) -> np.ndarray:
+    """(N, 2, J): each foot's yaw rate about the torso's z axis per hinge, the z component of the
+    (torso-frame) axis of every hinge of its leg, 0 for the other hinges."""
+    tree = robot.tree
+    poses = forward_kinematics(tree, q)
+    n, J = q.shape
+    body_of = {int(tree.joint_index[b]): b for b in range(len(tree.body_names)) if tree.joint_index[b] >= 0}
+    out = np.zeros((n, 2, J))
+    for f, side in enumerate(("left", "right")):
+        chain, b = set(), tree.sites[robot.constants.FOOT_SITES[side]][0]
+        while b > 0:
+            chain.add(b)
+            b = int(tree.parent[b])
+        for j in legs:
+            b = body_of[int(j)]
+            if b in chain:
+                out[:, f, j] = poses.R[:, b, 2] @ tree.axis[b]
+    return out
+
+
 def _com_and_feet(robot: Robot, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Torso-frame CoM (N, 3) and foot-frame origins (N, 2, 3) of hinge angles q (N, J)."""
     poses = forward_kinematics(robot.tree, q)
@@ -157,7 +188,7 @@ def _com(robot: Robot, q: np.ndarray) -> np.ndarray:
 
 def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
                       p_world_torso: np.ndarray, com_shift: bool = True,
-                      stepping: bool = False) -> BalanceReference:
+                      stepping: bool = False, heading: bool = False) -> BalanceReference:
     """References of ``plan`` whose IK gave hinge angles ``q (N, J)`` at torso positions (N, 3).
 
     ``com_shift=False`` skips ``dq_dcom`` (two IK solves and CoM sums, about 40 % of the work),
@@ -167,7 +198,8 @@ def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
     unmoved leg's solve shared); with ``com_shift=False`` it then
     supplies ``dq_dcom`` from those: moving the torso by ``d`` with the feet fixed moves both
     feet by ``-d`` relative to it, and the CoM by ``d + J_com dq`` (agrees with the IK's
-    ``dq_dcom`` to 2 %, see the tests).
+    ``dq_dcom`` to 2 %, see the tests). ``heading`` adds the heading law's data (one more IK of
+    both legs and one forward kinematics of the walk).
     """
     s = plan.samples()
     q = np.asarray(q, float)
@@ -216,8 +248,17 @@ def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
             dq_torso = -(dq_dxy[:, :, 0] + dq_dxy[:, :, 1])  # (N, J, 2)
             dc_torso = np.eye(2) + J_com[:, :2] @ dq_torso  # CoM per torso shift (N, 2, 2)
             dq_dcom = dq_torso @ np.linalg.inv(dc_torso)
+    J_yaw = dq_dyaw = foot_yaw = None
+    if heading:  # law 10: the feet turned by +-H_P / 2 about the torso's z axis, HipYawPitch free
+        J_yaw = _yaw_jacobian(robot, q, legs)
+        half = 0.5 * H_P * np.ones(n)
+        qy = solve_legs(robot, p_world_torso, np.eye(3), s.left_pos, rot_z(half) @ R_l, s.right_pos,
+                        rot_z(-half) @ R_r, q_upper=q, check_limits=False).q
+        dq_dyaw = (qy - q) / H_P
+        foot_yaw = np.stack([s.left_yaw, s.right_yaw], axis=1).astype(float)
     return BalanceReference(
         q=q, com_t=com_t, foot_t=foot_t, J_com=J_com, J_foot=J_foot, dq_dcom=dq_dcom, dq_dfoot=dq_dfoot,
         com=s.com_pos, com_vel=s.com_vel, zmp=s.zmp,
         feet=feet, support=np.asarray(s.support), omega=omega, leg_hinges=legs, step=step,
+        J_yaw=J_yaw, dq_dyaw=dq_dyaw, foot_yaw=foot_yaw,
     )

@@ -103,17 +103,20 @@ class SensorReader:
 _REFERENCES: dict[int, BalanceReference] = {}
 
 
-def reference_of(p: PreparedEpisode, com_shift: bool = False, stepping: bool = False) -> BalanceReference:
+def reference_of(p: PreparedEpisode, com_shift: bool = False, stepping: bool = False,
+                 heading: bool = False) -> BalanceReference:
     """The :func:`~zmpwalk.balance.balance_reference` of a prepared episode, computed once per
     episode object (a batch of pushed copies, a push sweep over several calls and repeated runs
-    of one walk share it); ``com_shift`` and ``stepping`` as there (a cached reference without a
-    part asked for is rebuilt with it, keeping the parts it had)."""
+    of one walk share it); ``com_shift``, ``stepping`` and ``heading`` as there (a cached
+    reference without a part asked for is rebuilt with it, keeping the parts it had)."""
     cached = _REFERENCES.get(id(p))
-    if cached is None or (com_shift and cached.dq_dcom is None) or (stepping and cached.step is None):
+    if (cached is None or (com_shift and cached.dq_dcom is None) or (stepping and cached.step is None)
+            or (heading and cached.dq_dyaw is None)):
         if cached is not None:
             com_shift, stepping = com_shift or cached.dq_dcom is not None, stepping or cached.step is not None
+            heading = heading or cached.dq_dyaw is not None
         cached = remember(_REFERENCES, p, balance_reference(
-            p.sm.robot, p.plan, p.targets.q, p.targets.p_world_torso, com_shift, stepping))
+            p.sm.robot, p.plan, p.targets.q, p.targets.p_world_torso, com_shift, stepping, heading))
     return cached
 
 
@@ -203,7 +206,8 @@ def simulate_feedback(prepared: Sequence[PreparedEpisode], *, feedback: bool = T
     act_cols = [sm.robot.tree.joint(j) for j in sm.robot.constants.ACTUATOR_JOINTS.values()]
     frac = (np.arange(K) / K)[None, :, None]
     if feedback:
-        refs = [reference_of(p, gains.max_shift > 0.0, gains.step is not None) for p in prepared]
+        refs = [reference_of(p, gains.max_shift > 0.0, gains.step is not None, gains.heading > 0.0)
+                for p in prepared]
         ctl = BalanceController(refs, foot_geometry(sm.robot), gains, sm.ctrl_dt)
         read = SensorReader(sm)
         n_walk = refs[0].q.shape[0]
