@@ -87,13 +87,14 @@ def test_mismatched_inputs_are_named(walk):
 
 def test_capture_stepping_holds_a_lateral_push_the_ankles_cannot():
     """nao-rcss3d 0.10 m / 0.8 s, 5 s walk at a fixed 274.8 mm (the quintic gait's baseline height;
-    the motor-safe gait's is 275.1 mm): 1.2 N s to the right 0.2 s into the left single support
+    the motor-safe gait's is 275.1 mm): 1.4 N s to the right 0.2 s into the left single support
     (towards the swinging foot). Measured (euler 0.625 ms, as before): the ankle laws alone fall (since the swing-foot laws 7/8
-    they hold 1.0 N s here, and fall at 1.2 and 1.4); with the capture-point stepping the right foot
-    lands 50 mm further out (the reach limit) and the walk stays up."""
+    they held 1.0 N s here and fell at 1.2; with the heading law 10 they hold 1.2 and fall at 1.4 to
+    2.0); with the capture-point stepping the right foot lands further out (up to the reach limit)
+    and the walk stays up (1.2 to 2.0 N s)."""
     p = prepare(WalkSpec("nao-rcss3d", 0.10, 0.8, height=(0.2748, 0.0, 0.0, 0.0, 0.0), duration=5.0))
     t = [f.t_land for f in p.plan.footsteps if f.t_land >= 2.0][0] + 0.2
-    push = [[Push(t, (0.0, -24.0, 0.0), 0.05)]]
+    push = [[Push(t, (0.0, -28.0, 0.0), 0.05)]]
     ankles = simulate_feedback([p], gains=BalanceGains(step=None), pushes=push, until_s=t + 2.0)[0]
     stepping = simulate_feedback([p], pushes=push, until_s=t + 2.0)[0]
     assert ankles.terms["fallen"] and "capture_steps" not in ankles.terms
@@ -129,3 +130,26 @@ def test_touch_average_is_the_default_and_deterministic():
     assert default.terms == avg.terms and last1.terms == last2.terms
     assert last1.status == "ok" and not last1.terms["fallen"]
     assert avg.terms["sum_tau2"] != last1.terms["sum_tau2"]  # the controller saw other readings
+
+
+def test_heading_law_keeps_the_fast_walk_on_its_planned_line():
+    """nao-v5 0.18 m / 0.4 s, 10 s at a fixed 230.7 mm (its baseline height): each stance foot turns
+    on the floor by about +-0.5 deg (balance law 10's docstring), and without law 10 the walk's
+    heading drifts to -3.0 deg and the torso ends 66 mm right of the planned CoM, the CoP error
+    38.1 mm RMS; with it (the default) the heading ends at -0.04 deg, the torso 8.5 mm off, the CoP
+    error 15.4 mm. Bounds: half the drift's measured gap either way."""
+    p = prepare(WalkSpec("nao-v5", 0.18, 0.4, duration=10.0, height=(0.2307, 0.0, 0.0, 0.0, 0.0),
+                         multibody=True))
+    s = p.plan.samples()
+    out = {}
+    for heading in (1.0, 0.0):
+        r = simulate_feedback([p], gains=BalanceGains(heading=heading), record=True)[0]
+        assert not r.terms["fallen"]
+        n = len(r.record.t)
+        w, z = r.record.qpos_phys[-1, 3], r.record.qpos_phys[-1, 6]  # free joint quaternion
+        out[heading] = (r.record.torso_pos[-1, 1] - s.com_pos[n - 1, 1], np.degrees(2 * np.arctan2(z, w)),
+                        r.terms["zmp_rms_error_m"])
+    (dy_on, yaw_on, rms_on), (dy_off, yaw_off, rms_off) = out[1.0], out[0.0]
+    assert abs(yaw_on) < 0.5 and yaw_off < -1.5
+    assert abs(dy_on) < 0.02 and dy_off < -0.04
+    assert rms_on < 0.025 and rms_off > 0.03

@@ -178,8 +178,8 @@ class BalanceGains:
     feedforward: float = 0.75
     swing_clear: float = 0.001
     clear_ramp: float = 0.03
-    heading: float = 0.0
-    heading_end: float = 0.7
+    heading: float = 1.0
+    heading_end: float = 0.5
     max_heading: float = 0.1
 
     def __post_init__(self) -> None:

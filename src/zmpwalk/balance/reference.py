@@ -188,7 +188,7 @@ def _com(robot: Robot, q: np.ndarray) -> np.ndarray:
 
 def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
                       p_world_torso: np.ndarray, com_shift: bool = True,
-                      stepping: bool = False, heading: bool = False) -> BalanceReference:
+                      stepping: bool = False, heading: bool = True) -> BalanceReference:
     """References of ``plan`` whose IK gave hinge angles ``q (N, J)`` at torso positions (N, 3).
 
     ``com_shift=False`` skips ``dq_dcom`` (two IK solves and CoM sums, about 40 % of the work),
