@@ -36,21 +36,20 @@ def test_swing_phase_is_the_elapsed_share_of_each_single_support():
 
 
 def test_dq_dyaw_turns_the_feet_apart_about_the_torso_axis(walk):
-    """A unit of ``dq_dyaw`` turns the left foot by about +1/2 and the right by -1/2 rad: at 0.01 rad
-    the feet's relative yaw is 0.01 within 0.1 % on nao-rcss3d (measured 0.035 %, two motors, each
-    leg solved exactly) and within 7 % on nao-v5 (measured 5.7 %, the same at 0.001 rad: the shared
-    HipYawPitch takes the mean of the angles the two legs ask for, so where a leg is bent in its
-    swing the turn is not split exactly, at worst 0.65 / 0.35; law 10 measures the yaw it got at the
-    next step), and the feet move by < 0.1 mm (measured < 0.02 mm)."""
+    """A unit of ``dq_dyaw`` turns the left foot relative to the right by 1 rad (first order): at
+    0.01 rad the feet's relative yaw is 0.01 within 0.1 % (measured 0.035 % on nao-rcss3d, 0.063 % on
+    nao-v5), and the feet move by < 0.05 mm (measured < 0.005 mm). nao-rcss3d turns each foot by
+    half (two motors: 0.4996-0.5004 measured); nao-v5's one HipYawPitch motor turns both, the
+    left foot's share 0.41-0.62 as the legs' poses differ (bounds 0.3-0.7)."""
     robot, w, ref = walk
     q = w.targets.q
     y0, p0 = _foot_yaws(robot, q)
     y1, p1 = _foot_yaws(robot, q + 0.01 * ref.dq_dyaw)
     rel = ((y1 - y0)[:, 0] - (y1 - y0)[:, 1]) / 0.01
-    assert np.abs(rel - 1.0).max() < (0.07 if robot.shared_hip_yaw_pitch else 0.001)
-    share = (y1 - y0)[:, 0] / 0.01  # the left foot's part: 1/2 exactly with two motors
-    assert np.abs(share - 0.5).max() < (0.2 if robot.shared_hip_yaw_pitch else 0.001)  # v5: 0.15
-    assert np.abs(p1 - p0).max() < 1e-4
+    assert np.abs(rel - 1.0).max() < 0.001
+    share = (y1 - y0)[:, 0] / 0.01  # the left foot's part
+    assert np.abs(share - 0.5).max() < (0.2 if robot.shared_hip_yaw_pitch else 0.001)
+    assert np.abs(p1 - p0).max() < 5e-5
 
 
 def test_yaw_jacobian_matches_finite_differences(walk):
@@ -127,3 +126,23 @@ def test_heading_needs_its_references_and_validates_its_gains(walk):
         BalanceGains(heading_end=0.0)
     with pytest.raises(InvalidParameter, match=r"^max_heading = -0.1 is out of range"):
         BalanceGains(max_heading=-0.1)
+
+
+def test_v5_turn_stays_well_conditioned_with_pitched_swing_feet():
+    """nao-v5 with a 0.25 rad toe-off (a pitched swing foot): turning the feet symmetrically with
+    the shared HipYawPitch free asked 10-28 rad of it per rad of turn (and the toe-off walk of
+    tests/sim/test_sim_gait_params.py fell at 2.7 s); moving the motor itself and dividing by
+    the turn it gives keeps every hinge under 1 rad per rad (measured 0.707, the same as flat
+    feet)."""
+    from zmpwalk.robot import get_robot
+    from zmpwalk.walking import WalkSpec, prepare_walk
+
+    robot = get_robot("nao-v5")
+    w = prepare_walk(WalkSpec("nao-v5", 0.18, 0.6, duration=4.0, foot_roll=True,
+                              gait_params={"toe_off_angle": 0.25, "toe_off_fraction": 0.6,
+                                           "heel_strike_fraction": 0.2}))
+    ref = balance_reference(robot, w.plan, w.targets.q, w.targets.p_world_torso)
+    assert np.abs(w.plan.samples().left_pitch).max() > 0.2  # the feet do pitch
+    assert np.abs(ref.dq_dyaw).max() < 1.0
+    rel = np.einsum("nj,nj->n", ref.J_yaw[:, 0] - ref.J_yaw[:, 1], ref.dq_dyaw)
+    assert rel == pytest.approx(np.ones(len(rel)), abs=1e-9)  # a unit relative turn, by J_yaw

@@ -75,11 +75,13 @@ def test_agent_cli_json_and_plot(server, tmp_path):
 
 
 def test_robot_not_installed(server, monkeypatch):
+    # connect_wait: once refused on a loaded machine (both cores busy), right after the CLI test's
+    # agent left, while the server had its agent port closed between two agents
     monkeypatch.setitem(league_run.LEAGUE_ROBOTS, "no-such-robot", "nao-rcss3d")
     walk = constant_walk("nao-rcss3d", 0.06, 0.6, "rule", 4.0)
     with pytest.raises(RobotNotInstalled, match="no-such-robot"):
         league_walk("127.0.0.1", server, walk, "no-such-robot",
-                    AgentConfig(feedforward=False))
+                    AgentConfig(feedforward=False), connect_wait=10.0)
 
 
 def test_server_command_stops_cleanly_on_sigterm(install, tmp_path):

@@ -24,8 +24,10 @@ For every control sample ``i`` of the plan (N of them), with the planned hinge a
   ``J_yaw[i]`` (2, J), the rate of each foot's yaw about the torso's z axis per hinge (the z
   components of the hinge axes of its leg, torso frame), ``dq_dyaw[i]`` (J,), the hinge motion
   that turns the left foot by +1/2 and the right by -1/2 rad about the torso's z axis (a unit
-  relative yaw, left minus right; the legs' IK at the feet turned by +-0.5 mrad, the HipYawPitch
-  free: on nao-v5 the shared motor turns both feet), and the planned foot yaws ``foot_yaw[i]`` (2,).
+  relative yaw, left minus right: on nao-rcss3d the legs' IK at the feet turned by +-0.5 mrad; on
+  nao-v5, whose one HipYawPitch motor turns both feet, the legs' IK at that motor's angle moved by
+  1 mrad, the feet keeping position and sole normal, divided by the relative yaw it gives, at least
+  :data:`MIN_TURN`), and the planned foot yaws ``foot_yaw[i]`` (2,).
 * with ``stepping=True``, the capture-point step law's data (:mod:`zmpwalk.balance.stepping`):
   ``dq_dxy[i]`` (J, 2, 2), the hinge motion that moves foot f by a unit horizontal vector (x, y)
   relative to the upright torso (the leg's IK at the foot moved by 1 mm, the other foot fixed),
@@ -45,8 +47,12 @@ from zmpwalk.robot.kinematics import axis_rotation, com_sum, forward_kinematics,
 from zmpwalk.robot.whole_body import solve_legs, solve_legs_moved
 
 GRAVITY = 9.81
-#: Finite-difference step of the torso shift and foot lift [m].
+#: Finite-difference step of the torso shift and foot lift [m] (and of the feet's turn [rad]).
 H_P = 1e-3
+#: The smallest relative foot yaw per unit of nao-v5's shared HipYawPitch the heading law divides
+#: by [rad/rad] (flat feet: about 1.4; a swing foot pitched by a toe-off of 0.25 rad made the
+#: symmetric solve ask 10-28 rad of HipYawPitch per rad of turn).
+MIN_TURN = 0.5
 
 
 @dataclass(frozen=True, eq=False)
@@ -249,12 +255,20 @@ def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
             dc_torso = np.eye(2) + J_com[:, :2] @ dq_torso  # CoM per torso shift (N, 2, 2)
             dq_dcom = dq_torso @ np.linalg.inv(dc_torso)
     J_yaw = dq_dyaw = foot_yaw = None
-    if heading:  # law 10: the feet turned by +-H_P / 2 about the torso's z axis, HipYawPitch free
+    if heading:  # law 10: the feet turned apart about the torso's z axis
         J_yaw = _yaw_jacobian(robot, q, legs)
-        half = 0.5 * H_P * np.ones(n)
-        qy = solve_legs(robot, p_world_torso, np.eye(3), s.left_pos, rot_z(half) @ R_l, s.right_pos,
-                        rot_z(-half) @ R_r, q_upper=q, check_limits=False).q
-        dq_dyaw = (qy - q) / H_P
+        if robot.shared_hip_yaw_pitch:  # one motor turns both feet: its angle moved by H_P
+            hyp_j = robot.tree.joint(c.LEG_JOINTS["left"][0])
+            qh = solve_legs(robot, p_world_torso, np.eye(3), s.left_pos, R_l, s.right_pos, R_r, q_upper=q,
+                            hip_yaw_pitch=q[:, hyp_j] + H_P, check_limits=False).q
+            dq_h = (qh - q) / H_P
+            turn = np.einsum("nj,nj->n", J_yaw[:, 0] - J_yaw[:, 1], dq_h)  # relative yaw per unit
+            dq_dyaw = dq_h / np.copysign(np.maximum(np.abs(turn), MIN_TURN), turn)[:, None]
+        else:  # each leg turns its own foot by +-H_P / 2
+            half = 0.5 * H_P * np.ones(n)
+            qy = solve_legs(robot, p_world_torso, np.eye(3), s.left_pos, rot_z(half) @ R_l, s.right_pos,
+                            rot_z(-half) @ R_r, q_upper=q, check_limits=False).q
+            dq_dyaw = (qy - q) / H_P
         foot_yaw = np.stack([s.left_yaw, s.right_yaw], axis=1).astype(float)
     return BalanceReference(
         q=q, com_t=com_t, foot_t=foot_t, J_com=J_com, J_foot=J_foot, dq_dcom=dq_dcom, dq_dfoot=dq_dfoot,
