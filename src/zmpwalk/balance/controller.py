@@ -69,16 +69,21 @@ simulator's CoM. Control period ``dt`` = 5 ms (the NAO's DCM runs at 10-12 ms). 
    servos: 9.9 mm). 0.75 measured better than 1 and 0.5 over the grid.
 
 10. Heading (``gains.heading`` > 0): each stance foot turns on the floor under the swing leg's
-   yaw moment (nao-v5 0.18 m / 0.4 s: -0.45 deg in every left stance, +0.55-0.67 deg in every
-   right one), and the swing foot lands parallel to it, so the walk's heading random-walks and
-   drifts (-3 deg after 8 s there, the feet 68 mm right of the plan, the CoP with them: that
-   drift was the whole of its CoP error past 2 s). The stance foot's world yaw error, measured
+   yaw moment (nao-v5 0.18 m / 0.4 s: -0.40 to -0.58 deg in every left stance, +0.51 to +0.67 deg in
+   every right one), and the swing foot lands parallel to it (within 0.2 deg), so the walk's
+   heading drifts (-3 deg after 8 s there, the feet 68 mm right of the plan, the CoP with them:
+   most of its 34.5 mm RMS CoP error; 15.1 mm with this law). The stance foot's world yaw error, measured
    ``e_st = yaw(R) + J_yaw,st dq`` (IMU yaw + encoders; the planned torso does not turn), is taken
    out of the swing foot before it lands: the relative yaw of the feet (left minus right, hinge
    motion ``dq_dyaw``) moves over the swing from its value at lift-off ``u_0`` to
    ``u* = -+heading e_st`` (``+ e_l`` in left stance, ``- e_r`` in right stance),
    ``u = u_0 + (u* - u_0) s(phase / heading_end)`` with the smoothstep ``s``, and is held over the
-   double support (both feet planted). ``|u|`` <= ``max_heading``.
+   double support (both feet planted). ``|u|`` <= ``max_heading``. On the grid's 23 walkable
+   cells (docs/balance/README.md) the CoP error's mean went 8.57 -> 7.73 mm (nao-v5 0.18 m /
+   0.4 s 34.5 -> 15.1 mm, 76.0 -> 96.2 % inside), ``sum_tau2`` changed by -0.06 ... +0.7 %;
+   With nao-v5's turn first computed with its HipYawPitch free (reference.py), completing the
+   turn at 0.7 / 0.5 / 0.3 of the swing gave 7.69 / 7.67 / 7.69 mm and 21 / 22 / 22 cells with
+   >= 99 % of the single supports inside (0.7 put nao-v5 0.14/0.4 at 98.6 %).
 
 Law 3's schedule (``gains.ankle_pitch_calm``): the single-support pitch gain is
 ``ankle_pitch_calm`` while the *held* DCM error ``|e|_h = max(|e|, |e|_h exp(-dt / calm_hold))``
