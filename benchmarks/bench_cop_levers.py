@@ -5,6 +5,8 @@ heights of ``bench_zmp_tracking.py``) and each ``--mode`` (BalanceGains fields, 
 ``bench_zmp_tracking.py``), one 10 s feedback walk (multi-body on) and:
 
 * ``rms_mm`` (``zmp_rms_error_m``), ``ss_inside`` (``single_support_inside``), ``fallen``, ``sum_tau2``;
+  ``rms_fsr_mm`` / ``ss_inside_fsr``: the same with the CoP the force sensors read over each control
+  period (``zmp_rms_error_fsr_m``, ``cop_in_support_ss_fsr``);
 * ``ss_rms_mm``, ``walk_ds_rms_mm``, ``stand_ds_rms_mm``: the CoP error over the planned single
   supports, the walk's own double supports and the standing ones (double supports of at least
   0.3 s); ``walk_ds_share`` / ``td_share``: their share of the squared error, and that of the
@@ -114,6 +116,7 @@ def walk(p, gains: BalanceGains) -> dict:
     e = np.nan_to_num(err[keep])
     return {"status": "ok", "fallen": t["fallen"], "rms_mm": 1e3 * t["zmp_rms_error_m"],
             "ss_inside": single_support_inside(rec.plan, rec.cop, keep if t["fallen"] else None),
+            "rms_fsr_mm": 1e3 * t["zmp_rms_error_fsr_m"], "ss_inside_fsr": t["cop_in_support_ss_fsr"],
             "sum_tau2": t["sum_tau2"], "distance_m": t["distance_m"],
             "commanded_distance_m": t["commanded_distance_m"], "capture_steps": t.get("capture_steps"),
             "ss_rms_mm": ss_rms, "walk_ds_rms_mm": wds_rms,
@@ -152,7 +155,9 @@ def main() -> None:
                          "rms_mean_mm": float(np.mean([r["rms_mm"] for r in ok])) if ok else None,
                          "le_10mm": sum(r["rms_mm"] <= 10.0 for r in ok),
                          "ss_inside_ge_99": sum(r["ss_inside"] >= 0.99 for r in ok),
-                         "ss_inside_min": min((r["ss_inside"] for r in ok), default=None)}
+                         "ss_inside_min": min((r["ss_inside"] for r in ok), default=None),
+                         "fsr_le_10mm": sum(r["rms_fsr_mm"] <= 10.0 for r in ok),
+                         "fsr_ss_inside_ge_99": sum(r["ss_inside_fsr"] >= 0.99 for r in ok)}
     res = {"benchmark": "cop_levers", "modes": modes, "wall_s": time.perf_counter() - t0,
            "rows": rows, "summary": summary}
     if args.out:

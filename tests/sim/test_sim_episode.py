@@ -169,3 +169,39 @@ def test_early_exit_stops_a_fallen_walk_and_keeps_a_walking_one():
     for key in ("sum_tau2", "joule_energy_J", "distance_m", "zmp_rms_error_m"):
         assert early[1].terms[key] == pytest.approx(walked[key], rel=1e-9, abs=1e-12)
     assert early[1].terms["fallen"] is False
+
+
+def test_fsr_cop_is_the_force_weighted_mean_of_the_control_periods_steps(monkeypatch):
+    """``cop_in_support_ss_fsr`` / ``zmp_rms_error_fsr_m`` read the CoP as the feedback's force
+    sensors do (each zone's force over the control period's physics steps): at every control
+    sample it equals the force-weighted mean of the single-step CoPs of the K steps ending there
+    (1e-12 m), and the terms are those of that CoP."""
+    from zmpwalk.sim import episode as E
+    from zmpwalk.sim.cop_support import single_support_inside
+    from zmpwalk.sim.measure import rms
+
+    seen = {}
+    measure = E._measure
+
+    def spy(p, state, sens, record):
+        seen["sens"] = sens.copy()
+        return measure(p, state, sens, record)
+
+    monkeypatch.setattr(E, "_measure", spy)
+    p = prepare(WalkSpec("nao-rcss3d", 0.10, 0.4, duration=5.0))
+    r = E.simulate([p], record=True)[0]
+    sm, sens, K = p.sm, seen["sens"], p.sm.n_substeps
+    s = p.plan.samples()
+    n = len(r.record.cop)
+    idx = r.record.n_prelude_steps + np.arange(n) * K
+    single = E._cop(sm, sens)
+    force = E._touch(sm, sens)[1].sum(axis=1)
+    want = np.empty((n, 2))
+    for j, k in enumerate(idx):
+        w = force[k - K + 1:k + 1]
+        want[j] = (single[k - K + 1:k + 1] * w[:, None]).sum(axis=0) / w.sum()
+    got = E._cop_fsr(sm, sens, idx)
+    assert np.isfinite(got).all() and np.abs(got - want).max() < 1e-12
+    assert not np.array_equal(got, r.record.cop)  # a reading of its own, not the last step's
+    assert r.terms["zmp_rms_error_fsr_m"] == pytest.approx(rms(got - s.zmp[:n]), rel=1e-12)
+    assert r.terms["cop_in_support_ss_fsr"] == single_support_inside(p.plan, got)

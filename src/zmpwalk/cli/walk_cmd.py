@@ -94,7 +94,7 @@ _UNSET = object()
 UNITS = {
     "sum_tau2": "N^2 m^2", "joule_energy_J": "J", "mech_work_J": "J", "cot": "",
     "distance_m": "m", "commanded_distance_m": "m", "time_to_fall_s": "s",
-    "zmp_rms_error_m": "m", "tracking_rms_rad": "rad", "com_residual_m": "m", "sim_dt_s": "s",
+    "zmp_rms_error_m": "m", "zmp_rms_error_fsr_m": "m", "tracking_rms_rad": "rad", "com_residual_m": "m", "sim_dt_s": "s",
 }
 #: Keys of a constant-speed report that its table prints in the header, not as terms.
 _HEADER_KEYS = {"status", "message", "robot", "step_length_m", "step_period_s", "duration_s",

@@ -215,6 +215,7 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
     standing = s.t[:n] < t_fall if fallen else np.ones(n, bool)  # the CoP of a fallen robot is not a walk's
     zmp_err = rms((cop - s.zmp[:n])[standing])
     in_support = single_support_inside(p.plan, cop, standing)
+    cop_fsr = _cop_fsr(sm, sens, idx)
     q_act = qpos[idx][:, sm.act_qpos]
     q_tgt = p.servo.q_target[p.n_pre:p.n_pre + n]
     legs = sm.leg_act
@@ -228,6 +229,8 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
         "time_to_fall_s": float(t_fall),
         "zmp_rms_error_m": zmp_err,
         "cop_in_support_ss": in_support,
+        "zmp_rms_error_fsr_m": rms((cop_fsr - s.zmp[:n])[standing]),
+        "cop_in_support_ss_fsr": single_support_inside(p.plan, cop_fsr, standing),
         "tracking_rms_rad": float(rms(q_tgt[:, legs] - q_act[:, legs]) / np.sqrt(len(legs))),
         "peak_torque_ratio": float(np.max(np.abs(tau[walk]) / limits)),
         "speed_clipped_samples": int(p.servo.speed_clipped),
@@ -267,8 +270,9 @@ def applied_torque(sm: SimModel, tau_sensor: np.ndarray, qd: np.ndarray,
     return np.where(clamped, tau_sensor, corrected)
 
 
-def _cop(sm: SimModel, sens: np.ndarray) -> np.ndarray:
-    """Measured CoP (N, 2) of both feet from the touch zones and the foot-frame poses."""
+def _touch(sm: SimModel, sens: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """World ground-plane positions (T, 8, 2) [m] and normal forces (T, 8) [N] of both soles'
+    touch zones (left then right) at each row of ``sens``, from the foot-frame pose sensors."""
     points, forces = [], []
     for side in ("left", "right"):
         p = sm.sensor_data(sens, f"{side}_foot_pos")
@@ -279,8 +283,25 @@ def _cop(sm: SimModel, sens: np.ndarray) -> np.ndarray:
         local = sm.robot.touch_points(side)
         points.append(p[:, None, :] + np.einsum("nij,kj->nki", R, local))
         forces.append(np.column_stack([sm.sensor_data(sens, n)[:, 0] for n in TOUCH_SENSORS[side]]))
-    return centre_of_pressure_batch(np.concatenate(points, 1)[..., :2], np.concatenate(forces, 1),
-                                    COP_MIN_FORCE)
+    return np.concatenate(points, 1)[..., :2], np.concatenate(forces, 1)
+
+
+def _cop(sm: SimModel, sens: np.ndarray) -> np.ndarray:
+    """Measured CoP (N, 2) of both feet from the touch zones and the foot-frame poses."""
+    return centre_of_pressure_batch(*_touch(sm, sens), COP_MIN_FORCE)
+
+
+def _cop_fsr(sm: SimModel, sens: np.ndarray, idx: np.ndarray) -> np.ndarray:
+    """The CoP (N, 2) as the feedback's force sensors read it at the control samples ``idx``
+    (physics rows of ``sens``): every zone's force and position over the control period's
+    ``n_substeps`` physics steps ending at the sample (:func:`zmpwalk.sim.feedback.simulate_feedback`'s
+    ``touch_average``), i.e. the force-weighted mean of those steps' CoPs; NaN where the mean total
+    force is below :data:`COP_MIN_FORCE`."""
+    K = sm.n_substeps
+    rows = np.maximum(idx[:, None] - np.arange(K)[::-1], 0)  # (N, K) the period's physics steps
+    pts, f = _touch(sm, sens[rows.ravel()])
+    pts, f = pts.reshape(len(idx), -1, 2), f.reshape(len(idx), -1)
+    return centre_of_pressure_batch(pts, f / K, COP_MIN_FORCE)
 
 
 def _failed(spec: WalkSpec, exc: ZmpWalkError) -> EpisodeResult:
