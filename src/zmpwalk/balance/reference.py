@@ -143,20 +143,24 @@ def _jacobians(robot: Robot, q: np.ndarray, legs: np.ndarray):
         fb, off = tree.sites[robot.constants.FOOT_SITES[side]]
         pf = P[fb] + _times(R[fb], R_aos[:, fb], off)
         feet.append(pf)
-        chain = set()
-        b = fb
-        while b > 0:
-            chain.add(b)
-            b = int(tree.parent[b])
-        for j in legs:
-            b = body_of[int(j)]
-            if b in chain:
-                J_foot[f, :, j] = _cross(axes[int(j)], pf - P[b])
+        for j, b in _foot_hinges(robot, side, legs, body_of):
+            J_foot[f, :, j] = _cross(axes[j], pf - P[b])
     for j in legs:
         b = body_of[int(j)]
         J_com[:, j] = sub_m[b] / M * _cross(axes[int(j)], sub_mx[b] / sub_m[b] - P[b])
     return (np.ascontiguousarray(com.T), np.ascontiguousarray(np.stack(feet).transpose(2, 0, 1)),
             np.ascontiguousarray(J_com.transpose(2, 0, 1)), np.ascontiguousarray(J_foot.transpose(3, 0, 1, 2)))
+
+
+def _foot_hinges(robot: Robot, side: str, legs: np.ndarray, body_of: dict[int, int]) -> list[tuple[int, int]]:
+    """``(hinge, body)`` of the hinges among ``legs`` that move the ``side`` foot (its chain to
+    the root); ``body_of`` maps a hinge index to the body it turns."""
+    tree = robot.tree
+    chain, b = set(), tree.sites[robot.constants.FOOT_SITES[side]][0]
+    while b > 0:
+        chain.add(b)
+        b = int(tree.parent[b])
+    return [(int(j), body_of[int(j)]) for j in legs if body_of[int(j)] in chain]
 
 
 def _yaw_jacobian(robot: Robot, q: np.ndarray, legs: np.ndarray) -> np.ndarray:
@@ -168,14 +172,8 @@ def _yaw_jacobian(robot: Robot, q: np.ndarray, legs: np.ndarray) -> np.ndarray:
     body_of = {int(tree.joint_index[b]): b for b in range(len(tree.body_names)) if tree.joint_index[b] >= 0}
     out = np.zeros((n, 2, J))
     for f, side in enumerate(("left", "right")):
-        chain, b = set(), tree.sites[robot.constants.FOOT_SITES[side]][0]
-        while b > 0:
-            chain.add(b)
-            b = int(tree.parent[b])
-        for j in legs:
-            b = body_of[int(j)]
-            if b in chain:
-                out[:, f, j] = poses.R[:, b, 2] @ tree.axis[b]
+        for j, b in _foot_hinges(robot, side, legs, body_of):
+            out[:, f, j] = poses.R[:, b, 2] @ tree.axis[b]
     return out
 
 
