@@ -80,7 +80,7 @@ simulator's CoM. Control period ``dt`` = 5 ms (the NAO's DCM runs at 10-12 ms). 
    ``u = u_0 + (u* - u_0) s(phase / heading_end)`` with the smoothstep ``s``, and is held over the
    double support (both feet planted). ``|u|`` <= ``max_heading``. On the grid's 23 walkable
    cells (docs/balance/README.md) the CoP error's mean went 8.57 -> 7.73 mm (nao-v5 0.18 m /
-   0.4 s 34.5 -> 15.1 mm, 76.0 -> 96.2 % inside), ``sum_tau2`` changed by -0.06 ... +0.7 %;
+   0.4 s 34.5 -> 15.1 mm, 76.0 -> 96.2 % inside), ``sum_tau2`` changed by -0.06 ... +0.7 %.
    With nao-v5's turn first computed with its HipYawPitch free (reference.py), completing the
    turn at 0.7 / 0.5 / 0.3 of the swing gave 7.69 / 7.67 / 7.69 mm and 21 / 22 / 22 cells with
    >= 99 % of the single supports inside (0.7 put nao-v5 0.14/0.4 at 98.6 %).
@@ -337,7 +337,7 @@ class BalanceController:
         if gains.heading > 0.0:  # law 10 reads the yaw Jacobians and turns the feet by dq_dyaw
             if any(r.dq_dyaw is None for r in order):
                 raise InvalidParameter("heading > 0 needs references built with heading=True")
-            keys += ["J_yaw", "dq_dyaw", "foot_yaw"]
+            keys += ["J_yaw", "dq_dyaw"]
         self.ref = {k: np.ascontiguousarray(np.stack([getattr(r, k) for r in order], axis=1))
                     for k in keys}
         # law 5's desired split in planned single support: 1 on the left foot, 0 on the right

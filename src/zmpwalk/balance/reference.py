@@ -27,7 +27,8 @@ For every control sample ``i`` of the plan (N of them), with the planned hinge a
   relative yaw, left minus right: on nao-rcss3d the legs' IK at the feet turned by +-0.5 mrad; on
   nao-v5, whose one HipYawPitch motor turns both feet, the legs' IK at that motor's angle moved by
   1 mrad, the feet keeping position and sole normal, divided by the relative yaw it gives, at least
-  :data:`MIN_TURN`), and the planned foot yaws ``foot_yaw[i]`` (2,).
+  :data:`MIN_TURN`). The planned torso does not turn, so a foot's planned yaw relative to it is
+  its planned world yaw, and the law compares the measured world yaw with it directly.
 * with ``stepping=True``, the capture-point step law's data (:mod:`zmpwalk.balance.stepping`):
   ``dq_dxy[i]`` (J, 2, 2), the hinge motion that moves foot f by a unit horizontal vector (x, y)
   relative to the upright torso (the leg's IK at the foot moved by 1 mm, the other foot fixed),
@@ -50,8 +51,9 @@ GRAVITY = 9.81
 #: Finite-difference step of the torso shift and foot lift [m] (and of the feet's turn [rad]).
 H_P = 1e-3
 #: The smallest relative foot yaw per unit of nao-v5's shared HipYawPitch the heading law divides
-#: by [rad/rad] (flat feet: about 1.4; a swing foot pitched by a toe-off of 0.25 rad made the
-#: symmetric solve ask 10-28 rad of HipYawPitch per rad of turn).
+#: by [rad/rad], a guard: measured 1.414-1.431 over a flat-footed 0.18 m / 0.6 s walk and
+#: 1.414-1.611 with a 0.25 rad toe-off (where turning the feet with the motor free asked 10-28 rad
+#: of it per rad of turn).
 MIN_TURN = 0.5
 
 
@@ -68,8 +70,8 @@ class BalanceReference:
         support: (N,) support codes (0 double, 1 left, 2 right). omega: (N,) [1/s].
         leg_hinges: (L,) hinge indices of the leg joints (the only ones the Jacobians cover).
         step: the step law's data (``stepping=True``), else None.
-        J_yaw: (N, 2, J) [1] foot yaw rate per hinge; dq_dyaw: (N, J) [rad/rad]; foot_yaw: (N, 2)
-            [rad] (``heading=True``, else None).
+        J_yaw: (N, 2, J) [1] foot yaw rate per hinge; dq_dyaw: (N, J) [rad/rad] (``heading=True``,
+            else None).
     """
 
     q: np.ndarray
@@ -89,7 +91,6 @@ class BalanceReference:
     step: StepReference | None = None
     J_yaw: np.ndarray | None = None
     dq_dyaw: np.ndarray | None = None
-    foot_yaw: np.ndarray | None = None
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -252,7 +253,7 @@ def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
             dq_torso = -(dq_dxy[:, :, 0] + dq_dxy[:, :, 1])  # (N, J, 2)
             dc_torso = np.eye(2) + J_com[:, :2] @ dq_torso  # CoM per torso shift (N, 2, 2)
             dq_dcom = dq_torso @ np.linalg.inv(dc_torso)
-    J_yaw = dq_dyaw = foot_yaw = None
+    J_yaw = dq_dyaw = None
     if heading:  # law 10: the feet turned apart about the torso's z axis
         J_yaw = _yaw_jacobian(robot, q, legs)
         if robot.shared_hip_yaw_pitch:  # one motor turns both feet: its angle moved by H_P
@@ -267,10 +268,9 @@ def balance_reference(robot: Robot, plan: WalkPlan, q: np.ndarray,
             qy = solve_legs(robot, p_world_torso, np.eye(3), s.left_pos, rot_z(half) @ R_l, s.right_pos,
                             rot_z(-half) @ R_r, q_upper=q, check_limits=False).q
             dq_dyaw = (qy - q) / H_P
-        foot_yaw = np.stack([s.left_yaw, s.right_yaw], axis=1).astype(float)
     return BalanceReference(
         q=q, com_t=com_t, foot_t=foot_t, J_com=J_com, J_foot=J_foot, dq_dcom=dq_dcom, dq_dfoot=dq_dfoot,
         com=s.com_pos, com_vel=s.com_vel, zmp=s.zmp,
         feet=feet, support=np.asarray(s.support), omega=omega, leg_hinges=legs, step=step,
-        J_yaw=J_yaw, dq_dyaw=dq_dyaw, foot_yaw=foot_yaw,
+        J_yaw=J_yaw, dq_dyaw=dq_dyaw,
     )
