@@ -59,6 +59,14 @@ def test_walk_table_with_given_height(capsys):
                           "0.2500, 0.0000, 0.0020, 0.0000, 0.0000 m (given)\nstatus: ok\n")
     assert re.search(r"^  sum_tau2 +[0-9.e+]+ N\^2 m\^2$", out, re.M)
     assert re.search(r"^  fallen +(True|False)$", out, re.M)
+    assert re.search(r"^  friction +the model's$", out, re.M)  # not set: the model's own, not a NaN
+
+
+def test_term_lines_name_a_missing_value():
+    from zmpwalk.cli.walk_cmd import _term_lines
+
+    lines = _term_lines({"cot": None, "friction": None, "files": {}}, ["cot", "friction"])
+    assert lines == ["  cot                       inf/undefined", "  friction                    the model's"]
 
 
 def test_json_safe_makes_non_finite_null():

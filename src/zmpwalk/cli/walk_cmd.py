@@ -302,12 +302,15 @@ def _status_line(report: dict) -> str:
 
 
 def _term_lines(report: dict, keys) -> list[str]:
-    """One aligned line per term (None: a non-finite value), then the files written."""
+    """One aligned line per term (None: a non-finite value; for ``friction``, not set: the
+    model's own), then the files written."""
     lines = []
     for key in keys:
         value = report.get(key)
-        text = "inf/undefined" if value is None else (
-            f"{value:.6g}" if isinstance(value, float) else str(value))
+        if value is None:
+            text = "the model's" if key == "friction" else "inf/undefined"
+        else:
+            text = f"{value:.6g}" if isinstance(value, float) else str(value)
         lines.append(f"  {key:<24} {text:>14} {UNITS.get(key, '')}".rstrip())
     return lines + [f"  wrote {kind}: {path}" for kind, path in report["files"].items()]
 
