@@ -5,7 +5,13 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from zmpwalk.balance import BalanceController, BalanceGains, Sensors, balance_reference, foot_geometry
+from zmpwalk.balance import (
+    BalanceController,
+    BalanceGains,
+    Sensors,
+    balance_reference,
+    foot_geometry,
+)
 from zmpwalk.balance.controller import _swing_phase
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.robot.kinematics import forward_kinematics, rot_z, site_pose

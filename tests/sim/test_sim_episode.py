@@ -200,7 +200,7 @@ def test_fsr_cop_is_the_force_weighted_mean_of_the_control_periods_steps(monkeyp
     for j, k in enumerate(idx):
         w = force[k - K + 1:k + 1]
         want[j] = (single[k - K + 1:k + 1] * w[:, None]).sum(axis=0) / w.sum()
-    got = E._cop_fsr(sm, sens, idx)
+    got = E._cop_readings(sm, sens, idx)[1]
     assert np.isfinite(got).all() and np.abs(got - want).max() < 1e-12
     assert not np.array_equal(got, r.record.cop)  # a reading of its own, not the last step's
     assert r.terms["zmp_rms_error_fsr_m"] == pytest.approx(rms(got - s.zmp[:n]), rel=1e-12)

@@ -210,12 +210,11 @@ def _measure(p: PreparedEpisode, state: np.ndarray, sens: np.ndarray, record: bo
                       - 0.5 * (s.left_pos[0, 0] + s.right_pos[0, 0]))
     idx = p0 + np.arange(len(s.t)) * K
     idx = idx[idx < len(sens)]
-    cop = _cop(sm, sens[idx])
+    cop, cop_fsr = _cop_readings(sm, sens, idx)
     n = len(idx)
     standing = s.t[:n] < t_fall if fallen else np.ones(n, bool)  # the CoP of a fallen robot is not a walk's
     zmp_err = rms((cop - s.zmp[:n])[standing])
     in_support = single_support_inside(p.plan, cop, standing)
-    cop_fsr = _cop_fsr(sm, sens, idx)
     q_act = qpos[idx][:, sm.act_qpos]
     q_tgt = p.servo.q_target[p.n_pre:p.n_pre + n]
     legs = sm.leg_act
@@ -291,17 +290,21 @@ def _cop(sm: SimModel, sens: np.ndarray) -> np.ndarray:
     return centre_of_pressure_batch(*_touch(sm, sens), COP_MIN_FORCE)
 
 
-def _cop_fsr(sm: SimModel, sens: np.ndarray, idx: np.ndarray) -> np.ndarray:
-    """The CoP (N, 2) as the feedback's force sensors read it at the control samples ``idx``
-    (physics rows of ``sens``): every zone's force and position over the control period's
-    ``n_substeps`` physics steps ending at the sample (:func:`zmpwalk.sim.feedback.simulate_feedback`'s
-    ``touch_average``), i.e. the force-weighted mean of those steps' CoPs; NaN where the mean total
-    force is below :data:`COP_MIN_FORCE`."""
+def _cop_readings(sm: SimModel, sens: np.ndarray, idx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Two readings (N, 2) of the CoP at the control samples ``idx`` (physics rows of ``sens``),
+    from one pass over the touch zones of each control period's ``n_substeps`` physics steps
+    ending at the sample: the last step's (:func:`_cop`), and the one the feedback's force sensors
+    read (every zone's force and position over the period:
+    :func:`zmpwalk.sim.feedback.simulate_feedback`'s ``touch_average``), i.e. the force-weighted
+    mean of those steps' CoPs. NaN where the (mean) total force is below :data:`COP_MIN_FORCE`."""
     K = sm.n_substeps
     rows = np.maximum(idx[:, None] - np.arange(K)[::-1], 0)  # (N, K) the period's physics steps
     pts, f = _touch(sm, sens[rows.ravel()])
-    pts, f = pts.reshape(len(idx), -1, 2), f.reshape(len(idx), -1)
-    return centre_of_pressure_batch(pts, f / K, COP_MIN_FORCE)
+    pts, f = pts.reshape(len(idx), K, -1, 2), f.reshape(len(idx), K, -1)
+    last = centre_of_pressure_batch(pts[:, -1], f[:, -1], COP_MIN_FORCE)
+    mean = centre_of_pressure_batch(pts.reshape(len(idx), -1, 2), f.reshape(len(idx), -1) / K,
+                                    COP_MIN_FORCE)
+    return last, mean
 
 
 def _failed(spec: WalkSpec, exc: ZmpWalkError) -> EpisodeResult:
