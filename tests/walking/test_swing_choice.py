@@ -3,7 +3,7 @@ motors' speed limits, else the first faster preset that does (or the lowest peak
 
 The peaks are the planned multi-body walks' (no physics): nao-v5 0.10 m / 0.6 s 0.816 with the
 standard swing; 0.14 m / 0.4 s 1.135 standard, 0.996 fast (docs/grid/README.md); 0.18 m / 0.4 s
-1.070 low (kept), 1.054 lift, 0.978 glide, 0.992 toe; nao-rcss3d 0.18 m / 0.4 s 1.016 low, 0.984 lift.
+1.070 low, 1.054 lift, 0.978 glide, 0.992 toe (chosen); nao-rcss3d 0.18 m / 0.4 s 1.016 low, 0.984 lift.
 """
 
 from dataclasses import replace
@@ -49,20 +49,31 @@ def test_over_the_limit_the_first_preset_within_it_is_taken():
 
 
 @pytest.mark.parametrize("robot,chosen,peaks", [
-    ("nao-v5", "low", {"low": 1.070, "lift": 1.054, "glide": 0.978}),
+    ("nao-v5", "toe", {"low": 1.070, "lift": 1.054, "glide": 0.978, "toe": 0.992}),
     ("nao-rcss3d", "lift", {"low": 1.016, "lift": 0.984}),
 ])
-def test_the_0_18_m_0_4_s_steps_take_lift_within_the_limits_else_low(robot, chosen, peaks):
+def test_the_0_18_m_0_4_s_steps_take_lift_within_the_limits_else_toe(robot, chosen, peaks):
     # none of the first four keeps these within the limits (low is the closest); lift (11 mm
-    # apex) is taken where it fits (nao-rcss3d); on nao-v5 it does not, and the fallback is the
-    # lowest peak of the first four, low, although lift's is lower and glide (named, not chosen:
-    # the open-loop fragile walk of the module docstring) is within the limits
+    # apex) is taken where it fits (nao-rcss3d); on nao-v5 it does not, and the toe-off of toe
+    # is the next within them, although glide (named, not chosen: the open-loop fragile walk of
+    # the module docstring) is within them as well
     for preset, peak in peaks.items():
         assert preset_peak(robot, 0.18, 0.4, preset) == pytest.approx(peak, abs=5e-3), preset
     assert all(preset_peak(robot, 0.18, 0.4, p) > 1.0 for p in PRESET_ORDER[:4])
+    assert PRESET_ORDER[-2:] == ("lift", "toe")
     assert "glide" not in PRESET_ORDER and "glide" in PRESETS
     assert swing_preset(robot, 0.18, 0.4) == chosen
-    assert _fields(robot_gait(get_robot(robot), 0.18, 0.4)) == preset_fields(robot, chosen)
+    assert _fields(robot_gait(get_robot(robot), 0.18, 0.4)) == {
+        f: v for f, v in preset_fields(robot, chosen).items() if f in PRESET_FIELDS}
+
+
+def test_every_cell_of_the_grid_keeps_its_targets_within_the_speed_limits():
+    # issue 11's must-show, planned (no physics): with toe in the order no cell falls back
+    for robot in ("nao-v5", "nao-rcss3d"):
+        for length in (0.06, 0.10, 0.14, 0.18):
+            for period in (0.4, 0.6, 0.8):
+                p = swing_preset(robot, length, period)
+                assert preset_peak(robot, length, period, p) <= 1.0, (robot, length, period, p)
 
 
 def test_explicit_fields_and_other_gaits_bypass_the_choice():
@@ -76,7 +87,7 @@ def test_explicit_fields_and_other_gaits_bypass_the_choice():
 
 def test_unknown_preset_is_rejected_by_name():
     with pytest.raises(InvalidParameter, match=r"^swing preset = 'slow'; expected one of "
-                                               r"standard, fast, short, low, lift, glide, toe$"):
+                                               r"standard, fast, short, low, lift, toe, glide$"):
         preset_fields("nao-v5", "slow")
 
 
@@ -102,7 +113,7 @@ def test_the_toe_preset_adds_a_toe_off_and_keeps_the_knee_within_its_limit():
     toe = preset_fields("nao-v5", "toe")
     assert set(toe) == set(PRESET_FIELDS) | set(TOE_OFF_FIELDS)
     assert (toe["toe_off_angle"], toe["toe_off_fraction"]) == (0.05, 0.8)
-    assert all(f not in preset_fields("nao-v5", p) for p in PRESET_ORDER for f in TOE_OFF_FIELDS)
+    assert all(f not in preset_fields("nao-v5", p) for p in PRESET_ORDER[:-1] for f in TOE_OFF_FIELDS)
     g = robot_gait(V5, 0.18, 0.4, **toe)
     assert g.foot_roll and g.heel_strike_angle == 0.0 and g.toe_off_angle == 0.05
     assert preset_peak("nao-v5", 0.18, 0.4, "toe") == pytest.approx(0.992, abs=3e-3)

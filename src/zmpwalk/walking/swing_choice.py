@@ -78,12 +78,12 @@ from zmpwalk.errors import Infeasible, InvalidParameter, Unreachable
 
 #: The order in which the presets are tried (module docstring; ``glide`` and ``toe`` are named,
 #: not chosen).
-PRESET_ORDER = ("standard", "fast", "short", "low", "lift")
+PRESET_ORDER = ("standard", "fast", "short", "low", "lift", "toe")
 #: Where none of :data:`PRESET_ORDER` keeps the limits, the lowest peak of these is taken (the flat
 #: apex family: ``lift``'s 11 mm apex is only taken within the limits).
 FALLBACK_ORDER = ("standard", "fast", "short", "low")
 #: Every named preset.
-PRESETS = (*PRESET_ORDER, "glide", "toe")
+PRESETS = (*PRESET_ORDER, "glide")
 #: The walk the choice is made on [s] (the grid's and the experiment's walks).
 REFERENCE_DURATION = 10.0
 #: The GaitParams fields every preset sets.
