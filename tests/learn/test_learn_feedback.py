@@ -2,7 +2,8 @@
 
 The fake evaluator's 0.18 m / 0.4 s (0.45 m/s) falls open loop at every height and walks with the
 feedback, which costs it :data:`FAKE_FEEDBACK_COST` more everywhere (the module's docstring), so
-each mode's outcome is known exactly.
+each mode's outcome is known exactly; its 0.12 m / 0.45 s walks open loop but not under every
+model error, which ``auto`` checks on the start before it learns a scenario open loop.
 """
 
 from __future__ import annotations
@@ -12,12 +13,15 @@ from learn_helpers import FAKE
 
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.learn import CmaConfig, Scenario, run_scenarios
-from zmpwalk.learn.evaluators import FAKE_FEEDBACK_COST, mujoco_batch
+from zmpwalk.learn.baselines import ROBUST_SEED_OFFSET, ROBUST_WALKS
+from zmpwalk.learn.evaluators import FAKE_FEEDBACK_COST, FAKE_FRAGILE_FRICTION, mujoco_batch
 from zmpwalk.learn.executors import SerialExecutor, _key
 from zmpwalk.learn.score_walks import expand, perturbations
+from zmpwalk.perturbations import draw
 
 FAST = Scenario("nao-v5", 0.18, 0.4)  # falls open loop in the fake
 SLOW = Scenario("nao-v5", 0.10, 0.6)  # walks open loop
+FRAGILE = Scenario("nao-v5", 0.12, 0.45)  # walks open loop, comes up short at high friction
 
 
 def _learn(scenarios, mode, tmp_path, walks=1):
@@ -26,7 +30,7 @@ def _learn(scenarios, mode, tmp_path, walks=1):
     return [r.result() for r in runs]
 
 
-def test_auto_learns_with_the_feedback_only_where_no_height_stays_up_open_loop(tmp_path):
+def test_auto_learns_with_the_feedback_where_no_height_stays_up_open_loop(tmp_path):
     fast, slow = _learn([FAST, SLOW], "auto", tmp_path)
     assert fast["status"] == "ok" and fast["feedback"] is True and not fast["fallen_learned"]
     # the open-loop scan is kept beside the one the scenario started from
@@ -35,6 +39,28 @@ def test_auto_learns_with_the_feedback_only_where_no_height_stays_up_open_loop(t
     assert len(fast["baseline_search"]["open_loop"]["probes"]) == 21  # 40 mm in 2 mm steps
     assert slow["status"] == "ok" and slow["feedback"] is False
     assert "open_loop" not in slow["baseline_search"]
+    # the open-loop start walked every one of its 10 perturbed walks: learned open loop
+    rob = slow["baseline_search"]["robustness"]
+    assert rob == {"n": ROBUST_WALKS, "seed": 5 + ROBUST_SEED_OFFSET, "walked": 10,
+                   "min_distance_ratio": 1.0, "robust": True}
+    assert "robustness" not in fast["baseline_search"]["open_loop"]  # nothing stayed up to re-walk
+
+
+def test_auto_learns_with_the_feedback_where_the_open_loop_start_is_not_robust(tmp_path):
+    """The fake's 0.12 m / 0.45 s stays up open loop at its start, but comes up short (0.9 of the
+    distance) in every perturbed walk of friction >= 0.9: seed 5's draws have two of them
+    (0.913, 0.983), so 8 of the 10 walk, and the scenario is learned with the feedback."""
+    frictions = [p.friction for p in draw(ROBUST_WALKS, 5 + ROBUST_SEED_OFFSET)]
+    assert sum(f >= FAKE_FRAGILE_FRICTION for f in frictions) == 2
+    (fragile,) = _learn([FRAGILE], "auto", tmp_path)
+    assert fragile["status"] == "ok" and fragile["feedback"] is True
+    ol = fragile["baseline_search"]["open_loop"]
+    assert ol["walks"] is True
+    assert ol["robustness"] == {"n": 10, "seed": 5 + ROBUST_SEED_OFFSET, "walked": 8,
+                                "min_distance_ratio": pytest.approx(0.9, abs=1e-12), "robust": False}
+    # off keeps it open loop, with no robustness walks at all
+    (off,) = _learn([FRAGILE], "off", tmp_path)
+    assert off["feedback"] is False and "robustness" not in off["baseline_search"]
 
 
 def test_off_leaves_a_scenario_without_an_open_loop_start_failed(tmp_path):

@@ -18,6 +18,10 @@ couple of millimetres higher leaves the legs' reach (see :mod:`zmpwalk.learn.bou
 learned offset is a fixed height too, so it takes part in the minimum: the best fixed height is
 never worse than the paper's baseline or the start. Resolution 2 mm: a unimodal cost with
 curvature ``k`` [cost/m^2] is then within ``k (1 mm)^2 / 2`` of its optimum.
+
+:func:`start_robustness` walks the start again under :data:`ROBUST_WALKS` seeded model errors:
+``--feedback auto`` learns a scenario open loop only where its open-loop start walks all of them
+(:func:`zmpwalk.learn.runs.run_scenarios`).
 """
 
 from __future__ import annotations
@@ -52,6 +56,45 @@ def walking_start(robot: str, step_length: float, step_period: float, duration: 
                 for r in executor.evaluate(trials)]
 
     return scan_baseline(rule, stays_up)
+
+
+#: Perturbed walks of the open-loop start that ``--feedback auto`` asks to walk, all of them, before
+#: it learns a scenario open loop (issue 11: a learned gait must walk 10 fresh perturbed walks).
+ROBUST_WALKS = 10
+#: Seed offset of those draws, apart from the scoring walks' (``seed + 104729``) and the
+#: robustness check's (``seed + 7919 + scenario index``): the same 10 draws for every scenario.
+ROBUST_SEED_OFFSET = 1299709
+#: A perturbed walk counts when it stays up and covers this share of the commanded distance (the
+#: robustness check's criterion, :data:`zmpwalk.pipeline.robustness.COVERED`).
+ROBUST_COVERED = 0.95
+
+
+def start_robustness(scenario, height: float, seed: int, executor) -> dict:
+    """The ``scenario``'s fixed-height walk at ``height`` [m] under :data:`ROBUST_WALKS` seeded model
+    errors (:func:`zmpwalk.perturbations.draw`: torso mass and inertia x U(0.95, 1.05),
+    sole-floor friction U(0.7, 1.0); seed ``seed + ROBUST_SEED_OFFSET``), walked by ``executor``
+    in the scenario's feedback mode.
+
+    Returns ``{"n", "seed", "walked", "min_distance_ratio", "robust"}``: ``walked`` counts the walks
+    that stay up and cover :data:`ROBUST_COVERED` of the commanded distance; ``robust`` is
+    ``walked == n``.
+    """
+    from zmpwalk.learn.score_walks import expand
+    from zmpwalk.perturbations import draw
+
+    s = int(seed) + ROBUST_SEED_OFFSET
+    perts = [(p.torso_mass_ratio, float(p.friction)) for p in draw(ROBUST_WALKS, s)]
+    trials = expand(scenario.trial(fixed(height)), perts)[1:]
+    walked, ratios = 0, []
+    for r in executor.evaluate(trials):
+        t = r.get("terms") or {}
+        d_cmd = float(t.get("commanded_distance_m") or 0.0)
+        ratio = float(t["distance_m"]) / d_cmd if r.get("status") == "ok" and d_cmd > 0 else None
+        if ratio is not None:
+            ratios.append(ratio)
+        walked += bool(ratio is not None and not t.get("fallen", True) and ratio >= ROBUST_COVERED)
+    return {"n": ROBUST_WALKS, "seed": s, "walked": walked,
+            "min_distance_ratio": min(ratios) if ratios else None, "robust": walked == ROBUST_WALKS}
 
 
 def fixed(height: float) -> np.ndarray:

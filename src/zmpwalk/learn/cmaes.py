@@ -49,7 +49,10 @@ class CmaConfig:
             earlier versions).
         feedback: which scenarios walk with the balance feedback (:mod:`zmpwalk.balance`):
             ``"auto"`` (default) those whose open-loop fixed-height scan finds no height that
-            stays up (the rest walk open loop, as before), ``"on"`` all, ``"off"`` none (a
+            stays up, or whose open-loop start does not walk all
+            :data:`~zmpwalk.learn.baselines.ROBUST_WALKS` perturbed walks
+            (:func:`~zmpwalk.learn.baselines.start_robustness`; the rest walk open loop, as
+            before), ``"on"`` all, ``"off"`` none (a
             scenario without an open-loop start then fails). A scenario learned with the
             feedback walks every trial, baseline and re-evaluation with it
             (:attr:`zmpwalk.learn.grid.Scenario.feedback`). Absent from :meth:`as_dict` when

@@ -38,6 +38,11 @@ FAKE = "zmpwalk.learn.evaluators:fake_batch"
 SLOW_FAKE = "zmpwalk.learn.evaluators:slow_fake_batch"
 #: Walking speed [m/s] above which a :func:`fake_episode` falls open loop.
 FAKE_OPEN_LOOP_SPEED = 0.4
+#: Walking speeds [m/s] (open interval, none of the paper's grid) at which a :func:`fake_episode`
+#: walked open loop with a model error of friction >= :data:`FAKE_FRAGILE_FRICTION` comes up short.
+FAKE_FRAGILE_SPEEDS = (0.26, 0.28)
+#: See :data:`FAKE_FRAGILE_SPEEDS`.
+FAKE_FRAGILE_FRICTION = 0.9
 #: Energy factor of a :func:`fake_episode` walked with the feedback.
 FAKE_FEEDBACK_COST = 1.03
 #: Chunk of the early exit of :func:`mujoco_batch` [s]: 200 control periods per rollout call.
@@ -135,9 +140,13 @@ def fake_episode(trial: Trial) -> dict:
     lower), the IK fails when the peak height exceeds ``R + 12 mm``, and the walk comes up short
     when ``|b1| > 12 mm``. Open loop, a walk faster than :data:`FAKE_OPEN_LOOP_SPEED` (the grid's
     0.18 m / 0.4 s) falls at 3 s at every height; with the feedback (a true 7th element) it
-    walks, and every walk with the feedback costs :data:`FAKE_FEEDBACK_COST` more.
+    walks, and every walk with the feedback costs :data:`FAKE_FEEDBACK_COST` more. Open loop at the
+    speeds of :data:`FAKE_FRAGILE_SPEEDS` (0.12 m / 0.45 s) a walk with a model error of high
+    friction comes up short (0.9 of the distance): the nominal walk walks, the perturbed ones do
+    not all (``--feedback auto``'s robustness test of the start).
     """
     robot, step_length, step_period, height, duration = trial[:5]
+    lo, hi = FAKE_FRAGILE_SPEEDS
     try:
         rule = _rule(robot, float(step_length), float(step_period), float(duration))
     except ZmpWalkError as exc:
@@ -154,8 +163,10 @@ def fake_episode(trial: Trial) -> dict:
         "distance_m": d_cmd, "commanded_distance_m": d_cmd, "fallen": False,
         "time_to_fall_s": duration, "zmp_rms_error_m": 0.005, "tracking_rms_rad": 0.01,
     }
+    fragile = False
     if len(trial) > 5 and trial[5] is not None:  # a model error: a heavier torso costs, and
         mass, friction = map(float, trial[5])  # low friction makes low walks fall earlier
+        fragile = friction >= FAKE_FRAGILE_FRICTION
         for k in ("sum_tau2", "joule_energy_J", "mech_work_J"):
             terms[k] *= 1.0 + 4.0 * (mass - 1.0) + 0.1 * (1.0 - friction) * 1e3 * (rule - C)
         rule += 0.02 * (1.0 - friction)
@@ -171,6 +182,8 @@ def fake_episode(trial: Trial) -> dict:
         terms.update(fallen=True, time_to_fall_s=t_fall, sum_tau2=e * t_fall / duration)
     elif abs(b1) > 0.012:
         terms["distance_m"] = d_cmd * 0.5
+    elif fragile and not feedback and lo < float(step_length) / float(step_period) < hi:
+        terms["distance_m"] = d_cmd * 0.9
     return {"status": "ok", "message": "", "terms": terms}
 
 

@@ -18,7 +18,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from zmpwalk.errors import ZmpWalkError
-from zmpwalk.learn.baselines import walking_start
+from zmpwalk.learn.baselines import start_robustness, walking_start
 from zmpwalk.learn.bounds import space_for
 from zmpwalk.learn.cmaes import CmaConfig
 from zmpwalk.learn.driver import Progress, drive, open_run
@@ -82,18 +82,30 @@ def document(robot: str, config: CmaConfig, runs, session_wall_s: float, executo
 
 
 def _start(s: Scenario, config: CmaConfig, executor):
-    """``(scenario, start, open-loop scan or None)``: the scenario in its feedback mode
-    (:attr:`CmaConfig.feedback`) and its fixed-height start; with ``"auto"``, a scenario whose
-    open-loop scan finds no height that stays up is scanned again with the feedback and, when
-    one stays up there, learned with it (the open-loop scan is then returned beside it)."""
+    """``(scenario, start, extra)``: the scenario in its feedback mode (:attr:`CmaConfig.feedback`),
+    its fixed-height start and what its ``baseline_search`` record gets besides the start's scan.
+
+    With ``"auto"`` a scenario is learned open loop only where its open-loop scan finds a height
+    that stays up *and* that height walks all :data:`~zmpwalk.learn.baselines.ROBUST_WALKS`
+    perturbed walks of :func:`~zmpwalk.learn.baselines.start_robustness` (``extra["robustness"]``);
+    otherwise it is scanned again with the feedback and, when a height stays up there, learned with
+    it (``extra["open_loop"]``: the open-loop scan). Where the feedback finds no height either,
+    the open-loop start stays."""
     mode = getattr(config, "feedback", "auto")  # checkpoints of earlier versions: auto
     s = replace(s, feedback=(mode == "on"))
     start = walking_start(s.robot, s.step_length, s.step_period, s.duration, executor, s.feedback)
-    if start.walks or mode != "auto":
-        return s, start, None
+    if mode != "auto":
+        return s, start, {}
+    extra = {}
+    if start.walks:
+        extra["robustness"] = start_robustness(s, start.height, config.seed, executor)
+        if extra["robustness"]["robust"]:
+            return s, start, extra
     fb = replace(s, feedback=True)
     closed = walking_start(s.robot, s.step_length, s.step_period, s.duration, executor, True)
-    return (fb, closed, start) if closed.walks else (s, start, None)
+    if not closed.walks:
+        return s, start, extra
+    return fb, closed, {"open_loop": start.as_dict() | extra}
 
 
 def run_scenarios(scenarios: list[Scenario], config: CmaConfig, out: Path, executor,
@@ -114,7 +126,7 @@ def run_scenarios(scenarios: list[Scenario], config: CmaConfig, out: Path, execu
                   flag=progress) as scan_bar:
         for s, p in zip(scenarios, paths, strict=True):
             try:
-                s, start, open_loop = _start(s, config, executor)
+                s, start, extra = _start(s, config, executor)
                 space = space_for(s.robot, s.step_length, s.step_period, s.duration,
                                   start=start.height)
             except ZmpWalkError as exc:  # no fixed-height walk to start from: report, go on
@@ -122,9 +134,7 @@ def run_scenarios(scenarios: list[Scenario], config: CmaConfig, out: Path, execu
                 scan_bar.update(1)
                 continue
             run = open_run(ScenarioRun(s, config, space), p, resume)
-            run.baseline_search = start.as_dict()
-            if open_loop is not None:
-                run.baseline_search["open_loop"] = open_loop.as_dict()
+            run.baseline_search = start.as_dict() | extra
             runs.append(run)
             scan_bar.update(1)
     paths = [None if not r.space_ok else p for r, p in zip(runs, paths, strict=True)]

@@ -132,15 +132,22 @@ def physics_line(doc: dict) -> str:
 
 
 def _feedback_line(doc: dict) -> str:
-    """Why some scenarios walked with the balance feedback (``auto``: no open-loop start)."""
+    """Why some scenarios walked with the balance feedback (``auto``: no open-loop start, or one
+    that did not walk all its perturbed walks)."""
     scen = doc["scenarios"]
-    fb = [f"{sc['step_length_m']:.2f} m / {sc['step_period_s']:.1f} s" for sc in scen
-          if sc.get("feedback")]
+    fb = [sc for sc in scen if sc.get("feedback")]
     if not fb or len(fb) == len(scen):
         return ""
-    return (f" Feedback at {', '.join(fb)}: no fixed height stays up open loop there, so that "
-            "scenario's every walk (start, baselines, trials, re-evaluation, perturbed re-walks) "
-            "ran with the default balance feedback (`--feedback auto`).")
+    why = []
+    for sc in fb:
+        ol = (sc.get("baseline_search") or {}).get("open_loop") or {}
+        rob = ol.get("robustness")
+        reason = (f"its open-loop start walked {rob['walked']} of {rob['n']} perturbed walks"
+                  if ol.get("walks") and rob else "no fixed height stays up open loop")
+        why.append(f"{sc['step_length_m']:.2f} m / {sc['step_period_s']:.1f} s ({reason})")
+    return (f" Feedback at {', '.join(why)}: that scenario's every walk (start, baselines, trials, "
+            "re-evaluation, perturbed re-walks) ran with the default balance feedback "
+            "(`--feedback auto`).")
 
 
 def write_report(doc: dict, folder, extra_lines: list[str] | None = None) -> Path:
