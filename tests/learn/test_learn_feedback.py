@@ -39,24 +39,24 @@ def test_auto_learns_with_the_feedback_where_no_height_stays_up_open_loop(tmp_pa
     assert len(fast["baseline_search"]["open_loop"]["probes"]) == 21  # 40 mm in 2 mm steps
     assert slow["status"] == "ok" and slow["feedback"] is False
     assert "open_loop" not in slow["baseline_search"]
-    # the open-loop start walked every one of its 10 perturbed walks: learned open loop
+    # the open-loop start walked every one of its 20 perturbed walks: learned open loop
     rob = slow["baseline_search"]["robustness"]
-    assert rob == {"n": ROBUST_WALKS, "seed": 5 + ROBUST_SEED_OFFSET, "walked": 10,
+    assert rob == {"n": ROBUST_WALKS, "seed": 5 + ROBUST_SEED_OFFSET, "walked": 20,
                    "min_distance_ratio": 1.0, "robust": True}
     assert "robustness" not in fast["baseline_search"]["open_loop"]  # nothing stayed up to re-walk
 
 
 def test_auto_learns_with_the_feedback_where_the_open_loop_start_is_not_robust(tmp_path):
     """The fake's 0.12 m / 0.45 s stays up open loop at its start, but comes up short (0.9 of the
-    distance) in every perturbed walk of friction >= 0.9: seed 5's draws have two of them
-    (0.913, 0.983), so 8 of the 10 walk, and the scenario is learned with the feedback."""
+    distance) in every perturbed walk of friction >= 0.9: seed 5's 20 draws have 9 of them, so
+    11 of the 20 walk, and the scenario is learned with the feedback."""
     frictions = [p.friction for p in draw(ROBUST_WALKS, 5 + ROBUST_SEED_OFFSET)]
-    assert sum(f >= FAKE_FRAGILE_FRICTION for f in frictions) == 2
+    assert ROBUST_WALKS == 20 and sum(f >= FAKE_FRAGILE_FRICTION for f in frictions) == 9
     (fragile,) = _learn([FRAGILE], "auto", tmp_path)
     assert fragile["status"] == "ok" and fragile["feedback"] is True
     ol = fragile["baseline_search"]["open_loop"]
     assert ol["walks"] is True
-    assert ol["robustness"] == {"n": 10, "seed": 5 + ROBUST_SEED_OFFSET, "walked": 8,
+    assert ol["robustness"] == {"n": 20, "seed": 5 + ROBUST_SEED_OFFSET, "walked": 11,
                                 "min_distance_ratio": pytest.approx(0.9, abs=1e-12), "robust": False}
     # off keeps it open loop, with no robustness walks at all
     (off,) = _learn([FRAGILE], "off", tmp_path)

@@ -18,13 +18,13 @@ def test_open_loop_documents_read_as_before():
 
 def test_a_feedback_scenario_is_named_with_the_reason():
     fragile = _scen(0.18, 0.4, True) | {"baseline_search": {"open_loop": {
-        "walks": True, "robustness": {"n": 10, "walked": 9, "robust": False}}}}
+        "walks": True, "robustness": {"n": 20, "walked": 17, "robust": False}}}}
     doc = {"physics": PHYSICS, "scenarios": [_scen(0.1, 0.4, False), _scen(0.18, 0.4, True), fragile]}
     assert physics_line(doc).endswith(
         "open loop, except the scenarios marked *feedback*, with the default balance feedback.")
     assert _feedback_line(doc) == (
         " Feedback at 0.18 m / 0.4 s (no fixed height stays up open loop), 0.18 m / 0.4 s (its "
-        "open-loop start walked 9 of 10 perturbed walks): that scenario's "
+        "open-loop start walked 17 of 20 perturbed walks): that scenario's "
         "every walk (start, baselines, trials, re-evaluation, perturbed re-walks) ran with the "
         "default balance feedback (`--feedback auto`).")
 

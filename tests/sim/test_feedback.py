@@ -11,6 +11,7 @@ from zmpwalk.sim.disturbance import Push
 from zmpwalk.sim.episode import prepare
 from zmpwalk.sim.feedback import quat_to_matrix, reference_of, simulate_feedback
 from zmpwalk.walking import WalkSpec
+from zmpwalk.walking.swing_choice import preset_fields
 
 #: nao-v5 0.10 m / 0.6 s for 5 s at the 10 s walk's reach-rule height (0.2625 m).
 SPEC = WalkSpec("nao-v5", 0.10, 0.6, height=(0.2625, 0.0, 0.0, 0.0, 0.0), duration=5.0)
@@ -133,13 +134,15 @@ def test_touch_average_is_the_default_and_deterministic():
 
 
 def test_heading_law_keeps_the_fast_walk_on_its_planned_line():
-    """nao-v5 0.18 m / 0.4 s, 10 s at a fixed 230.7 mm (its baseline height): each stance foot turns
+    """nao-v5 0.18 m / 0.4 s with the flat-footed ``low`` swing (this cell's default before it took
+    ``toe``), 10 s at a fixed 230.7 mm (its baseline height then): each stance foot turns
     on the floor by about +-0.5 deg (balance law 10's docstring), and without law 10 the walk's
     heading drifts to -3.0 deg and the torso ends 66 mm right of the planned CoM, the CoP error
     38.1 mm RMS; with it (the default) the heading ends at -0.04 deg, the torso 8.5 mm off, the CoP
     error 15.4 mm. Bounds: half the drift's measured gap either way."""
+    low = tuple(sorted(preset_fields("nao-v5", "low").items()))
     p = prepare(WalkSpec("nao-v5", 0.18, 0.4, duration=10.0, height=(0.2307, 0.0, 0.0, 0.0, 0.0),
-                         multibody=True))
+                         multibody=True, gait_params=low))
     s = p.plan.samples()
     out = {}
     for heading in (1.0, 0.0):

@@ -4,10 +4,10 @@
 profile and the speed-keeping fixed-height rule, with the multi-body ZMP correction (the default),
 and each speed's swing preset (:mod:`zmpwalk.walking.swing_choice`: the standard swing, or at
 0.14 m / 0.4 s and the 0.18 m steps a faster one). Measured (euler 0.625 ms, the project's
-physics): every cell is planned and every walk's joint targets but nao-v5 0.18 m / 0.4 s's stay
-within the motors' speed limits (23 of 24 since the ``lift`` preset of nao-rcss3d 0.18 m / 0.4 s,
-which asked 1.02 x before; nao-v5 keeps ``low`` there at 1.07 x, :data:`OVER`, whose within-limits
-``glide`` is the worse walk: :mod:`zmpwalk.walking.swing_choice`); every walk but nao-rcss3d 0.18 m / 0.4 s
+physics): every cell is planned and every walk's joint targets stay within the motors' speed
+limits (24 of 24 since nao-v5 0.18 m / 0.4 s takes the ``toe`` preset, 0.992 x, where ``low``
+asked 1.07 x; 23 since the ``lift`` preset of nao-rcss3d 0.18 m / 0.4 s, which asked 1.02 x
+before: :mod:`zmpwalk.walking.swing_choice`); every walk but nao-rcss3d 0.18 m / 0.4 s
 (:data:`FALLS_OPEN_LOOP`) walks the full 10 s open loop without clipping and covers >= 95 % of the
 commanded distance (0.974-1.000) except nao-rcss3d 0.06 m / 0.4 s, which covers 0.923
 (:data:`SHORT`). Before the presets 16 of 24 were within the limits and the 0.18 m steps of nao-v5
@@ -32,10 +32,6 @@ SHORT = {("nao-rcss3d", 0.06, 0.4): 0.90}
 #: and the swing toe stubs in the first steps; with ``low`` it fell at 3.2 s) and covers 0.981 with
 #: the feedback (:func:`test_the_open_loop_faller_walks_with_the_feedback`).
 FALLS_OPEN_LOOP = {("nao-rcss3d", 0.18, 0.4)}
-#: Cells whose planned targets exceed the speed limits: nao-v5 0.18 m / 0.4 s with ``low``, 1.07 x
-#: (the knee), the servo clipping the samples over the limit; it walks open loop (0.981 of the
-#: distance measured) and with the feedback (0.987).
-OVER = {("nao-v5", 0.18, 0.4): 1.08}
 
 
 @pytest.fixture(scope="module")
@@ -59,15 +55,10 @@ def test_walks_within_the_speed_limits_walk(grid):
         assert not t["fallen"], r.spec
         share = SHORT.get(_cell(r), 0.95)
         assert t["distance_m"] >= share * t["commanded_distance_m"], r.spec
-    # Not vacuous: all 24 cells but OVER are within the limits
+    # Not vacuous: all 24 cells are within the limits
     names = {_cell(r) for r in within}
     expected = {(robot, L, T) for robot in ("nao-v5", "nao-rcss3d") for L, T in GRID}
-    assert names == expected - set(OVER) and set(SHORT) <= names and FALLS_OPEN_LOOP <= names
-    for r in grid:
-        if _cell(r) in OVER:  # over the limit by at most its bound, and it walks
-            assert 1.0 < r.terms["peak_target_speed_ratio"] <= OVER[_cell(r)], r.spec
-            assert not r.terms["fallen"], r.spec
-            assert r.terms["distance_m"] >= 0.95 * r.terms["commanded_distance_m"], r.spec
+    assert names == expected and set(SHORT) <= names and FALLS_OPEN_LOOP <= names
 
 
 def test_the_open_loop_faller_walks_with_the_feedback():

@@ -36,7 +36,7 @@ def _common(p) -> None:
     p.add_argument("--feedback", choices=LEARN_FEEDBACK, default="auto",
                    help="walk the trials with the balance feedback: auto (default) where no "
                    "fixed height stays up open loop or the open-loop start does not walk all of "
-                   "10 perturbed walks, on everywhere, off nowhere")
+                   "20 perturbed walks, on everywhere, off nowhere")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--evaluator", default=None, help=argparse.SUPPRESS)  # tests: module:function
 

@@ -59,8 +59,12 @@ def walking_start(robot: str, step_length: float, step_period: float, duration: 
 
 
 #: Perturbed walks of the open-loop start that ``--feedback auto`` asks to walk, all of them, before
-#: it learns a scenario open loop (issue 11: a learned gait must walk 10 fresh perturbed walks).
-ROBUST_WALKS = 10
+#: it learns a scenario open loop (issue 11: a learned gait must walk 10 fresh perturbed walks; a
+#: learned gait moves towards the cliff the energy lies at, so the start is asked for more).
+#: Measured with seed 1 on 20: every open-loop start of both grids walked 20 of 20 (the shortest
+#: 0.977 of its distance) but two: nao-v5 0.18 m / 0.4 s with ``toe`` 16 (its first 10 walked all;
+#: learned open loop, its gait walked 1 of 10 re-walks) and nao-rcss3d 0.06 m / 0.4 s 17 (0.927).
+ROBUST_WALKS = 20
 #: Seed offset of those draws, apart from the scoring walks' (``seed + 104729``) and the
 #: robustness check's (``seed + 7919 + scenario index``): the same 10 draws for every scenario.
 ROBUST_SEED_OFFSET = 1299709
