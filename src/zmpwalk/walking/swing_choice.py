@@ -21,7 +21,7 @@ which also shortens the legs' reach at lift-off and touch-down:
   0.05 rad over the last 80 % of the double support (no heel-strike): the only preset that sets
   :data:`TOE_OFF_FIELDS` as well (below).
 
-The last two are for the 0.18 m / 0.4 s steps, where none of the first four keeps the motors'
+The last three are for the 0.18 m / 0.4 s steps, where none of the first four keeps the motors'
 speeds (``low``: nao-v5 1.07 x, nao-rcss3d 1.02 x, the knee). There the peak is the trailing leg's
 knee extending through the double support into lift-off (the stance leg stretching behind the CoM,
 0.95-1.05 x from late single support to the first 5 ms of the swing): a longer heel-to-toe ZMP
@@ -33,8 +33,9 @@ balance feedback; open loop in brackets):
 * nao-rcss3d 0.18 m / 0.4 s takes ``lift`` (0.984 x, 240.3 mm): 0.981 of the distance (falls at
   3.4 s). With ``low`` it fell at 7.9 s (3.2 s): its 8 mm apex lets the swing toe stub and the feet
   slip in the first steps; with ``glide`` it falls at 3.6 s.
-* nao-v5 0.18 m / 0.4 s plans ``lift`` at 1.05 x and keeps ``low`` (1.07 x, the knee; the servo
-  clips the 108 samples over the limit): 0.987 (0.981) of the distance. ``glide`` keeps its targets
+* nao-v5 0.18 m / 0.4 s plans ``lift`` at 1.05 x; it kept ``low`` (1.07 x, the knee; the servo
+  clips the 108 samples over the limit; 0.987 (0.981) of the distance) until ``toe`` joined the
+  order (below). ``glide`` keeps its targets
   within the limits (0.978 x, 230.7 mm) and walks 0.987 (0.974), but it is the worse walk, so it is
   not in :data:`PRESET_ORDER`: open loop it walked 6 of 10 perturbed walks (torso mass +-5 %,
   friction 0.7-1.0; the four with friction >= 0.88 fell at 3.2-3.5 s, ``low`` walked 10/10), with
@@ -43,7 +44,10 @@ balance feedback; open loop in brackets):
   (``low``: +13.3 %, 10/10). Every within-limits variant tried (ramp 0.075-0.085, ZMP travel
   0.075-0.09 m) walked 5-6 of the 10 perturbed walks: staying within the limits there takes at least
   60 mm of ZMP travel, and 70-90 mm is what makes the walk sensitive to high friction.
-* ``toe`` at nao-v5 0.18 m / 0.4 s (named, not chosen): the toe-off lifts the trailing heel in the
+* ``toe`` at nao-v5 0.18 m / 0.4 s (chosen there since 2026-12-25: it is last in
+  :data:`PRESET_ORDER`, so no other cell changes, and every cell of both grids then plans within
+  the limits; it was named, not chosen, before learning could tell a fragile open-loop start,
+  :data:`zmpwalk.learn.baselines.ROBUST_WALKS`): the toe-off lifts the trailing heel in the
   16 ms before lift-off, so the stance knee stretches less (the peak is that knee at lift-off,
   1.7 s, as with ``low``): 0.992 x at its own fixed height, 230.7 mm (the same as ``low``'s; the
   closing step's LAnklePitch dorsiflexion bounds the heights from below at 230.5 mm), no sample
@@ -58,7 +62,11 @@ balance feedback; open loop in brackets):
   walked 5-8 of the 10. Within the limits at the rule height it
   needs all of 50 mm of ZMP travel, a ramp <= 9.5 % and a 0.04-0.05 rad toe-off; 45 mm or a 10 %
   ramp stay over 1.0 x (the first and the last full steps bind), and toe-off alone on ``low``
-  reaches 1.04 x.
+  reaches 1.04 x. Re-measured with the heading law (balance law 10): with the feedback 0.999 of
+  the distance, CoP 16.49 mm RMS, 95.8 % of the single support in the polygon (the force sensors'
+  reading 16.15 mm, 99.93 %), ``sum_tau2`` 41089 (``low``: 15.07 mm, 96.2 %, 34244); pushes 0/32
+  and model errors 0/3 (open loop 8/32 pushes fell); its open-loop start walked 16 of 20 perturbed
+  walks, so ``learn --feedback auto`` learns it with the feedback.
 
 :func:`swing_preset` takes the first of :data:`PRESET_ORDER` whose walk at its own fixed-height
 rule keeps every joint target within its limit; when none does, the plannable one of
@@ -76,8 +84,7 @@ import functools
 
 from zmpwalk.errors import Infeasible, InvalidParameter, Unreachable
 
-#: The order in which the presets are tried (module docstring; ``glide`` and ``toe`` are named,
-#: not chosen).
+#: The order in which the presets are tried (module docstring; ``glide`` is named, not chosen).
 PRESET_ORDER = ("standard", "fast", "short", "low", "lift", "toe")
 #: Where none of :data:`PRESET_ORDER` keeps the limits, the lowest peak of these is taken (the flat
 #: apex family: ``lift``'s 11 mm apex is only taken within the limits).
