@@ -66,7 +66,7 @@ def walking_start(robot: str, step_length: float, step_period: float, duration: 
 #: learned open loop, its gait walked 1 of 10 re-walks) and nao-rcss3d 0.06 m / 0.4 s 17 (0.927).
 ROBUST_WALKS = 20
 #: Seed offset of those draws, apart from the scoring walks' (``seed + 104729``) and the
-#: robustness check's (``seed + 7919 + scenario index``): the same 10 draws for every scenario.
+#: robustness check's (``seed + 7919 + scenario index``): the same 20 draws for every scenario.
 ROBUST_SEED_OFFSET = 1299709
 #: A perturbed walk counts when it stays up and covers this share of the commanded distance (the
 #: robustness check's criterion, :data:`zmpwalk.pipeline.robustness.COVERED`).
