@@ -10,7 +10,8 @@ heights of ``bench_zmp_tracking.py``) and each ``--mode`` (BalanceGains fields, 
 * ``ss_rms_mm``, ``walk_ds_rms_mm``, ``stand_ds_rms_mm``: the CoP error over the planned single
   supports, the walk's own double supports and the standing ones (double supports of at least
   0.3 s); ``walk_ds_share`` / ``td_share``: their share of the squared error, and that of the
-  samples within +-60 ms of a planned touch-down; ``x_rms_mm`` / ``y_rms_mm``;
+  samples within +-60 ms of a planned touch-down; ``td0_rms_mm`` / ``td0_share``: the same for the
+  first planned double-support sample after each touch-down alone; ``x_rms_mm`` / ``y_rms_mm``;
 * ``touchdown_ms``: median of measured minus planned touch-down (the swing foot's touch zones
   first above 5 N, as the controller reads them), over the steps of the walk.
 
@@ -109,6 +110,9 @@ def walk(p, gains: BalanceGains) -> dict:
         m = mask & keep
         return _rms(np.nan_to_num(err[m])), float(np.sum(sq[m]) / tot) if tot else float("nan")
 
+    first = np.zeros(n, bool)  # the first planned double-support sample after each touch-down
+    first[[k for k, _ in td]] = True
+    td0_rms, td0_share = part(first)
     ss_rms, _ = part(~ds)
     wds_rms, wds_share = part(walk_ds)
     sds_rms, _ = part(stand)
@@ -119,7 +123,7 @@ def walk(p, gains: BalanceGains) -> dict:
             "rms_fsr_mm": 1e3 * t["zmp_rms_error_fsr_m"], "ss_inside_fsr": t["cop_in_support_ss_fsr"],
             "sum_tau2": t["sum_tau2"], "distance_m": t["distance_m"],
             "commanded_distance_m": t["commanded_distance_m"], "capture_steps": t.get("capture_steps"),
-            "ss_rms_mm": ss_rms, "walk_ds_rms_mm": wds_rms,
+            "ss_rms_mm": ss_rms, "walk_ds_rms_mm": wds_rms, "td0_rms_mm": td0_rms, "td0_share": td0_share,
             "stand_ds_rms_mm": sds_rms, "walk_ds_share": wds_share, "td_share": td_share,
             "walk_ds_samples": float(np.mean(walk_ds)),
             "x_rms_mm": float(1e3 * np.sqrt(np.mean(e[:, 0] ** 2))),
