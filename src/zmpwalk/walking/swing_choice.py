@@ -50,7 +50,8 @@ balance feedback; open loop in brackets):
   :data:`zmpwalk.learn.baselines.ROBUST_WALKS`): the toe-off lifts the trailing heel in the
   16 ms before lift-off, so the stance knee stretches less (the peak is that knee at lift-off,
   1.7 s, as with ``low``): 0.992 x at its own fixed height, 230.7 mm (the same as ``low``'s; the
-  closing step's LAnklePitch dorsiflexion bounds the heights from below at 230.5 mm), no sample
+  closing step's LAnklePitch dorsiflexion bounds the heights from below: 0.02 mm lower, at
+  230.72 mm, it leaves its range by 0.2 mrad at 8.64 s), no sample
   clipped. 10 s walks: 0.998 of the distance with the feedback (CoP vs planned ZMP 44.3 mm RMS,
   70.8 % of the single support in the polygon; ``low``: 34.5 mm, 76.0 %), 0.975 open loop; open
   loop 9 of the 10 perturbed walks of the robustness draw (``low`` 10/10) and the three scoring
