@@ -69,8 +69,17 @@ ROBUST_WALKS = 20
 #: robustness check's (``seed + 7919 + scenario index``): the same 20 draws for every scenario.
 ROBUST_SEED_OFFSET = 1299709
 #: A perturbed walk counts when it stays up and covers this share of the commanded distance (the
-#: robustness check's criterion, :data:`zmpwalk.pipeline.robustness.COVERED`).
-ROBUST_COVERED = 0.95
+#: whole-grid issue's criterion; :mod:`zmpwalk.pipeline.robustness` judges its re-walks with it too).
+COVERED = 0.95
+
+
+def covered_walk(status: str, terms: dict) -> tuple[bool, float | None]:
+    """``(walked, distance ratio)`` of one walk's result: ``walked`` when its ``status`` is ok, it
+    did not fall and it covered :data:`COVERED` of the commanded distance; the ratio is None when
+    the walk failed or nothing was commanded."""
+    d_cmd = float(terms.get("commanded_distance_m") or 0.0)
+    ratio = float(terms["distance_m"]) / d_cmd if status == "ok" and d_cmd > 0 else None
+    return (ratio is not None and not terms.get("fallen", True) and ratio >= COVERED), ratio
 
 
 def start_robustness(scenario, height: float, seed: int, executor) -> dict:
@@ -80,7 +89,7 @@ def start_robustness(scenario, height: float, seed: int, executor) -> dict:
     in the scenario's feedback mode.
 
     Returns ``{"n", "seed", "walked", "min_distance_ratio", "robust"}``: ``walked`` counts the walks
-    that stay up and cover :data:`ROBUST_COVERED` of the commanded distance; ``robust`` is
+    that stay up and cover :data:`COVERED` of the commanded distance (:func:`covered_walk`); ``robust`` is
     ``walked == n``.
     """
     from zmpwalk.learn.score_walks import expand
@@ -91,12 +100,10 @@ def start_robustness(scenario, height: float, seed: int, executor) -> dict:
     trials = expand(scenario.trial(fixed(height)), perts)[1:]
     walked, ratios = 0, []
     for r in executor.evaluate(trials):
-        t = r.get("terms") or {}
-        d_cmd = float(t.get("commanded_distance_m") or 0.0)
-        ratio = float(t["distance_m"]) / d_cmd if r.get("status") == "ok" and d_cmd > 0 else None
+        ok, ratio = covered_walk(r.get("status"), r.get("terms") or {})
+        walked += ok
         if ratio is not None:
             ratios.append(ratio)
-        walked += bool(ratio is not None and not t.get("fallen", True) and ratio >= ROBUST_COVERED)
     return {"n": ROBUST_WALKS, "seed": s, "walked": walked,
             "min_distance_ratio": min(ratios) if ratios else None, "robust": walked == ROBUST_WALKS}
 

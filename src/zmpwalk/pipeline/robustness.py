@@ -11,7 +11,7 @@ the open-loop walk has to live with); a scenario learned with the balance feedba
 it.
 
 Per scenario it records how many of the ``n`` walks stay up and cover at least
-:data:`COVERED` of the commanded distance (the whole-grid issue's criterion), the smallest
+:data:`~zmpwalk.learn.baselines.COVERED` of the commanded distance (the whole-grid issue's criterion), the smallest
 distance ratio, and the sum-tau^2 reduction of learned against offset per draw (where both walk)
 with its mean and range, and the coefficient of variation of each gait's ``sum_tau2`` over the draws
 (how far one walk's score, which is what CMA-ES sees, can sit from the gait's mean). The draws depend only on ``seed`` and the scenario's place in the grid,
@@ -23,11 +23,10 @@ from __future__ import annotations
 import numpy as np
 
 from zmpwalk.errors import ZmpWalkError
+from zmpwalk.learn.baselines import COVERED, covered_walk
 from zmpwalk.stats import mean_or_none
 from zmpwalk.walking import WalkSpec
 
-#: A perturbed walk counts when it stays up and covers this share of the commanded distance.
-COVERED = 0.95
 #: Perturbed walks per learned gait (issue 11: "10 fresh perturbed walks").
 N_WALKS = 10
 #: Seed offset of the draws, apart from the CMA-ES seed's own stream.
@@ -35,14 +34,11 @@ SEED_OFFSET = 7919
 
 
 def _walked(res) -> tuple[bool, float | None, float | None]:
-    """(walked, distance ratio, sum_tau2) of one episode result."""
+    """(walked, distance ratio, sum_tau2) of one episode result (:func:`covered_walk`)."""
     if res.status != "ok":
         return False, None, None
-    t = res.terms
-    d_cmd = float(t.get("commanded_distance_m") or 0.0)
-    ratio = float(t["distance_m"]) / d_cmd if d_cmd > 0 else None
-    ok = (not t.get("fallen", True)) and ratio is not None and ratio >= COVERED
-    return ok, ratio, float(t["sum_tau2"])
+    ok, ratio = covered_walk(res.status, res.terms)
+    return ok, ratio, float(res.terms["sum_tau2"])
 
 
 def gait_specs(scenario: dict) -> dict[str, WalkSpec]:
