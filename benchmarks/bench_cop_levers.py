@@ -16,8 +16,11 @@ heights of ``bench_zmp_tracking.py``) and each ``--mode`` (BalanceGains fields, 
   first above 5 N, as the controller reads them), over the steps of the walk.
 
 Usage: ``python benchmarks/bench_cop_levers.py --cells nao-v5:0.1,0.6,0.263 [--mode NAME:f=v,...]
-[--out FILE]`` (no ``--mode``: the default gains; ``NAME:`` alone is the default too, ``step=none``
-switches law 6 off). The numbers of a cell equal ``bench_zmp_tracking.py``'s at the same height.
+[--opt NAME=VALUE ...] [--out FILE]`` (no ``--mode``: the default gains; ``NAME:`` alone is the
+default too, ``step=none`` switches law 6 off). The numbers of a cell equal
+``bench_zmp_tracking.py``'s at the same height. ``--opt`` changes a field of the compiled models'
+``MjOption`` for every walk of the run (a physics trial, e.g. ``cone=elliptic impratio=10``;
+the shipped models are untouched), recorded as ``model_options``.
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ import argparse
 import json
 import time
 
+import mujoco
 import numpy as np
 
 from zmpwalk.atomic import atomic_write_json
@@ -35,6 +39,7 @@ from zmpwalk.jsonsafe import json_safe
 from zmpwalk.sim import feedback as fb
 from zmpwalk.sim.cop_support import single_support_inside
 from zmpwalk.sim.episode import prepare
+from zmpwalk.sim.model import load_sim_model
 from zmpwalk.walking import WalkSpec
 
 TD_WINDOW = 0.06
@@ -54,6 +59,26 @@ def _runs(mask: np.ndarray):
 
 def _rms(e: np.ndarray) -> float:
     return float(1e3 * np.sqrt(np.mean(np.sum(e * e, axis=-1)))) if len(e) else float("nan")
+
+
+def _parse_opt(text: str) -> tuple[str, object]:
+    name, _, value = text.partition("=")
+    current = getattr(mujoco.MjOption(), name, None)
+    if current is None or not value:
+        raise argparse.ArgumentTypeError(f"--opt {text!r}: expected NAME=VALUE with NAME a field of "
+                                         "mujoco.MjOption (e.g. cone=elliptic, impratio=10)")
+    if name == "cone":
+        cones = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
+        if value not in cones:
+            raise argparse.ArgumentTypeError(f"--opt cone={value}: expected pyramidal or elliptic")
+        return name, cones[value]
+    try:
+        number = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--opt {text!r}: {value!r} is not a number") from None
+    if isinstance(current, int) and not number.is_integer():
+        raise argparse.ArgumentTypeError(f"--opt {text!r}: {name} takes a whole number")
+    return name, type(current)(number)
 
 
 def walk(p, gains: BalanceGains) -> dict:
@@ -139,8 +164,12 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--cells", nargs="+", required=True, type=_parse_cell)
     ap.add_argument("--mode", action="append", type=bz.parse_mode, default=None)
+    ap.add_argument("--opt", nargs="+", type=_parse_opt, default=[])
     ap.add_argument("--out", default=None)
     args = ap.parse_args()
+    for robot in dict.fromkeys(c[0] for c in args.cells):  # the cached model every walk uses
+        for name, value in args.opt:
+            setattr(load_sim_model(robot).model.opt, name, value)
     modes = dict(args.mode) if args.mode else {"default": {}}
     t0 = time.perf_counter()
     rows = []
@@ -162,7 +191,9 @@ def main() -> None:
                          "ss_inside_min": min((r["ss_inside"] for r in ok), default=None),
                          "fsr_le_10mm": sum(r["rms_fsr_mm"] <= 10.0 for r in ok),
                          "fsr_ss_inside_ge_99": sum(r["ss_inside_fsr"] >= 0.99 for r in ok)}
-    res = {"benchmark": "cop_levers", "modes": modes, "wall_s": time.perf_counter() - t0,
+    res = {"benchmark": "cop_levers", "modes": modes,
+           "model_options": {k: (v.name.removeprefix("mjCONE_").lower() if isinstance(v, mujoco.mjtCone) else v)
+                             for k, v in args.opt}, "wall_s": time.perf_counter() - t0,
            "rows": rows, "summary": summary}
     if args.out:
         atomic_write_json(args.out, res)
