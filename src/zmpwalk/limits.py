@@ -59,3 +59,5 @@ def describe(rng: tuple[float, float], unit: str = "") -> str:
 #: MuJoCo integrators a walk can be simulated with (``zmpwalk.sim.model.INTEGRATORS``; here so that
 #: the CLI's choices need no MuJoCo import).
 INTEGRATORS = ("implicitfast", "euler")
+#: MuJoCo contact friction cones (``opt.cone``) a walk can be simulated with (``ZMPWALK_PHYSICS``).
+CONES = ("pyramidal", "elliptic")

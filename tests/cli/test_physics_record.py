@@ -18,9 +18,9 @@ from zmpwalk.sim.model import CTRL_DT, INTEGRATOR, SIM_DT
 from zmpwalk.walking import WalkSpec
 
 PROJECT = {"integrator": INTEGRATOR, "sim_dt_s": SIM_DT, "ctrl_dt_s": CTRL_DT, "substeps": 8,
-           "source": "project"}
+           "cone": "pyramidal", "source": "project"}
 OLD = {"integrator": "implicitfast", "sim_dt_s": 0.00125, "ctrl_dt_s": CTRL_DT, "substeps": 4,
-       "source": PHYSICS_ENV}  # the previous default, through the override
+       "cone": "pyramidal", "source": PHYSICS_ENV}  # the previous default, through the override
 LEARN = ["learn", "--robot", "nao-v5", "--step-length", "0.10", "--step-period", "0.4",
          "--iterations", "1", "--popsize", "4", "--workers", "1", "--evaluator", FAKE]
 
@@ -45,8 +45,8 @@ def test_reproduce_results_report_and_table_record_the_physics(tmp_path, monkeyp
     doc = json.loads((tmp_path / "nao-v5" / "results.json").read_text())
     assert doc["physics"] == OLD
     report = (tmp_path / "nao-v5" / "report.md").read_text()
-    assert ("Physics: MuJoCo `implicitfast`, step 1.25 ms (4 substeps per 5 ms control period; "
-            "ZMPWALK_PHYSICS), open loop (no balance feedback).") in report.splitlines()[2]
+    assert ("Physics: MuJoCo `implicitfast`, step 1.25 ms (4 substeps per 5 ms control period, "
+            "`pyramidal` friction cone; ZMPWALK_PHYSICS), open loop (no balance feedback).") in report.splitlines()[2]
 
 
 def test_walk_json_records_the_physics_it_ran_with(monkeypatch, capsys):
@@ -55,7 +55,10 @@ def test_walk_json_records_the_physics_it_ran_with(monkeypatch, capsys):
     monkeypatch.setenv(PHYSICS_ENV, "euler:0.00125")  # not the project's step: 4 substeps, not 8
     assert main(walk) == 0
     rep = json.loads(capsys.readouterr().out)
-    assert (rep["integrator"], rep["sim_dt_s"], rep["substeps"]) == ("euler", 0.00125, 4)
+    assert (rep["integrator"], rep["sim_dt_s"], rep["substeps"], rep["cone"]) == ("euler", 0.00125, 4, "pyramidal")
+    monkeypatch.setenv(PHYSICS_ENV, "euler:0.00125:elliptic")
+    assert main(walk) == 0
+    assert json.loads(capsys.readouterr().out)["cone"] == "elliptic"
 
 
 def test_episode_document_of_a_walk_that_did_not_run_names_the_asked_physics(monkeypatch):

@@ -127,8 +127,9 @@ def physics_line(doc: dict) -> str:
     mode = ("open loop (no balance feedback)." if n_fb == 0 else
             "with the default balance feedback." if n_fb == len(scen) else
             "open loop, except the scenarios marked *feedback*, with the default balance feedback.")
+    cone = f", `{ph['cone']}` friction cone" if ph.get("cone") else ""  # recorded since the cone could change
     return (f" Physics: MuJoCo `{ph['integrator']}`, step {1e3 * ph['sim_dt_s']:g} ms "
-            f"({n} substeps per {1e3 * ctrl:g} ms control period; {src}), {mode}")
+            f"({n} substeps per {1e3 * ctrl:g} ms control period{cone}; {src}), {mode}")
 
 
 def _feedback_line(doc: dict) -> str:

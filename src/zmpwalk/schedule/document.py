@@ -44,5 +44,5 @@ def schedule_document(sp: ScheduledPlan, result, files: dict[str, str] | None = 
         "segments": segments,
         **extra,
         "files": files or {},
-        "integrator": physics["integrator"], "substeps": physics["substeps"],
+        "integrator": physics["integrator"], "substeps": physics["substeps"], "cone": physics["cone"],
     })

@@ -21,8 +21,8 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
     any, :attr:`~zmpwalk.walking.WalkSpec.gait_params`), ``gait`` (``"motor-safe"``, the default, or ``"quintic"``),
     ``swing_preset`` (the motor-safe flat-footed walk's swing, :mod:`zmpwalk.walking.swing_choice`;
     None otherwise), every term of ``result`` under its own name, ``files`` (what was written), and
-    ``height_model`` when ``model_spec`` is given, then the physics: ``integrator`` and
-    ``substeps`` (physics steps per 5 ms control period; with ``sim_dt_s``,
+    ``height_model`` when ``model_spec`` is given, then the physics: ``integrator``,
+    ``substeps`` (physics steps per 5 ms control period) and ``cone`` (with ``sim_dt_s``,
     :func:`zmpwalk.physics.physics_document`). The physics is the one the episode ran with, or for
     a walk that did not run (e.g. out of reach) the one it would have: ``integrator`` / ``sim_dt``
     as asked (``--integrator`` / ``--sim-dt``, study options), else the default (the project's or
@@ -56,5 +56,6 @@ def episode_document(spec: WalkSpec, result, files: dict[str, str] | None = None
         report["height_model"] = model_spec
     report["integrator"] = physics["integrator"]
     report["substeps"] = physics["substeps"]
+    report["cone"] = physics["cone"]
     return json_safe(report)
 

@@ -3,7 +3,7 @@
 The MJCF of :mod:`zmpwalk.robot` is the source of truth for the robot; this module only sets the
 physics step and integrator and appends the sensors the episode measurements need (the world
 pose of each foot frame, and the torso's), through ``mujoco.MjSpec``. Models are cached per
-(robot, physics step, integrator).
+(robot, physics step, integrator, friction cone).
 
 Physics step: **0.625 ms** (8 physics steps per 5 ms control period), integrator ``euler``
 (MuJoCo's semi-implicit Euler: the servos' damping ``kv`` explicit, only the joints' own damping
@@ -39,6 +39,10 @@ micrometres under the robot's weight, stiffer than any contact a millisecond ste
 the contact is kept stiff. Softer or differently damped contacts (solref 10-20 ms, solimp width
 5 mm, noslip, elliptic cones) change the walk's energy itself more than its convergence and do
 not converge the implicitfast 1.25 ms walk (11.3-25.5 % from 4x finer on six cells, issue 12).
+Friction cone: MuJoCo's default ``pyramidal`` (:data:`CONE`); ``ZMPWALK_PHYSICS=euler:0.000625:elliptic``
+selects the elliptic one, a study option: on the euler 0.625 ms step it moves the feedback walks'
+``sum_tau2`` by -0.4 ... +1.1 % and lowers their CoP error at 18 of the 24 grid cells
+(docs/balance/README.md), but every landed number was measured on the pyramidal cone.
 """
 
 from __future__ import annotations
@@ -51,13 +55,22 @@ import numpy as np
 
 from zmpwalk.errors import InvalidParameter
 from zmpwalk.limits import INTEGRATORS as LIMITS_INTEGRATORS
-from zmpwalk.physics import CTRL_DT, INTEGRATOR, SIM_DT, SIM_DT_RANGE, check_sim_dt, default_physics
+from zmpwalk.physics import (
+    CONE,
+    CTRL_DT,
+    INTEGRATOR,
+    SIM_DT,
+    SIM_DT_RANGE,
+    check_sim_dt,
+    default_cone,
+    default_physics,
+)
 from zmpwalk.robot import Robot, get_robot
 
 # SIM_DT (the physics step [s]), INTEGRATOR, CTRL_DT (the paper's control period dt [s]),
 # check_sim_dt and default_physics live in :mod:`zmpwalk.physics` (pure Python, so that the
 # MuJoCo-free core records them in its documents); the module docstring says why these values.
-__all__ = ["CTRL_DT", "INTEGRATOR", "INTEGRATORS", "SIM_DT", "SIM_DT_RANGE", "SimModel",
+__all__ = ["CONE", "CTRL_DT", "INTEGRATOR", "INTEGRATORS", "SIM_DT", "SIM_DT_RANGE", "SimModel",
            "check_integrator", "check_sim_dt", "default_physics", "load_sim_model"]
 
 #: Integrators a model can be compiled with (:func:`load_sim_model`): MuJoCo's ``implicitfast``
@@ -66,6 +79,7 @@ __all__ = ["CTRL_DT", "INTEGRATOR", "INTEGRATORS", "SIM_DT", "SIM_DT_RANGE", "Si
 INTEGRATORS = LIMITS_INTEGRATORS
 _MJ_INTEGRATOR = {"implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
                   "euler": mujoco.mjtIntegrator.mjINT_EULER}
+_MJ_CONE = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
 
 
 @dataclass(frozen=True, eq=False)
@@ -75,7 +89,8 @@ class SimModel:
     Attributes:
         robot: the robot description.
         model: compiled MjModel (``opt.timestep`` = ``sim_dt``, ``opt.integrator`` = ``integrator``).
-        integrator: a name of :data:`INTEGRATORS`.
+        integrator: a name of :data:`INTEGRATORS`. cone: the contact friction cone
+            (``opt.cone``, a name of :data:`zmpwalk.limits.CONES`).
         sim_dt, ctrl_dt: physics step and control period [s]; ``n_substeps`` their ratio.
         key_qpos, key_ctrl: the standing keyframe.
         act_qpos, act_dof: (U,) qpos and dof address of each actuator's joint.
@@ -91,6 +106,7 @@ class SimModel:
     robot: Robot
     model: mujoco.MjModel
     integrator: str
+    cone: str
     sim_dt: float
     ctrl_dt: float
     n_substeps: int
@@ -138,17 +154,17 @@ def check_integrator(integrator: str | None) -> str:
 
 def load_sim_model(robot_name: str, sim_dt: float | None = None, ctrl_dt: float = CTRL_DT,
                    integrator: str | None = None) -> SimModel:
-    """The compiled model of ``robot_name`` with measurement sensors (cached per robot, steps and
-    integrator: the same call, with or without the default arguments, returns the same object).
-    ``sim_dt``, ``integrator`` (a name of :data:`INTEGRATORS`): None takes
-    :func:`default_physics`'s."""
+    """The compiled model of ``robot_name`` with measurement sensors (cached per robot, steps,
+    integrator and cone: the same call, with or without the default arguments, returns the same
+    object). ``sim_dt``, ``integrator`` (a name of :data:`INTEGRATORS`): None takes
+    :func:`default_physics`'s; the friction cone is :func:`~zmpwalk.physics.default_cone`'s."""
     d_int, d_dt = default_physics()
     return _load(robot_name, float(d_dt if sim_dt is None else sim_dt), float(ctrl_dt),
-                 check_integrator(d_int if integrator is None else integrator))
+                 check_integrator(d_int if integrator is None else integrator), default_cone())
 
 
 @functools.lru_cache(maxsize=16)
-def _load(robot_name: str, sim_dt: float, ctrl_dt: float, integrator: str) -> SimModel:
+def _load(robot_name: str, sim_dt: float, ctrl_dt: float, integrator: str, cone: str) -> SimModel:
     robot = get_robot(robot_name)
     c = robot.constants
     spec = mujoco.MjSpec.from_file(str(robot.mjcf))
@@ -158,6 +174,7 @@ def _load(robot_name: str, sim_dt: float, ctrl_dt: float, integrator: str) -> Si
     model = spec.compile()
     model.opt.timestep = sim_dt
     model.opt.integrator = _MJ_INTEGRATOR[integrator]
+    model.opt.cone = _MJ_CONE[cone]
     n_sub = int(round(ctrl_dt / sim_dt))
     key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, c.KEYFRAME)
     jid = model.actuator_trnid[:, 0]
@@ -174,6 +191,7 @@ def _load(robot_name: str, sim_dt: float, ctrl_dt: float, integrator: str) -> Si
         robot=robot,
         model=model,
         integrator=integrator,
+        cone=cone,
         sim_dt=sim_dt,
         ctrl_dt=ctrl_dt,
         n_substeps=n_sub,
