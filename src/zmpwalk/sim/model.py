@@ -13,7 +13,9 @@ fixed, the step against 4x finer. At 0.625 ms euler is within 1.98 % of 4x finer
 Joule energy in all 17 walking cells open loop (same fall outcome in all 19 plannable ones) and
 within 2.4 % (sum_tau2) / 3.0 % (Joule) of ``implicitfast`` at 0.078 ms; with the balance feedback
 (its touch zones read as their mean over the control period, :mod:`zmpwalk.sim.feedback`) within
-1.80 % in all 19 walking cells. Two numerical artefacts made the energy depend on the step and
+1.80 % in all 19 walking cells (re-measured on 2026-12-25 with today's laws on all 24 cells: 19
+within 2 %, the five 0.06 m cells other than nao-v5 0.06/0.8 at up to 3.6 % in Joule, 2.1 % in
+sum_tau2; docs/convergence/README.md). Two numerical artefacts made the energy depend on the step and
 are fixed where they arose: the servo input's first-order hold (a 200 Hz torque sawtooth,
 :mod:`zmpwalk.sim.servo`) and, with ``implicitfast``, the torque measurement (the
 ``actuatorfrc`` sensor is off by the implicit damping term ``kv h qdd``,
