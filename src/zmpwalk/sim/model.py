@@ -43,8 +43,9 @@ the contact is kept stiff. Softer or differently damped contacts (solref 10-20 m
 not converge the implicitfast 1.25 ms walk (11.3-25.5 % from 4x finer on six cells, issue 12).
 Friction cone: MuJoCo's default ``pyramidal`` (:data:`CONE`); ``ZMPWALK_PHYSICS=euler:0.000625:elliptic``
 selects the elliptic one, a study option: on the euler 0.625 ms step it moves the feedback walks'
-``sum_tau2`` by -0.4 ... +1.1 % and lowers their CoP error at 18 of the 24 grid cells
-(docs/balance/README.md), but every landed number was measured on the pyramidal cone.
+``sum_tau2`` by -0.4 ... +1.1 % and lowers their CoP error at 18 of the 24 grid cells, but
+nao-v5 0.18 m / 0.4 s no longer walks open loop there and 3 of 704 lateral test pushes fell with
+the feedback (docs/balance/README.md); every landed number was measured on the pyramidal cone.
 """
 
 from __future__ import annotations
