@@ -14,6 +14,10 @@ heights of ``bench_zmp_tracking.py``) and each ``--mode`` (BalanceGains fields, 
   first planned double-support sample after each touch-down alone; ``x_rms_mm`` / ``y_rms_mm``;
 * ``touchdown_ms``: median of measured minus planned touch-down (the swing foot's touch zones
   first above 5 N, as the controller reads them), over the steps of the walk.
+* ``plan_lag_rms_mm``: what the plan alone asks of any CoP: the RMS error of one that followed
+  the planned ZMP exactly but one 5 ms sample late (over the walk's samples), and
+  ``plan_max_jump_mm``, the planned ZMP's largest move within one sample (a double support's
+  transfer).
 
 Usage: ``python benchmarks/bench_cop_levers.py --cells nao-v5:0.1,0.6,0.263 [--mode NAME:f=v,...]
 [--opt NAME=VALUE ...] [--out FILE]`` (no ``--mode``: the default gains; ``NAME:`` alone is the
@@ -154,7 +158,9 @@ def walk(p, gains: BalanceGains) -> dict:
             "x_rms_mm": float(1e3 * np.sqrt(np.mean(e[:, 0] ** 2))),
             "y_rms_mm": float(1e3 * np.sqrt(np.mean(e[:, 1] ** 2))),
             "touchdown_ms": float(1e3 * np.median(lags)) if lags else None,
-            "touchdown_ms_range": [float(1e3 * min(lags)), float(1e3 * max(lags))] if lags else None}
+            "touchdown_ms_range": [float(1e3 * min(lags)), float(1e3 * max(lags))] if lags else None,
+            "plan_lag_rms_mm": _rms(np.diff(s.zmp[:n, :2], axis=0)),
+            "plan_max_jump_mm": float(1e3 * np.max(np.linalg.norm(np.diff(s.zmp[:n, :2], axis=0), axis=1)))}
 
 
 def main() -> None:
