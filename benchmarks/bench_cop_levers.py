@@ -43,10 +43,11 @@ from zmpwalk.jsonsafe import json_safe
 from zmpwalk.sim import feedback as fb
 from zmpwalk.sim.cop_support import single_support_inside
 from zmpwalk.sim.episode import prepare
-from zmpwalk.sim.model import load_sim_model
+from zmpwalk.sim.model import MJ_CONES, load_sim_model
 from zmpwalk.walking import WalkSpec
 
 TD_WINDOW = 0.06
+CONE_NAMES = {v: k for k, v in MJ_CONES.items()}
 TOUCH_N = 5.0
 
 
@@ -66,16 +67,16 @@ def _rms(e: np.ndarray) -> float:
 
 
 def _parse_opt(text: str) -> tuple[str, object]:
+    """``NAME=VALUE`` -> ``(name, the MjOption value)``."""
     name, _, value = text.partition("=")
     current = getattr(mujoco.MjOption(), name, None)
     if current is None or not value:
         raise argparse.ArgumentTypeError(f"--opt {text!r}: expected NAME=VALUE with NAME a field of "
                                          "mujoco.MjOption (e.g. cone=elliptic, impratio=10)")
     if name == "cone":
-        cones = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
-        if value not in cones:
-            raise argparse.ArgumentTypeError(f"--opt cone={value}: expected pyramidal or elliptic")
-        return name, cones[value]
+        if value not in MJ_CONES:
+            raise argparse.ArgumentTypeError(f"--opt cone={value}: expected {' or '.join(MJ_CONES)}")
+        return name, MJ_CONES[value]
     try:
         number = float(value)
     except ValueError:
@@ -147,6 +148,7 @@ def walk(p, gains: BalanceGains) -> dict:
     sds_rms, _ = part(stand)
     _, td_share = part(near)
     e = np.nan_to_num(err[keep])
+    moves = np.diff(s.zmp[:n, :2], axis=0)  # the planned ZMP's move per sample
     return {"status": "ok", "fallen": t["fallen"], "rms_mm": 1e3 * t["zmp_rms_error_m"],
             "ss_inside": single_support_inside(rec.plan, rec.cop, keep if t["fallen"] else None),
             "rms_fsr_mm": 1e3 * t["zmp_rms_error_fsr_m"], "ss_inside_fsr": t["cop_in_support_ss_fsr"],
@@ -159,8 +161,7 @@ def walk(p, gains: BalanceGains) -> dict:
             "y_rms_mm": float(1e3 * np.sqrt(np.mean(e[:, 1] ** 2))),
             "touchdown_ms": float(1e3 * np.median(lags)) if lags else None,
             "touchdown_ms_range": [float(1e3 * min(lags)), float(1e3 * max(lags))] if lags else None,
-            "plan_lag_rms_mm": _rms(np.diff(s.zmp[:n, :2], axis=0)),
-            "plan_max_jump_mm": float(1e3 * np.max(np.linalg.norm(np.diff(s.zmp[:n, :2], axis=0), axis=1)))}
+            "plan_lag_rms_mm": _rms(moves), "plan_max_jump_mm": float(1e3 * np.max(np.linalg.norm(moves, axis=1)))}
 
 
 def main() -> None:
@@ -198,8 +199,8 @@ def main() -> None:
                          "fsr_le_10mm": sum(r["rms_fsr_mm"] <= 10.0 for r in ok),
                          "fsr_ss_inside_ge_99": sum(r["ss_inside_fsr"] >= 0.99 for r in ok)}
     res = {"benchmark": "cop_levers", "modes": modes,
-           "model_options": {k: (v.name.removeprefix("mjCONE_").lower() if isinstance(v, mujoco.mjtCone) else v)
-                             for k, v in args.opt}, "wall_s": time.perf_counter() - t0,
+           "model_options": {k: CONE_NAMES.get(v, v) if k == "cone" else v for k, v in args.opt},
+           "wall_s": time.perf_counter() - t0,
            "rows": rows, "summary": summary}
     if args.out:
         atomic_write_json(args.out, res)

@@ -73,7 +73,7 @@ from zmpwalk.robot import Robot, get_robot
 # SIM_DT (the physics step [s]), INTEGRATOR, CTRL_DT (the paper's control period dt [s]),
 # check_sim_dt and default_physics live in :mod:`zmpwalk.physics` (pure Python, so that the
 # MuJoCo-free core records them in its documents); the module docstring says why these values.
-__all__ = ["CONE", "CTRL_DT", "INTEGRATOR", "INTEGRATORS", "SIM_DT", "SIM_DT_RANGE", "SimModel",
+__all__ = ["CONE", "CTRL_DT", "INTEGRATOR", "INTEGRATORS", "MJ_CONES", "SIM_DT", "SIM_DT_RANGE", "SimModel",
            "check_integrator", "check_sim_dt", "default_physics", "load_sim_model"]
 
 #: Integrators a model can be compiled with (:func:`load_sim_model`): MuJoCo's ``implicitfast``
@@ -82,7 +82,8 @@ __all__ = ["CONE", "CTRL_DT", "INTEGRATOR", "INTEGRATORS", "SIM_DT", "SIM_DT_RAN
 INTEGRATORS = LIMITS_INTEGRATORS
 _MJ_INTEGRATOR = {"implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
                   "euler": mujoco.mjtIntegrator.mjINT_EULER}
-_MJ_CONE = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
+#: MuJoCos ``opt.cone`` value of each name of :data:`zmpwalk.limits.CONES`.
+MJ_CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
 
 
 @dataclass(frozen=True, eq=False)
@@ -177,7 +178,7 @@ def _load(robot_name: str, sim_dt: float, ctrl_dt: float, integrator: str, cone:
     model = spec.compile()
     model.opt.timestep = sim_dt
     model.opt.integrator = _MJ_INTEGRATOR[integrator]
-    model.opt.cone = _MJ_CONE[cone]
+    model.opt.cone = MJ_CONES[cone]
     n_sub = int(round(ctrl_dt / sim_dt))
     key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, c.KEYFRAME)
     jid = model.actuator_trnid[:, 0]
