@@ -24,7 +24,8 @@ Usage: ``python benchmarks/bench_cop_levers.py --cells nao-v5:0.1,0.6,0.263 [--m
 default too, ``step=none`` switches law 6 off). The numbers of a cell equal
 ``bench_zmp_tracking.py``'s at the same height. ``--opt`` changes a field of the compiled models'
 ``MjOption`` for every walk of the run (a physics trial, e.g. ``cone=elliptic impratio=10``;
-the shipped models are untouched), recorded as ``model_options``.
+the shipped models are untouched), recorded as ``model_options``; the physics the walks ran on
+(``ZMPWALK_PHYSICS``, e.g. a finer step) as ``physics``.
 """
 
 from __future__ import annotations
@@ -40,6 +41,7 @@ from zmpwalk.atomic import atomic_write_json
 from zmpwalk.balance import BalanceGains
 from zmpwalk.gait import Support
 from zmpwalk.jsonsafe import json_safe
+from zmpwalk.physics import physics_document
 from zmpwalk.sim import feedback as fb
 from zmpwalk.sim.cop_support import single_support_inside
 from zmpwalk.sim.episode import prepare
@@ -164,6 +166,14 @@ def walk(p, gains: BalanceGains) -> dict:
             "plan_lag_rms_mm": _rms(moves), "plan_max_jump_mm": float(1e3 * np.max(np.linalg.norm(moves, axis=1)))}
 
 
+def document(modes: dict, opts: list[tuple[str, object]], wall_s: float, rows: list, summary: dict) -> dict:
+    """The run's JSON document: its modes, the physics its walks ran on (``ZMPWALK_PHYSICS`` or
+    the project's) and the ``--opt`` changes (cones by name), then the rows and the summary."""
+    return {"benchmark": "cop_levers", "modes": modes, "physics": physics_document(),
+            "model_options": {k: CONE_NAMES.get(v, v) if k == "cone" else v for k, v in opts},
+            "wall_s": wall_s, "rows": rows, "summary": summary}
+
+
 def main() -> None:
     import bench_zmp_tracking as bz
 
@@ -198,10 +208,7 @@ def main() -> None:
                          "ss_inside_min": min((r["ss_inside"] for r in ok), default=None),
                          "fsr_le_10mm": sum(r["rms_fsr_mm"] <= 10.0 for r in ok),
                          "fsr_ss_inside_ge_99": sum(r["ss_inside_fsr"] >= 0.99 for r in ok)}
-    res = {"benchmark": "cop_levers", "modes": modes,
-           "model_options": {k: CONE_NAMES.get(v, v) if k == "cone" else v for k, v in args.opt},
-           "wall_s": time.perf_counter() - t0,
-           "rows": rows, "summary": summary}
+    res = document(modes, args.opt, time.perf_counter() - t0, rows, summary)
     if args.out:
         atomic_write_json(args.out, res)
     print(json.dumps(json_safe({"summary": summary})))

@@ -1,4 +1,5 @@
-"""benchmarks/bench_cop_levers.py --opt: MjOption fields by name, with exact messages for bad ones."""
+"""benchmarks/bench_cop_levers.py: --opt takes MjOption fields by name, with exact messages for bad
+ones; its document records the physics the walks ran on."""
 
 import argparse
 import importlib.util
@@ -45,3 +46,16 @@ def test_bad_opt_names_the_value(levers, text, message):
     with pytest.raises(argparse.ArgumentTypeError) as exc:
         levers._parse_opt(text)
     assert str(exc.value) == message
+
+
+def test_document_records_the_physics_and_options(levers, monkeypatch):
+    """A run on a finer step (ZMPWALK_PHYSICS) says so in its file: without it a convergence
+    check's rows could not be told from the project's physics."""
+    monkeypatch.setenv("ZMPWALK_PHYSICS", "euler:0.0003125")
+    doc = levers.document({"base": {}}, [("cone", mujoco.mjtCone.mjCONE_ELLIPTIC)], 1.0, [], {})
+    assert doc["physics"]["sim_dt_s"] == 0.0003125
+    assert doc["physics"]["substeps"] == 16
+    assert doc["physics"]["source"] == "ZMPWALK_PHYSICS"
+    assert doc["model_options"] == {"cone": "elliptic"}
+    monkeypatch.delenv("ZMPWALK_PHYSICS")
+    assert levers.document({}, [], 1.0, [], {})["physics"]["sim_dt_s"] == 0.000625
