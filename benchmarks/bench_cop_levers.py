@@ -39,6 +39,7 @@ import numpy as np
 
 from zmpwalk.atomic import atomic_write_json
 from zmpwalk.balance import BalanceGains
+from zmpwalk.balance.controller import true_runs
 from zmpwalk.gait import Support
 from zmpwalk.jsonsafe import json_safe
 from zmpwalk.physics import physics_document
@@ -57,11 +58,6 @@ def _parse_cell(text: str):
     robot, _, rest = text.partition(":")
     L, T, H = (float(v) for v in rest.split(","))
     return robot, L, T, H
-
-
-def _runs(mask: np.ndarray):
-    edges = np.flatnonzero(np.diff(np.concatenate([[0], mask.astype(np.int8), [0]])))
-    return list(zip(edges[::2], edges[1::2], strict=True))
 
 
 def _rms(e: np.ndarray) -> float:
@@ -114,7 +110,7 @@ def walk(p, gains: BalanceGains) -> dict:
     sup = s.support[:n]
     ds = sup == Support.DOUBLE
     stand = np.zeros(n, bool)
-    for a, b in _runs(ds):
+    for a, b in true_runs(ds):
         if (b - a) * (s.t[1] - s.t[0]) >= 0.3 - 1e-9:
             stand[a:b] = True
     walk_ds = ds & ~stand

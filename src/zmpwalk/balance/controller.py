@@ -267,7 +267,7 @@ def _clip(x: np.ndarray, lo, hi) -> np.ndarray:
 _BIG = np.finfo(float).max
 
 
-def _runs(col: np.ndarray) -> list[tuple[int, int]]:
+def true_runs(col: np.ndarray) -> list[tuple[int, int]]:
     """``(start, end)`` of each run of True in the bool column ``col`` (end exclusive)."""
     edges = np.flatnonzero(np.diff(np.concatenate([[0], col.astype(np.int8), [0]])))
     return list(zip(edges[::2], edges[1::2], strict=True))
@@ -278,7 +278,7 @@ def _standing(support: np.ndarray, min_samples: float) -> np.ndarray:
     plan column of ``support (N, P)``."""
     out = np.zeros(support.shape, bool)
     for c in range(support.shape[1]):
-        for a, b in _runs(support[:, c] == 0):
+        for a, b in true_runs(support[:, c] == 0):
             if b - a >= min_samples:
                 out[a:b, c] = True
     return out
@@ -290,7 +290,7 @@ def _swing_ramp(support: np.ndarray, ramp_samples: float) -> np.ndarray:
     one after touch-down), 1 in between; 0 in double support."""
     out = np.zeros(support.shape)
     for c in range(support.shape[1]):
-        for a, b in _runs(support[:, c] != 0):
+        for a, b in true_runs(support[:, c] != 0):
             k = np.arange(a, b)
             out[a:b, c] = np.minimum(1.0, np.minimum(k - a + 1, b - k) / max(ramp_samples, 1.0))
     return out
@@ -301,7 +301,7 @@ def _swing_phase(support: np.ndarray) -> np.ndarray:
     of the run elapsed at each sample (1 at its last sample); 0 in double support."""
     out = np.zeros(support.shape)
     for c in range(support.shape[1]):
-        for a, b in _runs(support[:, c] != 0):
+        for a, b in true_runs(support[:, c] != 0):
             out[a:b, c] = np.arange(1, b - a + 1) / (b - a)
     return out
 

@@ -82,7 +82,7 @@ __all__ = ["CONE", "CTRL_DT", "INTEGRATOR", "INTEGRATORS", "MJ_CONES", "SIM_DT",
 INTEGRATORS = LIMITS_INTEGRATORS
 _MJ_INTEGRATOR = {"implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
                   "euler": mujoco.mjtIntegrator.mjINT_EULER}
-#: MuJoCos ``opt.cone`` value of each name of :data:`zmpwalk.limits.CONES`.
+#: MuJoCo's ``opt.cone`` value of each name of :data:`zmpwalk.limits.CONES`.
 MJ_CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
 
 
